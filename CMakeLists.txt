@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(shotdyn VERSION 0.1.0 LANGUAGES C CXX)
+
+# shotdyn: in-bore dynamics of spinning, flexible projectiles.
+# One target per top-level source folder: shotdyn::core (lib/), shotdyn::models
+# (models/), shotdyn::solvers (solvers/), and the shotdyn program (apps/).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SHOTDYN_BUILD_TESTS "Build the unit and validation tests" ON)
+option(SHOTDYN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida sunlinsolklu sunmatrixsparse sunmatrixdense sunlinsoldense nvecserial)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Python3 COMPONENTS Interpreter)
+
+add_library(shotdyn_warnings INTERFACE)
+target_compile_options(shotdyn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(SHOTDYN_WARNINGS_AS_ERRORS)
+  target_compile_options(shotdyn_warnings INTERFACE -Werror)
+endif()
+
+add_subdirectory(lib)
+#add_subdirectory(models)  # enabled once the model lands
+add_subdirectory(solvers)
+#add_subdirectory(apps)
+
+if(SHOTDYN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+  add_subdirectory(validation)
+endif()

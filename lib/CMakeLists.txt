@@ -1,0 +1,14 @@
+# shotdyn::core — what is not physics: rotations, sparse pattern and scatter maps,
+# the DAE system and solver interfaces, case-file reading, output writers.
+add_library(shotdyn_core
+  dae/dae_system.cpp
+  sparse/csc_pattern.cpp
+  solve/solver.cpp
+)
+add_library(shotdyn::core ALIAS shotdyn_core)
+target_include_directories(shotdyn_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/shotdyn>)
+target_link_libraries(shotdyn_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE tomlplusplus::tomlplusplus shotdyn_warnings)

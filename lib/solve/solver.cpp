@@ -1,0 +1,18 @@
+#include "lib/solve/solver.h"
+
+namespace shotdyn {
+
+std::string ToString(TerminationReason reason) {
+  switch (reason) {
+    case TerminationReason::kSuccess: return "success";
+    case TerminationReason::kTooMuchWork: return "too much work (step limit reached)";
+    case TerminationReason::kErrorTestFailures: return "repeated error test failures";
+    case TerminationReason::kConvergenceFailures: return "repeated Newton convergence failures";
+    case TerminationReason::kResidualFailure: return "residual evaluation failed";
+    case TerminationReason::kSetupFailure: return "solver set-up failed";
+    case TerminationReason::kStoppedByObserver: return "stopped by the output observer";
+  }
+  return "unknown";
+}
+
+}  // namespace shotdyn

@@ -1,0 +1,64 @@
+#pragma once
+// The integrator interface. Every solver (implementations in solvers/) takes the
+// same SolverOptions and returns the same SolverSummary, so comparisons are fair.
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "lib/dae/dae_system.h"
+
+namespace shotdyn {
+
+struct SolverOptions {
+  double rtol = 1e-6;                  ///< relative tolerance (dimensionless)
+  double atol_position_m = 1e-9;       ///< absolute tolerance on positions [m]
+  double atol_velocity_m_s = 1e-6;     ///< on velocities [m/s]
+  double atol_orientation = 1e-9;      ///< on quaternion components [-] (≈ half the angle in rad)
+  double atol_angular_velocity_rad_s = 1e-5;  ///< on angular velocities [rad/s]
+  int max_order = 5;                   ///< maximum BDF order (1..5)
+  long max_steps = 5'000'000;          ///< total internal steps allowed for the run
+  double initial_step_s = 0.0;         ///< first step [s]; 0 = solver's choice
+  double max_step_s = 0.0;             ///< largest step [s]; 0 = unlimited
+  bool compute_initial_conditions = true;  ///< run the solver's IC computation for algebraic components
+};
+
+enum class TerminationReason { kSuccess, kTooMuchWork, kErrorTestFailures, kConvergenceFailures,
+                               kResidualFailure, kSetupFailure, kStoppedByObserver };
+
+struct SolverSummary {
+  TerminationReason reason = TerminationReason::kSuccess;
+  std::string solver;        ///< e.g. "ida-klu"
+  std::string message;       ///< human-readable, names the failure if any
+  double t_reached_s = 0.0;
+  long steps = 0;
+  long residual_evaluations = 0;
+  long jacobian_evaluations = 0;
+  long linear_setups = 0;    ///< factorisations
+  long newton_iterations = 0;
+  long error_test_failures = 0;
+  long convergence_failures = 0;
+  long order_last = 0;
+  double step_last_s = 0.0;
+  double wall_time_s = 0.0;
+  [[nodiscard]] bool Succeeded() const { return reason == TerminationReason::kSuccess; }
+};
+
+[[nodiscard]] std::string ToString(TerminationReason reason);
+
+/// Receives the solution at each requested output time. Return false to stop.
+using OutputObserver = std::function<bool(double t, std::span<const double> y, std::span<const double> yp)>;
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  /// Integrates `system` from (t0, y0, yp0) through every time of `output_times`
+  /// (strictly increasing, all > t0), calling `observer` at t0 and at each of them.
+  [[nodiscard]] virtual SolverSummary Solve(const DaeSystem& system, double t0, std::span<const double> y0,
+                                            std::span<const double> yp0, std::span<const double> output_times,
+                                            const OutputObserver& observer) = 0;
+};
+
+}  // namespace shotdyn

@@ -1,0 +1,15 @@
+# shotdyn::models — the physics: beam sections and the co-rotational Timoshenko
+# element, shot parts and their assembly into a DAE, supports and drives,
+# initial conditions, diagnostics (energy, momenta) and the run recorder.
+add_library(shotdyn_models
+  beam/section.cpp
+  beam/beam_element.cpp
+  shot/part_mesh.cpp
+  shot/shot_model.cpp
+  shot/diagnostics.cpp
+  output/recorder.cpp
+)
+add_library(shotdyn::models ALIAS shotdyn_models)
+target_link_libraries(shotdyn_models
+  PUBLIC shotdyn::core
+  PRIVATE nlohmann_json::nlohmann_json shotdyn_warnings)

@@ -1,0 +1,10 @@
+# shotdyn::solvers — integrators behind the one Solver interface (lib/solve/solver.h).
+# The only target that includes SUNDIALS headers.
+add_library(shotdyn_solvers
+  solver_factory.cpp
+)
+add_library(shotdyn::solvers ALIAS shotdyn_solvers)
+target_link_libraries(shotdyn_solvers
+  PUBLIC shotdyn::core
+  PRIVATE SUNDIALS::ida SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::sunmatrixdense
+          SUNDIALS::sunlinsoldense SUNDIALS::nvecserial SUNDIALS::KLU shotdyn_warnings)
