@@ -30,7 +30,7 @@ if(SHOTDYN_WARNINGS_AS_ERRORS)
 endif()
 
 add_subdirectory(lib)
-#add_subdirectory(models)  # enabled once the model lands
+add_subdirectory(models)
 add_subdirectory(solvers)
 #add_subdirectory(apps)
 

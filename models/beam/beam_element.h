@@ -1,0 +1,102 @@
+#pragma once
+// The two-node 3D Timoshenko beam element in a co-rotational frame.
+//
+// Element state  y_e = [p_GA_G (3), p_GB_G (3), q_GA (4), q_GB (4)]  (14 values):
+// node positions in gun axes G and node quaternions (local principal axes L → G).
+//
+// Local deformations d = [u, θ_A (3), θ_B (3)] (7 values), all exactly invariant
+// under rigid motion of the element (docs/theory.md §3):
+//   u   = l − l0, the chord stretch;
+//   θ_i = rotation of node i relative to the element frame E, in E's axes, where
+//         E has its x-axis on the current chord and its twist set by the mean of
+//         the two nodes' rotations (both measured from the stress-free, possibly
+//         bowed, reference configuration).
+// Strain energy  U = ½ dᵀ K_l d  with the 7×7 Timoshenko natural stiffness K_l:
+//   axial EA/l0; torsion GJ/l0 on θ_Bx − θ_Ax; per bending plane
+//   EI/(l0(1+Φ)) [[4+Φ, 2−Φ], [2−Φ, 4+Φ]] on the end rotations about that axis.
+// Stiffness-proportional damping adds the generalised force Bᵀ β K_l ḋ.
+//
+// Because E follows the deformed chord, the internal force of every element is
+// evaluated on the deformed geometry at every residual call: an axial force N
+// turning with the chord produces the P-δ (buckling) moments the paper obtains by
+// recalculating its stiffness coefficients (paper §2, after eq. 12).
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "lib/math/rotation.h"
+#include "models/beam/section.h"
+
+namespace shotdyn {
+
+inline constexpr int kElementStateSize = 14;   ///< [p_A, p_B, q_A, q_B]
+inline constexpr int kElementDeformationSize = 7;
+
+using ElementState = Eigen::Matrix<double, kElementStateSize, 1>;
+using LocalStiffness = Eigen::Matrix<double, kElementDeformationSize, kElementDeformationSize>;
+
+/// Immutable per-element data, computed once from the reference geometry.
+struct BeamElementData {
+  ElementStiffness stiffness;
+  LocalStiffness k_local = LocalStiffness::Zero();
+  double stiffness_damping_s = 0.0;  ///< β
+  /// c_i = conj(q0_Gi) ⊗ q0_GE: maps node i's current rotation onto the element frame
+  /// it would have if node i moved rigidly from the reference.
+  Quat<double> c_a = Quat<double>(1, 0, 0, 0);
+  Quat<double> c_b = Quat<double>(1, 0, 0, 0);
+};
+
+/// Builds the element data from the reference node positions and quaternions.
+[[nodiscard]] BeamElementData MakeBeamElement(const ElementStiffness& stiffness, double stiffness_damping_s,
+                                              const Vec3<double>& p0_a, const Vec3<double>& p0_b,
+                                              const Quat<double>& q0_a, const Quat<double>& q0_b);
+
+/// Local deformations d(y_e) (see header comment). Templated for AD.
+template <class S>
+Eigen::Matrix<S, kElementDeformationSize, 1> ElementDeformation(const BeamElementData& e,
+                                                                 const Eigen::Matrix<S, kElementStateSize, 1>& y) {
+  const Vec3<S> p_a = y.template segment<3>(0), p_b = y.template segment<3>(3);
+  const Quat<S> q_a = QuatNormalized<S>(y.template segment<4>(6));
+  const Quat<S> q_b = QuatNormalized<S>(y.template segment<4>(10));
+  const Quat<S> e_a = QuatMultiply<S>(q_a, e.c_a.cast<S>());
+  Quat<S> e_b = QuatMultiply<S>(q_b, e.c_b.cast<S>());
+  if (e_a.dot(e_b) < S(0)) e_b = -e_b;  // same hemisphere (q and −q are one rotation)
+  const Quat<S> q_mean = QuatNormalized<S>(e_a + e_b);
+  const Vec3<S> x_mean = QuatToMatrix<S>(q_mean).col(0);
+  const Vec3<S> chord = p_b - p_a;
+  using std::sqrt;
+  const S length = sqrt(chord.squaredNorm());
+  const Vec3<S> x_chord = chord / length;
+  const Quat<S> q_ge = QuatMultiply<S>(QuatFromTwoUnitVectors<S>(x_mean, x_chord), q_mean);
+  const Quat<S> q_ge_conj = QuatConjugate<S>(q_ge);
+  Eigen::Matrix<S, kElementDeformationSize, 1> d;
+  d(0) = length - S(e.stiffness.length_m);
+  d.template segment<3>(1) = QuatSmallAngleVector<S>(QuatMultiply<S>(q_ge_conj, e_a));
+  d.template segment<3>(4) = QuatSmallAngleVector<S>(QuatMultiply<S>(q_ge_conj, e_b));
+  return d;
+}
+
+/// Element loads at the nodes: forces on A and B in G, moments on A and B in
+/// each node's local axes L. Layout [F_A, F_B, M_A, M_B].
+using ElementLoads = Eigen::Matrix<double, 12, 1>;
+/// ∂(loads)/∂(y_e) and, with damping, ∂(loads)/∂(v_A, v_B, ω_A, ω_B).
+using ElementLoadJacobian = Eigen::Matrix<double, 12, kElementStateSize>;
+using ElementLoadRateJacobian = Eigen::Matrix<double, 12, 12>;
+
+/// Node rates the damping term needs: [v_A, v_B, ω_A (L), ω_B (L)].
+using ElementRates = Eigen::Matrix<double, 12, 1>;
+
+/// Strain energy ½ dᵀ K d.
+[[nodiscard]] double ElementStrainEnergy(const BeamElementData& e, const ElementState& y);
+
+/// Loads only (residual path): first-order AD of d.
+void ElementLoadsEval(const BeamElementData& e, const ElementState& y, const ElementRates& rates,
+                      ElementLoads& loads);
+
+/// Loads and their exact Jacobians (Jacobian path): second-order AD of d.
+/// `d_rates` is only written when the element has stiffness-proportional damping.
+void ElementLoadsAndJacobian(const BeamElementData& e, const ElementState& y, const ElementRates& rates,
+                             ElementLoads& loads, ElementLoadJacobian& d_state, ElementLoadRateJacobian& d_rates);
+
+}  // namespace shotdyn
