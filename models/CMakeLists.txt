@@ -4,6 +4,9 @@
 add_library(shotdyn_models
   beam/section.cpp
   beam/beam_element.cpp
+  shot/part_mesh.cpp
+  shot/shot_model.cpp
+  shot/diagnostics.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)
 target_link_libraries(shotdyn_models

@@ -1,0 +1,109 @@
+#include "models/shot/part_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace shotdyn {
+
+Eigen::Vector2d BowOffset(const BowSpec& bow, double length_m, double s) {
+  switch (bow.shape) {
+    case BowSpec::Shape::kNone: return {0.0, 0.0};
+    case BowSpec::Shape::kHalfSine: {
+      const double f = std::sin(std::numbers::pi * s / length_m);
+      return {bow.amplitude_y_m * f, bow.amplitude_z_m * f};
+    }
+    case BowSpec::Shape::kTable: {
+      const auto& x = bow.table_x_m;
+      auto it = std::upper_bound(x.begin(), x.end(), s);
+      size_t i = it == x.begin() ? 0 : static_cast<size_t>(it - x.begin()) - 1;
+      i = std::min(i, x.size() - 2);
+      const double w = (s - x[i]) / (x[i + 1] - x[i]);
+      auto at = [&](const std::vector<double>& v) { return v.empty() ? 0.0 : v[i] + w * (v[i + 1] - v[i]); };
+      return {at(bow.table_y_m), at(bow.table_z_m)};
+    }
+  }
+  return {0.0, 0.0};
+}
+
+int PartMesh::NearestNode(double station_m) const {
+  int best = 0;
+  for (int i = 1; i < NodeCount(); ++i)
+    if (std::abs(nodes[static_cast<size_t>(i)].station_m - station_m) <
+        std::abs(nodes[static_cast<size_t>(best)].station_m - station_m))
+      best = i;
+  return best;
+}
+
+double PartMesh::TotalMass_kg() const {
+  double m = 0.0;
+  for (const auto& n : nodes) m += n.mass_kg;
+  return m;
+}
+
+PartMesh BuildPartMesh(const PartSpec& spec) {
+  PartMesh mesh;
+  mesh.name = spec.name;
+  mesh.damping = spec.damping;
+  for (const auto& s : spec.sections) mesh.length_m += s.length_m;
+
+  // Elements per section: proportional to length, ≥ 1, summing to N.
+  const size_t n_sec = spec.sections.size();
+  std::vector<int> per(n_sec, 1);
+  int assigned = static_cast<int>(n_sec);
+  const int n_total = std::max(spec.elements, static_cast<int>(n_sec));
+  while (assigned < n_total) {  // give the next element to the section with the longest elements
+    size_t best = 0;
+    for (size_t i = 1; i < n_sec; ++i)
+      if (spec.sections[i].length_m / per[i] > spec.sections[best].length_m / per[best]) best = i;
+    ++per[best];
+    ++assigned;
+  }
+
+  std::vector<double> stations{0.0};
+  for (size_t i = 0; i < n_sec; ++i) {
+    const double s0 = stations.back();
+    for (int k = 1; k <= per[i]; ++k) stations.push_back(s0 + spec.sections[i].length_m * k / per[i]);
+    for (int k = 0; k < per[i]; ++k)
+      mesh.element_sections.push_back({spec.sections[i].outer_diameter_m, spec.sections[i].inner_diameter_m});
+  }
+  stations.back() = mesh.length_m;
+
+  const size_t n_nodes = stations.size();
+  mesh.nodes.resize(n_nodes);
+  for (size_t i = 0; i < n_nodes; ++i) {
+    const Eigen::Vector2d off = BowOffset(spec.bow, mesh.length_m, stations[i]);
+    mesh.nodes[i].station_m = stations[i];
+    mesh.nodes[i].p0_GN_G = Vec3<double>(spec.base_x_m + stations[i], off(0), off(1));
+  }
+  // Node axes: x_L on the reference tangent (central difference), no twist about it.
+  for (size_t i = 0; i < n_nodes; ++i) {
+    const size_t a = i == 0 ? 0 : i - 1, b = i + 1 == n_nodes ? i : i + 1;
+    const Vec3<double> t = (mesh.nodes[b].p0_GN_G - mesh.nodes[a].p0_GN_G).normalized();
+    mesh.nodes[i].q0_GL = QuatFromTwoUnitVectors<double>(Vec3<double>::UnitX(), t);
+    mesh.nodes[i].inertia_L_kg_m2.setZero();
+  }
+
+  const auto& mat = spec.material;
+  for (size_t e = 0; e + 1 < n_nodes; ++e) {
+    auto& na = mesh.nodes[e];
+    auto& nb = mesh.nodes[e + 1];
+    const TubeSection& sec = mesh.element_sections[e];
+    const double l = (nb.p0_GN_G - na.p0_GN_G).norm();
+    mesh.elements.push_back(MakeBeamElement(MakeElementStiffness(sec, mat.youngs_modulus_pa, mat.shear_modulus_pa, l),
+                                            spec.damping.stiffness_proportional_s, na.p0_GN_G, nb.p0_GN_G, na.q0_GL,
+                                            nb.q0_GL));
+    // Lumped mass and rotary inertia of the half element on each side (ρ A l/2, ρ J l/2, ρ I l/2).
+    const double half = 0.5 * (stations[e + 1] - stations[e]);
+    const Vec3<double> inertia(mat.density_kg_m3 * sec.PolarMoment_m4() * half,
+                               mat.density_kg_m3 * sec.SecondMoment_m4() * half,
+                               mat.density_kg_m3 * sec.SecondMoment_m4() * half);
+    for (MeshNode* n : {&na, &nb}) {
+      n->mass_kg += mat.density_kg_m3 * sec.Area_m2() * half;
+      n->inertia_L_kg_m2 += inertia;
+    }
+  }
+  return mesh;
+}
+
+}  // namespace shotdyn

@@ -1,0 +1,45 @@
+#pragma once
+// The finite-element mesh of one shot part: nodes with lumped mass and
+// principal inertias, and beam elements, all on the stress-free reference
+// geometry (which may be bowed). Built once from a PartSpec; immutable.
+
+#include <string>
+#include <vector>
+
+#include "lib/io/case_spec.h"
+#include "lib/math/rotation.h"
+#include "models/beam/beam_element.h"
+
+namespace shotdyn {
+
+struct MeshNode {
+  double station_m = 0.0;        ///< arc position along the reference axis from the part's rear end
+  Vec3<double> p0_GN_G;          ///< reference (stress-free) position in G
+  Quat<double> q0_GL;            ///< reference orientation of the node's principal axes (x_L on the tangent)
+  double mass_kg = 0.0;          ///< lumped: half of each adjacent element's mass
+  Vec3<double> inertia_L_kg_m2;  ///< principal moments (I_xx polar, I_yy, I_zz) from the tributary length
+};
+
+struct PartMesh {
+  std::string name;
+  double length_m = 0.0;
+  std::vector<MeshNode> nodes;            ///< N + 1, rear to front
+  std::vector<BeamElementData> elements;  ///< N; element e joins nodes e and e + 1
+  std::vector<TubeSection> element_sections;
+  DampingSpec damping;
+
+  [[nodiscard]] int NodeCount() const { return static_cast<int>(nodes.size()); }
+  [[nodiscard]] int ElementCount() const { return static_cast<int>(elements.size()); }
+  /// Index of the node nearest the station (m from the rear end).
+  [[nodiscard]] int NearestNode(double station_m) const;
+  [[nodiscard]] double TotalMass_kg() const;
+};
+
+/// Elements are shared among the sections in proportion to their length (at
+/// least one each) and are uniform within a section, so section changes fall on nodes.
+[[nodiscard]] PartMesh BuildPartMesh(const PartSpec& spec);
+
+/// Stress-free bow offset (y, z) at a station along a part of the given length.
+[[nodiscard]] Eigen::Vector2d BowOffset(const BowSpec& bow, double length_m, double station_m);
+
+}  // namespace shotdyn

@@ -1,0 +1,86 @@
+#pragma once
+// ShotModel: the immutable assembled model of a shot (its parts, supports,
+// drives and loads) and its residual DAE F(t, y, y') = 0 on a fixed sparse pattern.
+//
+// State per node N (13 values, docs/theory.md §2):
+//   p_GN_G (3)  position in gun axes G                       residual  p' − v (+ μ for pins)
+//   v_GN_G (3)  velocity in G                                residual  m v' + c m v − F_G (− λ)
+//   q_GL   (4)  orientation of the node's principal axes     residual  q' − ½ q ⊗ (0, ω)
+//   w_GN_L (3)  angular velocity in the node's local axes L  residual  I ω' + ω × I ω + c I ω − M_L (eq. 5, 7–9)
+// followed by constraint multipliers (algebraic): pins in stabilised index-2
+// (GGL) form with two multipliers per held component, spin drives with one.
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "lib/dae/dae_system.h"
+#include "lib/io/case_spec.h"
+#include "lib/sparse/csc_pattern.h"
+#include "models/shot/part_mesh.h"
+
+namespace shotdyn {
+
+inline constexpr int kNodeStateSize = 13;
+namespace node_offset {
+inline constexpr int kPosition = 0, kVelocity = 3, kOrientation = 6, kAngularVelocity = 10;
+}
+
+class ShotModel final : public DaeSystem {
+ public:
+  /// Builds the model from a validated case. Node references are resolved here.
+  explicit ShotModel(const CaseSpec& spec);
+  ~ShotModel() override;
+  ShotModel(const ShotModel&) = delete;
+  ShotModel& operator=(const ShotModel&) = delete;
+
+  // DaeSystem.
+  [[nodiscard]] int Size() const override { return size_; }
+  [[nodiscard]] const std::vector<ComponentKind>& Kinds() const override { return kinds_; }
+  [[nodiscard]] const CscPattern& JacobianPattern() const override { return pattern_; }
+  void InitialState(double t0, std::span<double> y0, std::span<double> yp0) const override;
+  [[nodiscard]] std::string ComponentName(int i) const override;
+
+  // The model as built.
+  [[nodiscard]] const std::vector<PartMesh>& Parts() const { return parts_; }
+  [[nodiscard]] int NodeCount() const { return node_count_; }
+  /// Global node index of node `node` of part `part`.
+  [[nodiscard]] int GlobalNode(int part, int node) const { return part_first_node_[static_cast<size_t>(part)] + node; }
+  [[nodiscard]] const MeshNode& Node(int global_node) const;
+  [[nodiscard]] int PartOfNode(int global_node) const;
+  /// Resolves a case-file node reference (throws std::invalid_argument if it does not resolve).
+  [[nodiscard]] int ResolveNode(const NodeRef& ref) const;
+  /// Global node whose spin angle turns the spin axes S (paper eq. 11).
+  [[nodiscard]] int SpinReferenceNode() const { return spin_reference_node_; }
+  [[nodiscard]] int MultiplierCount() const { return size_ - kNodeStateSize * node_count_; }
+  [[nodiscard]] double TotalMass_kg() const;
+  /// Prescribed spin rate of drive `i` at time t [rad/s].
+  [[nodiscard]] double DriveRate(size_t i, double t) const;
+  [[nodiscard]] size_t DriveCount() const;
+
+  /// Strain energy of all elements plus penalty springs [J] (for diagnostics).
+  [[nodiscard]] double PotentialEnergy(std::span<const double> y) const;
+  /// Work potential of the constant nodal forces, −Σ F·p [J].
+  [[nodiscard]] double LoadPotential(std::span<const double> y) const;
+
+ protected:
+  EvalStatus DoResidual(double t, std::span<const double> y, std::span<const double> yp,
+                        std::span<double> r) const override;
+  EvalStatus DoJacobian(double t, std::span<const double> y, std::span<const double> yp, double cj,
+                        std::span<double> values) const override;
+
+ private:
+  struct Impl;
+  std::vector<PartMesh> parts_;
+  std::vector<int> part_first_node_;
+  int node_count_ = 0;
+  int size_ = 0;
+  int spin_reference_node_ = 0;
+  std::vector<ComponentKind> kinds_;
+  CscPattern pattern_;
+  std::unique_ptr<Impl> impl_;
+  InitialSpec initial_;
+};
+
+}  // namespace shotdyn
