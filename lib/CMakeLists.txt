@@ -4,6 +4,11 @@ add_library(shotdyn_core
   dae/dae_system.cpp
   sparse/csc_pattern.cpp
   solve/solver.cpp
+  io/case_reader.cpp
+  io/csv_writer.cpp
+  io/input_error.cpp
+  io/number_text.cpp
+  io/output_dir.cpp
 )
 add_library(shotdyn::core ALIAS shotdyn_core)
 target_include_directories(shotdyn_core PUBLIC

@@ -55,6 +55,14 @@ struct PartSpec {
   DampingSpec damping;            ///< `[part.damping]`, optional
 };
 
+/// Total length of a part [m]: the sum of its section lengths. Nodes 0..N are
+/// spaced uniformly over it.
+[[nodiscard]] inline double PartLength(const PartSpec& part) {
+  double length_m = 0.0;
+  for (const SectionSpec& section : part.sections) length_m += section.length_m;
+  return length_m;
+}
+
 /// Reference to one node of one part: by index or by nearest axial station.
 struct NodeRef {
   std::string part;               ///< `part` (may be omitted when there is one part)
@@ -101,8 +109,10 @@ struct NodalForceSpec {
 
 struct OutputSpec {
   double interval_s = 0.0;                 ///< `interval` [s], > 0; default t_end / 1000
-  std::vector<NodeRef> history_nodes;      ///< `nodes` = [indices] or [[output.node]]; default rear, mid, front of each part
-  std::vector<double> snapshot_times_s;    ///< `snapshot_times` [s], each in [0, t_end]
+  /// `nodes` = array of node indices of the first part and/or inline tables { part, node | x }
+  /// (equivalently [[output.nodes]] tables); default rear, mid, front of each part.
+  std::vector<NodeRef> history_nodes;
+  std::vector<double> snapshot_times_s;    ///< `snapshot_times` [s], each in [0, t_end]; stored sorted, duplicates removed
 };
 
 struct RunSpec {

@@ -1,0 +1,38 @@
+#pragma once
+// Reading a case file (TOML) into a validated CaseSpec.
+//
+// The reader is the only place where case input is checked: every key is known
+// (an unknown key is an error with a did-you-mean suggestion), every value has
+// the right type and a physical range, node references point at existing nodes,
+// and defaults are filled in. Anything wrong throws InputError naming the file,
+// the dotted key, the line (when toml++ reports one) and what was expected. The
+// keys, units, defaults and ranges are those given in lib/io/case_spec.h.
+//
+// Defaults filled here: G = E / (2 (1 + ν)) when `nu` is given; `output.interval`
+// = t_end / 1000; `output.nodes` = rear, middle and front node of every part;
+// a NodeRef without `part` refers to the only part; `run.solver` = "ida-klu";
+// `run.spin_reference` = first part, the node of the first spin drive on it
+// (else node 0); [solver] options = the SolverOptions defaults. A NodeRef given
+// by `x` is resolved to the nearest node (round(x / length · elements)) and keeps
+// both `x_m` and `node`.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lib/io/case_spec.h"
+#include "lib/io/input_error.h"
+
+namespace shotdyn {
+
+/// Reads and validates the case file at `path`. `solver_names` are the accepted
+/// values of `run.solver` (normally SolverNames()). CaseSpec::source = `path`.
+/// Throws InputError for any bad input, including a file that cannot be read.
+[[nodiscard]] CaseSpec ReadCaseFile(const std::string& path, const std::vector<std::string>& solver_names);
+
+/// As ReadCaseFile, for TOML text already in memory; `source_name` is used in
+/// messages and stored in CaseSpec::source.
+[[nodiscard]] CaseSpec ReadCaseString(std::string_view toml_text, const std::string& source_name,
+                                      const std::vector<std::string>& solver_names);
+
+}  // namespace shotdyn
