@@ -79,7 +79,7 @@ TEST_P(AssembledJacobian, MatchesFiniteDifferences) {
   if (jc.damping) {
     c.parts[0].damping = {3.0, 2.0, 1e-4};
   }
-  c.initial.spin_rate_rad_s = 100.0;
+  c.initial.spin_rate_rad_s = 1000.0;  // large enough that gyroscopic entries (I ω ~ 1e-3) stand out
   const ShotModel m(c);
   std::vector<double> y(static_cast<size_t>(m.Size())), yp(y.size());
   m.InitialState(0.0, y, yp);
@@ -116,7 +116,8 @@ TEST_P(AssembledJacobian, MatchesFiniteDifferences) {
   // differences are good to ~1e-8 of it; a missing gyroscopic, Ξ or drive term
   // is larger than 1e-7 of the scale, so this still catches it.
   EXPECT_TRUE(shotdyn::testing::CheckJacobian(res_y, y_vec, dfdy, 1e-7, 1e-7));
-  EXPECT_TRUE(shotdyn::testing::CheckJacobian(res_yp, yp_vec, dfdyp, 1e-9));
+  // F is linear in y', so a unit step is exact; only rounding of the ~1e4 N residual remains.
+  EXPECT_TRUE(shotdyn::testing::CheckJacobian(res_yp, yp_vec, dfdyp, 1e-9, 1.0));
 
   // Entry-wise check on the small (rotational) rows, whose scale is far below the axial one.
   Eigen::VectorXd r0;
@@ -132,8 +133,11 @@ TEST_P(AssembledJacobian, MatchesFiniteDifferences) {
         res_y(xp, rp);
         res_y(xm, rm);
         const double fd = (rp(row) - rm(row)) / (2 * h);
-        const double scale = std::max(1.0, dfdy.row(row).cwiseAbs().maxCoeff());
-        EXPECT_NEAR(dfdy(row, col), fd, 1e-6 * scale) << "row " << m.ComponentName(row) << " col " << m.ComponentName(col);
+        // Relative to the entry itself (1e-5: FD truncation is ~h² ≈ 1e-14 relative, rounding
+        // ~1e-16·|r|/h ≈ 1e-8 absolute), plus a floor of 1e-8 of the row's largest (elastic) entry.
+        const double row_scale = dfdy.row(row).cwiseAbs().maxCoeff();
+        EXPECT_NEAR(dfdy(row, col), fd, 1e-5 * std::abs(fd) + 1e-8 * row_scale)
+            << "row " << m.ComponentName(row) << " col " << m.ComponentName(col);
       }
     }
 }
