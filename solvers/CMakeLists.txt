@@ -1,7 +1,8 @@
 # shotdyn::solvers — integrators behind the one Solver interface (lib/solve/solver.h).
-# The only target that includes SUNDIALS headers.
+# The only target that includes SUNDIALS headers; they stay out of its public headers.
 add_library(shotdyn_solvers
   solver_factory.cpp
+  ida/ida_solver.cpp
 )
 add_library(shotdyn::solvers ALIAS shotdyn_solvers)
 target_link_libraries(shotdyn_solvers

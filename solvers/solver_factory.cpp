@@ -2,12 +2,18 @@
 
 #include <stdexcept>
 
+#include "solvers/ida/ida_solver.h"
+
 namespace shotdyn {
 
-std::vector<std::string> SolverNames() { return {}; }
+std::vector<std::string> SolverNames() { return {"ida-klu", "ida-dense"}; }
 
-std::unique_ptr<Solver> CreateSolver(const std::string& name, const SolverOptions&) {
-  throw std::invalid_argument("unknown solver '" + name + "'");
+std::unique_ptr<Solver> CreateSolver(const std::string& name, const SolverOptions& options) {
+  if (name == "ida-klu") return std::make_unique<IdaSolver>(IdaLinearSolverKind::kKlu, options);
+  if (name == "ida-dense") return std::make_unique<IdaSolver>(IdaLinearSolverKind::kDense, options);
+  std::string accepted;
+  for (const auto& known : SolverNames()) accepted += (accepted.empty() ? "" : ", ") + ("'" + known + "'");
+  throw std::invalid_argument("unknown solver '" + name + "': expected one of " + accepted);
 }
 
 }  // namespace shotdyn
