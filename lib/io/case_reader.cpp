@@ -232,14 +232,11 @@ class Table {
                                                                    std::optional<std::size_t> count = {}) const {
     const toml::node* node = Find(key);
     if (node == nullptr) return std::nullopt;
-    const std::string shape = count ? "an array of " + std::to_string(*count) : "an array";
+    const std::string expectation = ArrayExpectation(element_expectation, count);
     const toml::array* array = node->as_array();
-    if (array == nullptr) {
-      Fail(key, "expected " + shape + " of numbers (" + std::string(element_expectation) + "), got " + Describe(*node));
-    }
+    if (array == nullptr) Fail(key, "expected " + expectation + ", got " + Describe(*node));
     if (count && array->size() != *count) {
-      Fail(key, "expected " + shape + " of numbers (" + std::string(element_expectation) + "), got " +
-                    std::to_string(array->size()) + " values");
+      Fail(key, "expected " + expectation + ", got " + std::to_string(array->size()) + " values");
     }
     std::vector<double> values;
     values.reserve(array->size());
@@ -252,10 +249,7 @@ class Table {
   [[nodiscard]] std::vector<double> Numbers(std::string_view key, std::string_view element_expectation,
                                             const Check& ok, std::optional<std::size_t> count = {}) const {
     auto values = OptionalNumbers(key, element_expectation, ok, count);
-    if (!values) {
-      FailMissing(key, (count ? "an array of " + std::to_string(*count) : std::string("an array")) + " of numbers (" +
-                           std::string(element_expectation) + ")");
-    }
+    if (!values) FailMissing(key, ArrayExpectation(element_expectation, count));
     return std::move(*values);
   }
 
@@ -278,6 +272,7 @@ class Table {
     const toml::node* node = Find(key);
     if (node == nullptr) return tables;
     const toml::array* array = node->as_array();
+    if (array != nullptr && array->empty()) return tables;
     if (array == nullptr || !array->is_array_of_tables()) {
       Fail(key, "expected an array of tables [[" + key_hint(key) + "]], got " + Describe(*node));
     }
@@ -309,6 +304,13 @@ class Table {
   }
 
  private:
+  // "an array of 3 numbers ([fx, fy, fz] in N)"
+  [[nodiscard]] static std::string ArrayExpectation(std::string_view element_expectation,
+                                                    std::optional<std::size_t> count) {
+    return "an array of " + (count ? std::to_string(*count) + " " : std::string()) + "numbers (" +
+           std::string(element_expectation) + ")";
+  }
+
   // "part.section" for the key "section" of "part[0]": the table's name as written in a header.
   [[nodiscard]] std::string key_hint(std::string_view key) const {
     std::string hint;
@@ -380,7 +382,7 @@ NodeRef ReadNodeRef(const Table& t, const std::vector<PartSpec>& parts) {
   const double length_m = PartLength(*part);
   const std::string of_part = " of part " + Quoted(part->name, '"');
   const std::string node_expectation = "a node index in 0.." + std::to_string(part->elements) + of_part;
-  const std::string x_expectation = "a station in " + Range(0.0, length_m, '[', ']') + " [m] along part " +
+  const std::string x_expectation = "a station in " + Range(0.0, length_m, '[', ']') + " m along part " +
                                     Quoted(part->name, '"');
   const bool has_node = t.Has("node");
   const bool has_x = t.Has("x");
@@ -672,6 +674,9 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const st
       run.Fail("solver", std::move(message));
     }
     spec.run.solver = *solver;
+  } else if (std::find(solvers.begin(), solvers.end(), spec.run.solver) == solvers.end()) {
+    run.FailMissing("solver", solver_expectation + " (the default " + Quoted(spec.run.solver, '"') +
+                                  " is not available)");
   }
 
   spec.solver = ReadSolverOptions(root.TableOrEmpty(
@@ -680,7 +685,10 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const st
 
   const std::vector<Table> part_tables =
       root.Tables("part", {"name", "elements", "base_x", "material", "section", "bow", "damping"});
-  if (part_tables.empty()) root.FailMissing("part", "at least one [[part]] table");
+  if (part_tables.empty()) {
+    if (root.Has("part")) root.Fail("part", "expected at least one [[part]] table, got an empty array");
+    root.FailMissing("part", "at least one [[part]] table");
+  }
   for (const Table& table : part_tables) spec.parts.push_back(ReadPart(table));
   RequireUniquePartNames(part_tables, spec.parts);
 
