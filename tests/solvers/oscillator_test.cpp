@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -24,10 +25,10 @@ struct OscillatorCase {
   double zeta;
 };
 
+void PrintTo(const OscillatorCase& c, std::ostream* os) { *os << c.solver << ", zeta " << c.zeta; }
+
 std::string CaseName(const ::testing::TestParamInfo<OscillatorCase>& param_info) {
-  std::string name = param_info.param.solver + (param_info.param.zeta == 0.0 ? "_undamped" : "_damped");
-  std::replace(name.begin(), name.end(), '-', '_');
-  return name;
+  return Identifier(param_info.param.solver) + (param_info.param.zeta == 0.0 ? "_undamped" : "_damped");
 }
 
 // Three oscillators of different frequency (up to 16 periods in 10 s), amplitudes O(1).

@@ -152,12 +152,7 @@ TEST_P(PendulumTest, WithoutIcComputationTheGivenStateIsReported) {
   EXPECT_EQ(trajectory.yp.front(), yp0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Ida, PendulumTest, ::testing::Values("ida-klu", "ida-dense"),
-                         [](const auto& param_info) {
-                           std::string name = param_info.param;
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Ida, PendulumTest, ::testing::Values("ida-klu", "ida-dense"), SolverParamName);
 
 }  // namespace
 }  // namespace shotdyn::test

@@ -95,4 +95,13 @@ inline SolverSummary Integrate(Solver& solver, const DaeSystem& system, std::spa
   return solver.Solve(system, t0, y0, yp0, times, out.Observer());
 }
 
+/// gtest parameter name for a solver name: "ida-klu" → "ida_klu".
+inline std::string Identifier(std::string name) {
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
+inline std::string SolverParamName(const ::testing::TestParamInfo<std::string>& param_info) {
+  return Identifier(param_info.param);
+}
+
 }  // namespace shotdyn::test
