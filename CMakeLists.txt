@@ -32,7 +32,7 @@ endif()
 add_subdirectory(lib)
 add_subdirectory(models)
 add_subdirectory(solvers)
-#add_subdirectory(apps)
+add_subdirectory(apps)
 
 if(SHOTDYN_BUILD_TESTS)
   enable_testing()

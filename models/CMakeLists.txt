@@ -7,6 +7,7 @@ add_library(shotdyn_models
   shot/part_mesh.cpp
   shot/shot_model.cpp
   shot/diagnostics.cpp
+  output/recorder.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)
 target_link_libraries(shotdyn_models

@@ -8,6 +8,7 @@
 // [GLOBAL] = T_L [LOCAL].
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products of double vectors
 
 namespace shotdyn {
 

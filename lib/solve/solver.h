@@ -17,8 +17,14 @@ struct SolverOptions {
   double atol_position_m = 1e-9;       ///< absolute tolerance on positions [m]
   double atol_velocity_m_s = 1e-6;     ///< on velocities [m/s]
   double atol_orientation = 1e-9;      ///< on quaternion components [-] (≈ half the angle in rad)
-  double atol_angular_velocity_rad_s = 1e-5;  ///< on angular velocities [rad/s]
-  int max_order = 5;                   ///< maximum BDF order (1..5)
+  /// On angular velocities [rad/s]. The stress-free initial state of a spinning bowed
+  /// rod excites the nodes' rotary-inertia modes (~1e5 rad/s at 10 elements) at ~5e-4 rad/s;
+  /// a tolerance below that forces IDA to resolve them (measured: 1e4 steps per 0.05 s at 1e-5).
+  double atol_angular_velocity_rad_s = 1e-3;
+  /// Maximum BDF order (1..5). BDF3–5 are not A-stable near the imaginary axis, where the
+  /// undamped high beam modes sit: on the 1 s whirl case order 5 took 3.7e5–1.4e6 steps,
+  /// order 2 (A-stable) 1.7e4–2.0e4 (docs/theory.md, "Integrator settings").
+  int max_order = 2;
   long max_steps = 5'000'000;          ///< total internal steps allowed for the run
   double initial_step_s = 0.0;         ///< first step [s]; 0 = solver's choice
   double max_step_s = 0.0;             ///< largest step [s]; 0 = unlimited

@@ -147,7 +147,7 @@ INSTANTIATE_TEST_SUITE_P(Supports, AssembledJacobian,
                                            JacobianCase{"penalty", PinSpec::Method::kPenalty, false, false},
                                            JacobianCase{"drive", PinSpec::Method::kConstraint, true, false},
                                            JacobianCase{"damped", PinSpec::Method::kPenalty, true, true}),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(ShotModel, InvariantsOfRigidSpin) {
   CaseSpec c = RodCase(10);

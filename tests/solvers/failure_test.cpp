@@ -99,6 +99,7 @@ TEST_P(BudgetTest, MaxStepsIsATotalOverAllOutputIntervals) {
   const OscillatorBank bank({6.283185307179586}, 0.0, {1.0}, {0.0});
   SolverOptions options;
   options.max_steps = 50;
+  options.max_order = 5;  // the step counts below were sized for the full BDF order
   // 100 intervals of 0.1 s: each needs well under 50 steps, the whole run several hundred.
   // A per-interval limit would let this succeed.
   Trajectory trajectory;

@@ -40,6 +40,9 @@ SolverOptions TolerancesOf(double rtol) {
   // Absolute tolerances well below rtol × amplitude so rtol governs the error.
   options.atol_position_m = 1e-2 * rtol;
   options.atol_velocity_m_s = 1e-2 * rtol;
+  // This smooth, non-stiff problem is where high BDF orders pay off; the project
+  // default (2, chosen for undamped beam modes) would need far more steps.
+  options.max_order = 5;
   return options;
 }
 

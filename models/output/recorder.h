@@ -1,0 +1,71 @@
+#pragma once
+// Recorder: observes the solution at each output time and derives what the user
+// sees — time histories (chosen nodes' displacements in G and in the spin axes
+// S, spin of the reference node, energies, momenta, quaternion drift) and
+// node-by-node snapshots — and keeps the run's key results.
+
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "lib/io/csv_writer.h"
+#include "models/shot/diagnostics.h"
+#include "models/shot/shot_model.h"
+
+namespace shotdyn {
+
+struct RecorderOptions {
+  std::vector<int> history_nodes;     ///< global node indices
+  std::vector<double> snapshot_times_s;
+  std::filesystem::path history_csv;  ///< where the time history goes ("" = keep in memory only)
+  std::filesystem::path snapshot_dir; ///< where snapshot_<k>.csv files go
+};
+
+/// Per history node: the largest radial offset from the bore axis.
+struct NodeResult {
+  int node = 0;
+  std::string label;                 ///< e.g. "rod.node[5]"
+  double max_radial_offset_m = 0.0;  ///< max over t of √(y² + z²)
+  double final_y_m = 0.0, final_z_m = 0.0;
+};
+
+struct RunResults {
+  double t_final_s = 0.0;
+  long outputs = 0;
+  ShotInvariants initial, final;
+  double max_energy_error_rel = 0.0;            ///< max |E(t) − E(0)| / |E(0)|
+  double max_angular_momentum_x_error_rel = 0.0;///< max |H_x(t) − H_x(0)| / |H_x(0)|
+  double max_linear_momentum_error = 0.0;       ///< max |P(t) − P(0)| [kg m/s]
+  double max_quaternion_drift = 0.0;
+  double spin_rate_initial_rad_s = 0.0, spin_rate_final_rad_s = 0.0;
+  double spin_rate_min_rad_s = 0.0, spin_rate_max_rad_s = 0.0;
+  std::vector<NodeResult> nodes;
+};
+
+class Recorder {
+ public:
+  Recorder(const ShotModel& model, RecorderOptions options);
+  ~Recorder();
+  /// Records the state at time t. Throws std::runtime_error if an output file cannot be written.
+  void Observe(double t, std::span<const double> y);
+  /// Flushes and closes the history file.
+  void Close();
+  [[nodiscard]] const RunResults& Results() const { return results_; }
+  /// Column names of the history CSV.
+  [[nodiscard]] const std::vector<std::string>& HistoryColumns() const { return columns_; }
+
+ private:
+  void WriteSnapshot(double t, std::span<const double> y, size_t index);
+  const ShotModel& model_;
+  RecorderOptions options_;
+  std::vector<std::string> columns_;
+  std::unique_ptr<CsvWriter> history_;
+  std::vector<double> row_;
+  RunResults results_;
+  double spin_angle_unwrapped_ = 0.0, last_raw_angle_ = 0.0;
+  size_t next_snapshot_ = 0;
+};
+
+}  // namespace shotdyn
