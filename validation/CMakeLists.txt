@@ -23,3 +23,4 @@ function(shotdyn_validation name)
 endfunction()
 
 shotdyn_validation(whirl)
+shotdyn_validation(modal)

@@ -128,6 +128,13 @@ void Report::CheckLess(const std::string& what, double value, double limit, cons
               unit.c_str(), limit, unit.c_str());
 }
 
+void Report::CheckAtLeast(const std::string& what, double value, double limit, const std::string& unit) {
+  const bool ok = value >= limit;
+  (ok ? passed_ : failed_)++;
+  std::printf("%s  %s: %s = %.3g %s (at least %.3g %s)\n", ok ? "PASS" : "FAIL", name_.c_str(), what.c_str(), value,
+              unit.c_str(), limit, unit.c_str());
+}
+
 void Report::CheckTrue(const std::string& what, bool ok, const std::string& detail) {
   (ok ? passed_ : failed_)++;
   std::printf("%s  %s: %s (%s)\n", ok ? "PASS" : "FAIL", name_.c_str(), what.c_str(), detail.c_str());

@@ -51,6 +51,8 @@ class Report {
   explicit Report(std::string name) : name_(std::move(name)) {}
   void Check(const std::string& what, double computed, double reference, double rel_tol, const std::string& unit);
   void CheckLess(const std::string& what, double value, double limit, const std::string& unit);
+  /// Passes when value >= limit (e.g. an observed convergence order).
+  void CheckAtLeast(const std::string& what, double value, double limit, const std::string& unit);
   void CheckTrue(const std::string& what, bool ok, const std::string& detail);
   /// Prints the closing line "N passed, M failed" and returns the exit code (0 if all passed).
   [[nodiscard]] int Finish() const;

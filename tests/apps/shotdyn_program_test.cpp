@@ -1,0 +1,164 @@
+// Runs the real shotdyn program: every bad case file of the corpus gives exit
+// code 2, one clear message naming the file and the key, and writes nothing; a
+// good short case writes its outputs and exits 0; bad command lines exit 2.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result RunProgram(const std::string& args) {
+  const std::string cmd = std::string(SHOTDYN_PROGRAM) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path TempDir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("shotdyn-apps-test-" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  return d;
+}
+
+std::string FirstLineExpectation(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("# expect:", 0) == 0) {
+      std::string e = line.substr(9);
+      while (!e.empty() && e.front() == ' ') e.erase(e.begin());
+      return e;
+    }
+  return {};
+}
+
+class BadCase : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BadCase, ExitsTwoWithAClearMessageAndWritesNothing) {
+  const fs::path file = GetParam();
+  const fs::path out = TempDir(file.stem().string());
+  const Result r = RunProgram("run " + file.string() + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(file.filename().string()), std::string::npos) << "message does not name the file: " << r.output;
+  const std::string expect = FirstLineExpectation(file);
+  ASSERT_FALSE(expect.empty()) << "corpus file lacks '# expect:'";
+  EXPECT_NE(r.output.find(expect), std::string::npos) << "expected '" << expect << "' in: " << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "bad input must write nothing";
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one message line: " << r.output;
+}
+
+std::vector<std::string> CorpusFiles() {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(fs::path(SHOTDYN_TEST_DATA_DIR) / "cases" / "bad"))
+    if (e.path().extension() == ".toml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadCase, ::testing::ValuesIn(CorpusFiles()), [](const auto& param_info) {
+  std::string s = fs::path(param_info.param).stem().string();
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+});
+
+TEST(ShotdynProgram, MissingCaseFileIsBadInput) {
+  const fs::path out = TempDir("missing");
+  const Result r = RunProgram("run /nonexistent/case.toml -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/case.toml"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(ShotdynProgram, UnknownSolverOptionIsBadInput) {
+  const fs::path out = TempDir("solver");
+  const Result r = RunProgram("run --solver rk99 -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("rk99"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ida-klu"), std::string::npos) << "should list the accepted solvers: " << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(ShotdynProgram, UnknownSubcommandOrOptionExitsTwo) {
+  EXPECT_EQ(RunProgram("fly").exit_code, 2);
+  EXPECT_EQ(RunProgram("run --no-such-flag").exit_code, 2);
+}
+
+TEST(ShotdynProgram, ShortRunWritesAllOutputs) {
+  const fs::path dir = TempDir("good");
+  fs::create_directories(dir);
+  const fs::path case_file = dir / "short.toml";
+  std::ofstream(case_file) << R"(title = "short spinning bowed rod"
+[run]
+t_end = 0.02
+[[part]]
+name = "rod"
+elements = 6
+[part.material]
+E = 210e9
+nu = 0.3
+rho = 7850
+[[part.section]]
+length = 0.5
+outer_diameter = 0.01
+[part.bow]
+shape = "half-sine"
+amplitude_y = 1e-3
+[[pin]]
+node = 0
+[[pin]]
+node = 6
+mode = "axis"
+[initial]
+spin_rate = 100.0
+[output]
+interval = 1e-3
+snapshot_times = [0.01]
+)";
+  const fs::path out = dir / "out";
+  const Result r = RunProgram("run " + case_file.string() + " -o " + out.string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(out.string()), std::string::npos) << "must say where the outputs went: " << r.output;
+  for (const char* f : {"summary.json", "history.csv", "case.toml", "snapshots/snapshot_000.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  std::ifstream hist(out / "history.csv");
+  std::string header;
+  std::getline(hist, header);
+  EXPECT_EQ(header.rfind("t,spin_angle_rad,spin_rate_rad_s", 0), 0u) << header;
+  int rows = 0;
+  for (std::string line; std::getline(hist, line);) ++rows;
+  EXPECT_EQ(rows, 21);  // t = 0 and 20 outputs at 1 ms
+  std::ifstream summary(out / "summary.json");
+  std::stringstream ss;
+  ss << summary.rdbuf();
+  EXPECT_NE(ss.str().find("\"complete\": true"), std::string::npos);
+  EXPECT_NE(ss.str().find("\"steps\""), std::string::npos);
+  // Leaves no staging folder beside the output.
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+}
+
+}  // namespace
