@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -70,6 +71,8 @@ std::vector<double> BendingHz(const CaseSpec& c) {
   model.InitialState(0.0, y, yp);
   // The y and z planes give equal frequencies up to the eigensolver's round-off
   // (~1e-12 relative); 1e-6 merges them and is far below the 1.8x spacing of the modes.
+  const std::vector<double> raw = NaturalFrequenciesHz(model, y, yp, 1e-9);
+  if (std::getenv("MODAL_DEBUG")) { std::fprintf(stderr, "N=%d pins=%zu:", c.parts[0].elements, c.pins.size()); for (size_t i = 0; i < raw.size() && i < 14; ++i) std::fprintf(stderr, " %.10g", raw[i]); std::fprintf(stderr, "\n"); }
   std::vector<double> f = DistinctFrequencies(NaturalFrequenciesHz(model, y, yp, kMinHz), 1e-6);
   if (f.size() > 3) f.resize(3);
   return f;
