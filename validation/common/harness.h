@@ -42,6 +42,16 @@ void RunParallel(std::vector<std::function<void()>> jobs, int threads = 2);
 [[nodiscard]] std::vector<double> NaturalFrequenciesHz(const ShotModel& model, std::span<const double> y,
                                                        std::span<const double> yp, double min_hz = 1e-3);
 
+/// As NaturalFrequenciesHz, but by shift-invert about a real shift σ = 2π shift_hz:
+/// eigenvalues μ = 1/(s − σ) of −(B + σA)⁻¹A, so the lowest modes are the largest
+/// eigenvalues and keep full relative accuracy. NaturalFrequenciesHz works on −A⁻¹B,
+/// whose norm is set by the stiffest (rotary-inertia, ~1e5-1e6 Hz) modes; its lowest
+/// frequencies then carry absolute errors ~1e-3 Hz (the y/z pairs split by up to 3e-4
+/// relative). Use this one for convergence studies of the low modes.
+[[nodiscard]] std::vector<double> LowNaturalFrequenciesHz(const ShotModel& model, std::span<const double> y,
+                                                          std::span<const double> yp, double min_hz = 1e-3,
+                                                          double shift_hz = 1.0);
+
 /// Collapses frequencies that agree within rel_tol (the y and z planes of a round rod).
 [[nodiscard]] std::vector<double> DistinctFrequencies(const std::vector<double>& f, double rel_tol = 1e-6);
 

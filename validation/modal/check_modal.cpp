@@ -1,7 +1,8 @@
 // V2 modal check. See modal.toml for what it shows.
 //
 // The model is linearised at its initial state (at rest, straight, stress-free) with
-// the harness's NaturalFrequenciesHz; the y/z pairs of the round rod are merged.
+// the harness's LowNaturalFrequenciesHz (NaturalFrequenciesHz by shift-invert, for full
+// accuracy on the low modes); the y/z pairs of the round rod are merged.
 // Rigid-body and quaternion-norm modes are ~0 Hz and fall below min_hz; axial and
 // torsion modes are above 1.5 kHz, so the three lowest distinct frequencies above
 // min_hz are the first three bending modes.
@@ -10,7 +11,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -69,11 +69,11 @@ std::vector<double> BendingHz(const CaseSpec& c) {
   const ShotModel model(c);
   std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size());
   model.InitialState(0.0, y, yp);
-  // The y and z planes give equal frequencies up to the eigensolver's round-off
-  // (~1e-12 relative); 1e-6 merges them and is far below the 1.8x spacing of the modes.
-  const std::vector<double> raw = NaturalFrequenciesHz(model, y, yp, 1e-9);
-  if (std::getenv("MODAL_DEBUG")) { std::fprintf(stderr, "N=%d pins=%zu:", c.parts[0].elements, c.pins.size()); for (size_t i = 0; i < raw.size() && i < 14; ++i) std::fprintf(stderr, " %.10g", raw[i]); std::fprintf(stderr, "\n"); }
-  std::vector<double> f = DistinctFrequencies(NaturalFrequenciesHz(model, y, yp, kMinHz), 1e-6);
+  // Shift-invert (harness LowNaturalFrequenciesHz): the plain NaturalFrequenciesHz loses
+  // ~1e-5-3e-4 relative accuracy on these low modes (its y/z pairs split by that much),
+  // which would hide the discretisation error of fine meshes. The y and z planes then
+  // agree to ~1e-10; 1e-6 merges them and is far below the 1.8x spacing of the modes.
+  std::vector<double> f = DistinctFrequencies(LowNaturalFrequenciesHz(model, y, yp, kMinHz), 1e-6);
   if (f.size() > 3) f.resize(3);
   return f;
 }
@@ -154,8 +154,13 @@ int main(int argc, char** argv) {
   WriteCsv(args.out_dir + "/convergence.csv",
            {"elements", "error_mode1", "error_mode2", "error_mode3", "order_mode1", "order_mode2", "order_mode3"}, rows);
   // Lumped mass with the element's exact (cubic, Timoshenko) static stiffness: the
-  // mass lumping is a second-order quadrature of the kinetic energy, so the frequency
-  // error is O(h²) (order 2); 1.8 leaves room for the higher-order terms at N = 10-20.
+  // lumping is a trapezoidal quadrature of the kinetic energy, O(h²) in general (order 2;
+  // 1.8 leaves room for higher-order terms at N = 10-20; the free-free error at 50
+  // elements, ~0.15 %, is of that size). For pinned-pinned the leading h² term of the
+  // Euler-Maclaurin expansion vanishes for the translational mass (the integrand sin² kx
+  // has zero slope at both ends), so the observed order is ~4 on coarse meshes and falls
+  // towards 2 as a small remaining h² term takes over (measured 3.65 at 10 -> 20, 2.45 at
+  // 40 -> 80). ≥ 1.8 is the bound any lumped-mass beam must meet, not a tight one.
   const double order1 = std::log2(err.at(10)[0] / err.at(20)[0]);
   report.CheckAtLeast("observed order of mode 1, N = 10 -> 20", order1, 1.8, "");
   return report.Finish();

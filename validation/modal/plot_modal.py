@@ -1,0 +1,47 @@
+#!/usr/bin/env python3
+"""Plot of the V2 modal validation: pinned-pinned frequency error against mesh size.
+
+Usage: plot_modal.py DIR   (DIR holds the CSVs written by check_modal)
+Writes modal_convergence.png into DIR.
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+
+
+def main(d):
+    c = read(os.path.join(d, "convergence.csv"))
+    n = c["elements"]
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for m, mark in ((1, "o-"), (2, "s-"), (3, "^-")):
+        ax.loglog(n, c[f"error_mode{m}"], mark, label=f"pinned-pinned mode {m}")
+    # Reference slopes through the mode-3 error at the coarsest mesh.
+    e0 = c["error_mode3"][0]
+    for p, style in ((2, "k--"), (4, "k:")):
+        ax.loglog(n, [e0 * (n[0] / x) ** p for x in n], style, lw=0.8, label=f"O(h^{p})")
+    ax.set_xlabel("elements N")
+    ax.set_ylabel("relative error against Timoshenko formula")
+    ax.set_title("V2: pinned-pinned bending frequencies, lumped-mass convergence")
+    ax.grid(True, which="both", lw=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    out = os.path.join(d, "modal_convergence.png")
+    fig.savefig(out, dpi=120)
+    print("wrote", out)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
