@@ -24,3 +24,4 @@ endfunction()
 
 shotdyn_validation(whirl)
 shotdyn_validation(modal)
+shotdyn_validation(column)

@@ -12,6 +12,12 @@ namespace {
 using Index = CscPattern::Index;
 namespace off = node_offset;
 
+/// Gain α [1/s] of the norm-drift term α (1 − |q|²) q in the quaternion kinematics. It acts
+/// only along q, so the rotation q/|q| (and every force) is unchanged, while |q| relaxes to 1
+/// with time constant 1/(2α), which keeps the drift bounded over long runs. 100 s⁻¹ is slow
+/// next to the beam's frequencies (no added stiffness) yet fast next to a firing.
+constexpr double kQuatNormGain = 100.0;
+
 Index Row(int node, int block, int k) { return static_cast<Index>(kNodeStateSize) * node + block + k; }
 
 /// a(q) = R(q)ᵀ e_x: the bore axis x_G expressed in the node's local axes.
@@ -393,7 +399,7 @@ EvalStatus ShotModel::DoResidual(double t, std::span<const double> y, std::span<
     const Vec3<double> jw = inertia.cwiseProduct(w);
     const Vec3<double> rp = pd - v;
     const Vec3<double> rv = m * vd + im.c_lin[un] * m * v;
-    const Quat<double> rq = qd - 0.5 * QuatRateMatrix<double>(q) * w;
+    const Quat<double> rq = qd - 0.5 * QuatRateMatrix<double>(q) * w - kQuatNormGain * (1.0 - q.squaredNorm()) * q;
     // Euler's equations in local principal axes (eq. 5): I ω' + ω × I ω (+ nodal damping).
     const Vec3<double> rw = inertia.cwiseProduct(wd) + w.cross(jw) + im.c_ang[un] * jw;
     for (int k = 0; k < 3; ++k) {
@@ -468,7 +474,9 @@ EvalStatus ShotModel::DoJacobian(double /*t*/, std::span<const double> y, std::s
       at(s.pv[k]) += -1.0;
       at(s.vv[k]) += cj * m + im.c_lin[un] * m;
     }
-    const Eigen::Matrix4d dq = cj * Eigen::Matrix4d::Identity() - 0.5 * QuatRightPureMatrix<double>(w);
+    // ∂/∂q of −α (1 − |q|²) q = −α [(1 − |q|²) I − 2 q qᵀ].
+    const Eigen::Matrix4d dq = cj * Eigen::Matrix4d::Identity() - 0.5 * QuatRightPureMatrix<double>(w) -
+                               kQuatNormGain * ((1.0 - q.squaredNorm()) * Eigen::Matrix4d::Identity() - 2.0 * q * q.transpose());
     const Eigen::Matrix<double, 4, 3> dqw = -0.5 * QuatRateMatrix<double>(q);
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j < 4; ++j) at(s.qq(i, j)) += dq(i, j);

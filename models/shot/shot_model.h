@@ -5,7 +5,7 @@
 // State per node N (13 values, docs/theory.md §2):
 //   p_GN_G (3)  position in gun axes G                       residual  p' − v (+ μ for pins)
 //   v_GN_G (3)  velocity in G                                residual  m v' + c m v − F_G (− λ)
-//   q_GL   (4)  orientation of the node's principal axes     residual  q' − ½ q ⊗ (0, ω)
+//   q_GL   (4)  orientation of the node's principal axes     residual  q' − ½ q ⊗ (0, ω) − α (1 − |q|²) q
 //   w_GN_L (3)  angular velocity in the node's local axes L  residual  I ω' + ω × I ω + c I ω − M_L (eq. 5, 7–9)
 // followed by constraint multipliers (algebraic): pins in stabilised index-2
 // (GGL) form with two multipliers per held component, spin drives with one.
