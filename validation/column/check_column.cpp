@@ -104,8 +104,9 @@ int main(int argc, char** argv) {
     char what[96];
     std::snprintf(what, sizeof what, "static residual / P at P/Pcr = %.2f", pt.ratio_load);
     // The state is the exact equilibrium of the discrete model (uniform strain, straight):
-    // the residual is round-off of forces ~EA·strain = P, i.e. ~1e-16 · (EA/P) · N relative;
-    // 1e-9 is far above that and far below any real imbalance (a wrong strain sign gives 2).
+    // what remains is the round-off of u = l − l0, eps / strain ≈ 2e-16 / 1.5e-5 ≈ 1e-11
+    // relative (measured 9e-11 at every load); 1e-9 is far above that and far below any
+    // real imbalance (a wrong strain sign or scaling about the wrong node gives ~1).
     report.CheckLess(what, pt.residual_rel, 1e-9, "");
     if (pt.ratio_load > 0) {
       std::snprintf(what, sizeof what, "f1(P)/f1(0) at P/Pcr = %.2f", pt.ratio_load);

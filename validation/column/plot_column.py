@@ -1,0 +1,44 @@
+#!/usr/bin/env python3
+"""Plot of the V3 column validation: first bending frequency against end load.
+
+Usage: plot_column.py DIR   (DIR holds column.csv written by check_column)
+Writes column_frequency.png into DIR.
+"""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+
+
+def main(d):
+    c = read(os.path.join(d, "column.csv"))
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    xs = [i / 200 for i in range(201)]
+    ax.plot(xs, [math.sqrt(1 - x) for x in xs], "k-", lw=1, label="analytic sqrt(1 - P/Pcr)")
+    ax.plot(c["load_ratio"], c["frequency_ratio"], "o", label="model, 50 elements (linearised)")
+    ax.set_xlabel("P / Pcr")
+    ax.set_ylabel("f1(P) / f1(0)")
+    ax.set_title("V3: pinned-pinned column, first bending frequency under end load")
+    ax.grid(True, lw=0.3)
+    ax.legend()
+    fig.tight_layout()
+    out = os.path.join(d, "column_frequency.png")
+    fig.savefig(out, dpi=120)
+    print("wrote", out)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
