@@ -14,6 +14,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SHOTDYN_BUILD_TESTS "Build the unit and validation tests" ON)
+option(SHOTDYN_BUILD_BENCHMARKS "Build the benchmarks in bench/ (needs libbenchmark-dev)" ON)
 option(SHOTDYN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -33,6 +34,10 @@ add_subdirectory(lib)
 add_subdirectory(models)
 add_subdirectory(solvers)
 add_subdirectory(apps)
+
+if(SHOTDYN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 if(SHOTDYN_BUILD_TESTS)
   enable_testing()
