@@ -38,7 +38,16 @@ Quat<S> QuatConjugate(const Quat<S>& q) {
 template <class S>
 Quat<S> QuatNormalized(const Quat<S>& q) {
   using std::sqrt;
-  return q / sqrt(q.squaredNorm());
+  const S inv = S(1) / sqrt(q.squaredNorm());  // one division: cheaper under AD than four
+  return q * inv;
+}
+
+/// First column of the direction-cosine matrix of a unit quaternion (its body x axis in
+/// the parent frame); cheaper than the whole matrix under AD.
+template <class S>
+Vec3<S> QuatUnitXAxis(const Quat<S>& q) {
+  const S w = q(0), x = q(1), y = q(2), z = q(3);
+  return Vec3<S>(S(1) - S(2) * (y * y + z * z), S(2) * (x * y + w * z), S(2) * (x * z - w * y));
 }
 
 /// Direction-cosine matrix of q, valid for non-unit q (uses q/|q|): R = T_L.

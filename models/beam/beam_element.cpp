@@ -2,16 +2,67 @@
 
 #include <unsupported/Eigen/AutoDiff>
 
+#include "models/beam/beam_element_adjoint.h"
+
 namespace shotdyn {
 namespace {
 
 constexpr int kN = kElementStateSize;
+constexpr int kZ = kReducedStateSize;
 constexpr int kD = kElementDeformationSize;
 using Grad = Eigen::Matrix<double, kN, 1>;
-using Ad1 = Eigen::AutoDiffScalar<Grad>;                      // first derivatives
-using Ad2 = Eigen::AutoDiffScalar<Eigen::Matrix<Ad1, kN, 1>>;  // and second
+using ZGrad = Eigen::Matrix<double, kZ, 1>;
+using Ad1 = Eigen::AutoDiffScalar<ZGrad>;                      // first derivatives in z
+using Ad2 = Eigen::AutoDiffScalar<Eigen::Matrix<Ad1, kZ, 1>>;  // and second
 using Jacobian7 = Eigen::Matrix<double, kD, kN>;
 using Matrix14 = Eigen::Matrix<double, kN, kN>;
+using MatrixZ = Eigen::Matrix<double, kZ, kZ>;
+
+/// z = T y with z = [p_B − p_A, q_A, q_B]: T is the constant 11×14 selection
+/// [[−I₃, I₃, 0], [0, 0, I₈]], so B_y = B_z T and H_y = Tᵀ H_z T.
+ZGrad Reduce(const ElementState& y) {
+  ZGrad z;
+  z.segment<3>(0) = y.segment<3>(3) - y.segment<3>(0);
+  z.segment<8>(3) = y.segment<8>(6);
+  return z;
+}
+
+Eigen::Matrix<double, 1, kN> ExpandRow(const Eigen::Matrix<double, 1, kZ>& bz) {
+  Eigen::Matrix<double, 1, kN> b;
+  b.segment<3>(0) = -bz.segment<3>(0);
+  b.segment<3>(3) = bz.segment<3>(0);
+  b.segment<8>(6) = bz.segment<8>(3);
+  return b;
+}
+
+/// g_y = Tᵀ g_z.
+Grad ExpandGradient(const ZGrad& gz) { return ExpandRow(gz.transpose()).transpose(); }
+
+/// Tᵀ M T for a general (not necessarily symmetric) 11×11 M.
+Matrix14 ExpandMatrix(const MatrixZ& mz) {
+  Eigen::Matrix<double, kZ, kN> mt;
+  for (int i = 0; i < kZ; ++i) mt.row(i) = ExpandRow(mz.row(i));
+  Matrix14 out;
+  for (int j = 0; j < kN; ++j) out.col(j) = ExpandRow(mt.col(j).transpose()).transpose();
+  return out;
+}
+
+Matrix14 ExpandHessian(const MatrixZ& hz) {
+  Matrix14 h;
+  const auto cc = hz.topLeftCorner<3, 3>();
+  const auto cq = hz.topRightCorner<3, 8>();
+  const auto qq = hz.bottomRightCorner<8, 8>();
+  h.block<3, 3>(0, 0) = cc;
+  h.block<3, 3>(0, 3) = -cc;
+  h.block<3, 3>(3, 0) = -cc;
+  h.block<3, 3>(3, 3) = cc;
+  h.block<3, 8>(0, 6) = -cq;
+  h.block<3, 8>(3, 6) = cq;
+  h.block<8, 3>(6, 0) = -cq.transpose();
+  h.block<8, 3>(6, 3) = cq.transpose();
+  h.block<8, 8>(6, 6) = qq;
+  return h;
+}
 
 LocalStiffness MakeLocalStiffness(const ElementStiffness& s) {
   LocalStiffness k = LocalStiffness::Zero();
@@ -73,38 +124,89 @@ double ElementStrainEnergy(const BeamElementData& e, const ElementState& y) {
   return 0.5 * d.dot(e.k_local * d);
 }
 
+namespace {
+
+/// Load Jacobian from the generalised force g and its derivative dg = ∂g/∂y:
+/// F = −g_p, M = −½ Ξ(q)ᵀ g_q, so ∂M/∂y = −½ Ξ(q)ᵀ ∂g_q/∂y − ½ ∂(Ξᵀ g_q)/∂q.
+void LoadJacobianFromGeneralised(const ElementState& y, const Grad& g, const Matrix14& dg,
+                                 ElementLoadJacobian& d_state) {
+  d_state.topRows<6>() = -dg.topRows<6>();
+  for (int node = 0; node < 2; ++node) {
+    const int qi = 6 + 4 * node;
+    const Eigen::Matrix<double, 3, 4> xi_t = QuatRateMatrix<double>(Quat<double>(y.segment<4>(qi))).transpose();
+    d_state.middleRows<3>(6 + 3 * node) = -0.5 * xi_t * dg.middleRows<4>(qi);
+    d_state.block<3, 4>(6 + 3 * node, qi) -= 0.5 * QuatRateMatrixTransposeJacobian<double>(g.segment<4>(qi));
+  }
+}
+
+}  // namespace
+
 void ElementLoadsEval(const BeamElementData& e, const ElementState& y, const ElementRates& rates,
                       ElementLoads& loads) {
-  Eigen::Matrix<Ad1, kN, 1> y_ad;
-  for (int j = 0; j < kN; ++j) y_ad(j) = Ad1(y(j), kN, j);
-  const Eigen::Matrix<Ad1, kD, 1> d_ad = ElementDeformation<Ad1>(e, y_ad);
+  const ZGrad z = Reduce(y);
+  if (e.stiffness_damping_s == 0.0) {  // reverse sweep: g = ∂U/∂z directly
+    LoadsFromGeneralised(y, ExpandGradient(adjoint::GeneralisedElasticForce<double>(e, z, nullptr)), loads);
+    return;
+  }
+  Eigen::Matrix<Ad1, kZ, 1> z_ad;
+  for (int j = 0; j < kZ; ++j) z_ad(j) = Ad1(z(j), kZ, j);
+  const Eigen::Matrix<Ad1, kD, 1> d_ad = ElementDeformationReduced<Ad1>(e, z_ad);
   Eigen::Matrix<double, kD, 1> d;
   Jacobian7 b;
   for (int k = 0; k < kD; ++k) {
     d(k) = d_ad(k).value();
-    b.row(k) = d_ad(k).derivatives().transpose();
+    b.row(k) = ExpandRow(d_ad(k).derivatives().transpose());
   }
   Eigen::Matrix<double, kD, 1> s = e.k_local * d;
   if (e.stiffness_damping_s > 0.0) s += e.stiffness_damping_s * (e.k_local * (b * StateRate(y, rates)));
   LoadsFromGeneralised(y, b.transpose() * s, loads);
 }
 
+static void ElementLoadsAndJacobianForwardOverReverse(const BeamElementData& e, const ElementState& y, ElementLoads& loads,
+                                               ElementLoadJacobian& d_state) {
+  const ZGrad z = Reduce(y);
+  Eigen::Matrix<Ad1, kZ, 1> z_ad;
+  for (int j = 0; j < kZ; ++j) z_ad(j) = Ad1(z(j), kZ, j);
+  const Eigen::Matrix<Ad1, kZ, 1> g_ad = adjoint::GeneralisedElasticForce<Ad1>(e, z_ad, nullptr);
+  ZGrad gz;
+  MatrixZ dgz;
+  for (int i = 0; i < kZ; ++i) {
+    gz(i) = g_ad(i).value();
+    dgz.row(i) = g_ad(i).derivatives().transpose();
+  }
+  const Grad g = ExpandGradient(gz);
+  LoadsFromGeneralised(y, g, loads);
+  LoadJacobianFromGeneralised(y, g, ExpandMatrix(dgz), d_state);
+}
+
 void ElementLoadsAndJacobian(const BeamElementData& e, const ElementState& y, const ElementRates& rates,
                              ElementLoads& loads, ElementLoadJacobian& d_state, ElementLoadRateJacobian& d_rates) {
-  Eigen::Matrix<Ad2, kN, 1> y_ad;
-  for (int j = 0; j < kN; ++j) {
-    y_ad(j).value() = Ad1(y(j), kN, j);
-    y_ad(j).derivatives().setConstant(Ad1(0.0));
-    y_ad(j).derivatives()(j) = Ad1(1.0);
+  if (e.stiffness_damping_s == 0.0) {
+    ElementLoadsAndJacobianForwardOverReverse(e, y, loads, d_state);
+    return;
   }
-  const Eigen::Matrix<Ad2, kD, 1> d_ad = ElementDeformation<Ad2>(e, y_ad);
+  ElementLoadsAndJacobianNested(e, y, rates, loads, d_state, d_rates);
+}
+
+void ElementLoadsAndJacobianNested(const BeamElementData& e, const ElementState& y, const ElementRates& rates,
+                                   ElementLoads& loads, ElementLoadJacobian& d_state, ElementLoadRateJacobian& d_rates) {
+  const ZGrad z = Reduce(y);
+  Eigen::Matrix<Ad2, kZ, 1> z_ad;
+  for (int j = 0; j < kZ; ++j) {
+    z_ad(j).value() = Ad1(z(j), kZ, j);
+    z_ad(j).derivatives().setConstant(Ad1(0.0));
+    z_ad(j).derivatives()(j) = Ad1(1.0);
+  }
+  const Eigen::Matrix<Ad2, kD, 1> d_ad = ElementDeformationReduced<Ad2>(e, z_ad);
   Eigen::Matrix<double, kD, 1> d;
   Jacobian7 b;
   std::array<Matrix14, kD> h;
   for (int k = 0; k < kD; ++k) {
     d(k) = d_ad(k).value().value();
-    b.row(k) = d_ad(k).value().derivatives().transpose();
-    for (int j = 0; j < kN; ++j) h[static_cast<size_t>(k)].row(j) = d_ad(k).derivatives()(j).derivatives().transpose();
+    b.row(k) = ExpandRow(d_ad(k).value().derivatives().transpose());
+    MatrixZ hz;
+    for (int j = 0; j < kZ; ++j) hz.row(j) = d_ad(k).derivatives()(j).derivatives().transpose();
+    h[static_cast<size_t>(k)] = ExpandHessian(hz);
   }
 
   const bool damped = e.stiffness_damping_s > 0.0;
@@ -131,16 +233,15 @@ void ElementLoadsAndJacobian(const BeamElementData& e, const ElementState& y, co
     dg_rates.middleCols<3>(9) = btc * b.middleCols<4>(10) * (0.5 * QuatRateMatrix<double>(y.segment<4>(10)));
   }
 
-  d_state.topRows<6>() = -dg.topRows<6>();
-  for (int node = 0; node < 2; ++node) {
-    const int qi = 6 + 4 * node;
-    const Quat<double> q = y.segment<4>(qi);
-    const Eigen::Matrix<double, 3, 4> xi_t = QuatRateMatrix<double>(q).transpose();
-    d_state.middleRows<3>(6 + 3 * node) = -0.5 * xi_t * dg.middleRows<4>(qi);
-    d_state.block<3, 4>(6 + 3 * node, qi) -= 0.5 * QuatRateMatrixTransposeJacobian<double>(g.segment<4>(qi));
-    if (damped) d_rates.middleRows<3>(6 + 3 * node) = -0.5 * xi_t * dg_rates.middleRows<4>(qi);
+  LoadJacobianFromGeneralised(y, g, dg, d_state);
+  if (damped) {
+    d_rates.topRows<6>() = -dg_rates.topRows<6>();
+    for (int node = 0; node < 2; ++node) {
+      const int qi = 6 + 4 * node;
+      const Eigen::Matrix<double, 3, 4> xi_t = QuatRateMatrix<double>(Quat<double>(y.segment<4>(qi))).transpose();
+      d_rates.middleRows<3>(6 + 3 * node) = -0.5 * xi_t * dg_rates.middleRows<4>(qi);
+    }
   }
-  if (damped) d_rates.topRows<6>() = -dg_rates.topRows<6>();
 }
 
 }  // namespace shotdyn

@@ -52,22 +52,24 @@ struct BeamElementData {
                                               const Vec3<double>& p0_a, const Vec3<double>& p0_b,
                                               const Quat<double>& q0_a, const Quat<double>& q0_b);
 
-/// Local deformations d(y_e) (see header comment). Templated for AD.
+/// Local deformations d from the reduced element state z = [chord p_B − p_A (3), q_A (4), q_B (4)]:
+/// d depends on the positions only through the chord, so AD runs over 11 inputs, not 14.
+inline constexpr int kReducedStateSize = 11;
+
 template <class S>
-Eigen::Matrix<S, kElementDeformationSize, 1> ElementDeformation(const BeamElementData& e,
-                                                                 const Eigen::Matrix<S, kElementStateSize, 1>& y) {
-  const Vec3<S> p_a = y.template segment<3>(0), p_b = y.template segment<3>(3);
-  const Quat<S> q_a = QuatNormalized<S>(y.template segment<4>(6));
-  const Quat<S> q_b = QuatNormalized<S>(y.template segment<4>(10));
+Eigen::Matrix<S, kElementDeformationSize, 1> ElementDeformationReduced(
+    const BeamElementData& e, const Eigen::Matrix<S, kReducedStateSize, 1>& z) {
+  const Vec3<S> chord = z.template segment<3>(0);
+  const Quat<S> q_a = QuatNormalized<S>(z.template segment<4>(3));
+  const Quat<S> q_b = QuatNormalized<S>(z.template segment<4>(7));
   const Quat<S> e_a = QuatMultiply<S>(q_a, e.c_a.cast<S>());
   Quat<S> e_b = QuatMultiply<S>(q_b, e.c_b.cast<S>());
   if (e_a.dot(e_b) < S(0)) e_b = -e_b;  // same hemisphere (q and −q are one rotation)
   const Quat<S> q_mean = QuatNormalized<S>(e_a + e_b);
-  const Vec3<S> x_mean = QuatToMatrix<S>(q_mean).col(0);
-  const Vec3<S> chord = p_b - p_a;
+  const Vec3<S> x_mean = QuatUnitXAxis<S>(q_mean);
   using std::sqrt;
   const S length = sqrt(chord.squaredNorm());
-  const Vec3<S> x_chord = chord / length;
+  const Vec3<S> x_chord = chord * (S(1) / length);
   const Quat<S> q_ge = QuatMultiply<S>(QuatFromTwoUnitVectors<S>(x_mean, x_chord), q_mean);
   const Quat<S> q_ge_conj = QuatConjugate<S>(q_ge);
   Eigen::Matrix<S, kElementDeformationSize, 1> d;
@@ -75,6 +77,16 @@ Eigen::Matrix<S, kElementDeformationSize, 1> ElementDeformation(const BeamElemen
   d.template segment<3>(1) = QuatSmallAngleVector<S>(QuatMultiply<S>(q_ge_conj, e_a));
   d.template segment<3>(4) = QuatSmallAngleVector<S>(QuatMultiply<S>(q_ge_conj, e_b));
   return d;
+}
+
+/// Local deformations d(y_e) (see header comment). Templated for AD.
+template <class S>
+Eigen::Matrix<S, kElementDeformationSize, 1> ElementDeformation(const BeamElementData& e,
+                                                                 const Eigen::Matrix<S, kElementStateSize, 1>& y) {
+  Eigen::Matrix<S, kReducedStateSize, 1> z;
+  z.template segment<3>(0) = y.template segment<3>(3) - y.template segment<3>(0);
+  z.template segment<8>(3) = y.template segment<8>(6);
+  return ElementDeformationReduced<S>(e, z);
 }
 
 /// Element loads at the nodes: forces on A and B in G, moments on A and B in
@@ -94,9 +106,14 @@ using ElementRates = Eigen::Matrix<double, 12, 1>;
 void ElementLoadsEval(const BeamElementData& e, const ElementState& y, const ElementRates& rates,
                       ElementLoads& loads);
 
-/// Loads and their exact Jacobians (Jacobian path): second-order AD of d.
-/// `d_rates` is only written when the element has stiffness-proportional damping.
+/// Loads and their exact Jacobians (Jacobian path). Undamped elements use forward-mode AD
+/// over the hand-written reverse sweep (beam_element_adjoint.h); damped ones second-order
+/// (nested) forward AD of d. `d_rates` is only written with stiffness-proportional damping.
 void ElementLoadsAndJacobian(const BeamElementData& e, const ElementState& y, const ElementRates& rates,
                              ElementLoads& loads, ElementLoadJacobian& d_state, ElementLoadRateJacobian& d_rates);
+
+/// The nested-AD path for any element (reference implementation; used with damping).
+void ElementLoadsAndJacobianNested(const BeamElementData& e, const ElementState& y, const ElementRates& rates,
+                                   ElementLoads& loads, ElementLoadJacobian& d_state, ElementLoadRateJacobian& d_rates);
 
 }  // namespace shotdyn

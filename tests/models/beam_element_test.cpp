@@ -189,6 +189,24 @@ TEST_P(BeamElementJacobian, MatchesFiniteDifferences) {
   }
 }
 
+// The two exact Jacobian paths (forward-over-reverse for undamped elements, nested
+// forward AD as reference) agree to rounding.
+TEST(BeamElement, ForwardOverReverseMatchesNestedAd) {
+  const Fixture f = MakeFixture(0.0);
+  std::mt19937 rng(17);
+  for (int trial = 0; trial < 5; ++trial) {
+    const ElementState y = Perturbed(f.y0, rng, 5e-4, 3e-2);
+    ElementLoads l1, l2;
+    ElementLoadJacobian j1, j2;
+    ElementLoadRateJacobian r1, r2;
+    ElementLoadsAndJacobian(f.e, y, ElementRates::Zero(), l1, j1, r1);
+    ElementLoadsAndJacobianNested(f.e, y, ElementRates::Zero(), l2, j2, r2);
+    // Same arithmetic reordered: agreement to ~1e-12 of the largest entry (axial EA/l ≈ 1.6e8).
+    EXPECT_LT((l1 - l2).cwiseAbs().maxCoeff(), 1e-12 * l2.cwiseAbs().maxCoeff() + 1e-9);
+    EXPECT_LT((j1 - j2).cwiseAbs().maxCoeff(), 1e-11 * j2.cwiseAbs().maxCoeff());
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Damping, BeamElementJacobian, ::testing::Values(0.0, 1e-4));
 
 }  // namespace

@@ -7,6 +7,7 @@
 // the mass centre, unwrapped angle, |H| drift).
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <numbers>
 
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   const CheckArgs args = ParseArgs(argc, argv);
   CaseSpec c = LoadCase(args, "gyro/gyro.toml");
   if (args.quick) c.run.t_end_s = 0.3;
+  if (const char* s = std::getenv("GYRO_T")) c.run.t_end_s = std::atof(s);
   const PartSpec& part = c.parts[0];
   const double length = PartLength(part), d = part.sections[0].outer_diameter_m;
   const double mass = part.material.density_kg_m3 * std::numbers::pi * d * d / 4 * length;
