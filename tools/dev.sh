@@ -3,6 +3,7 @@
 #
 #   tools/dev.sh run [ARGS...]   install missing packages, build, run `shotdyn run ARGS` (default case)
 #   tools/dev.sh test            install missing packages, build with warnings as errors, run ctest
+#   tools/dev.sh sanitize        Debug build with ASan + UBSan, unit tests (not the validation runs)
 #   tools/dev.sh validate        full-size validation checks and their plots (minutes)
 #
 # Packages come from Debian 12 only (apt-get); nothing is downloaded at build time.
@@ -47,13 +48,22 @@ case "$cmd" in
     configure_and_build -DSHOTDYN_WARNINGS_AS_ERRORS=ON
     ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" "$@"
     ;;
+  sanitize)
+    install_missing
+    BUILD="${SHOTDYN_BUILD_DIR:-$ROOT/build/sanitize}"
+    cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSHOTDYN_SANITIZE=ON \
+          -DSHOTDYN_WARNINGS_AS_ERRORS=ON -DSHOTDYN_BUILD_BENCHMARKS=OFF >&2
+    cmake --build "$BUILD" -j "$JOBS" >&2
+    ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" -LE validation "$@"
+    ;;
   validate)
     install_missing
     configure_and_build
     exec "$ROOT/validation/run_all.sh" "$BUILD" "${1:-$ROOT/out/validation}"
     ;;
   *)
-    sed -n '2,8p' "${BASH_SOURCE[0]}" >&2
+    sed -n '2,9p' "${BASH_SOURCE[0]}" >&2
     exit 2
     ;;
 esac

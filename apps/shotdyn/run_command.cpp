@@ -221,8 +221,12 @@ int RunCommand(const RunCommandOptions& options) {
       std::printf("  %-22s max radial offset %.6g mm\n", n.label.c_str(), 1e3 * n.max_radial_offset_m);
     std::printf("  spin rate (reference node): initial %.6g, final %.6g, min %.6g rad/s\n", r.spin_rate_initial_rad_s,
                 r.spin_rate_final_rad_s, r.spin_rate_min_rad_s);
-    std::printf("  energy error max %.3g (relative), quaternion drift max %.3g\n", r.max_energy_error_rel,
-                r.max_quaternion_drift);
+    const bool damped = std::any_of(spec.parts.begin(), spec.parts.end(), [](const PartSpec& p) {
+      return p.damping.nodal_linear_per_s > 0 || p.damping.nodal_angular_per_s > 0 || p.damping.stiffness_proportional_s > 0;
+    });
+    const bool work_done = !spec.drives.empty() || !spec.forces.empty() || damped;
+    std::printf("  energy change max %.3g (relative%s), quaternion drift max %.3g\n", r.max_energy_error_rel,
+                work_done ? "; drives, loads or damping do work" : "; conserved by the model", r.max_quaternion_drift);
     std::printf("shotdyn: outputs written to %s (summary.json, history.csv, snapshots/)\n", out_path.string().c_str());
     if (!summary.Succeeded()) {
       std::cerr << "shotdyn: error: integration failed at t = " << summary.t_reached_s << " s: " << summary.message << "\n";

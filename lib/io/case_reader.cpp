@@ -500,6 +500,10 @@ PartSpec ReadPart(const Table& t) {
     p.sections.push_back(ReadSection(section));
   }
   if (p.sections.empty()) t.FailMissing("section", "at least one [[part.section]] table");
+  // Every section change falls on a node, so each section needs at least one element.
+  if (p.elements < static_cast<int>(p.sections.size()))
+    t.Fail("elements", "expected at least one element per section (" + std::to_string(p.sections.size()) +
+                           " sections), got " + std::to_string(p.elements));
   if (const auto bow = t.OptionalTable("bow", {"shape", "amplitude_y", "amplitude_z", "x", "y", "z"})) {
     p.bow = ReadBow(*bow, p);
   }

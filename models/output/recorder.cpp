@@ -7,13 +7,6 @@
 
 namespace shotdyn {
 
-namespace {
-std::string NodeLabel(const ShotModel& m, int g) {
-  const int p = m.PartOfNode(g);
-  return m.Parts()[static_cast<size_t>(p)].name + ".node[" + std::to_string(g - m.GlobalNode(p, 0)) + "]";
-}
-}  // namespace
-
 Recorder::Recorder(const ShotModel& model, RecorderOptions options) : model_(model), options_(std::move(options)) {
   std::sort(options_.snapshot_times_s.begin(), options_.snapshot_times_s.end());
   columns_ = {"t",        "spin_angle_rad", "spin_rate_rad_s", "kinetic_energy_j", "potential_energy_j",
@@ -21,7 +14,7 @@ Recorder::Recorder(const ShotModel& model, RecorderOptions options) : model_(mod
               "angular_momentum_x", "angular_momentum_y", "angular_momentum_z", "cg_y_m", "cg_z_m",
               "quaternion_drift"};
   for (int g : options_.history_nodes) {
-    const std::string l = NodeLabel(model_, g);
+    const std::string l = model_.NodeLabel(g);
     for (const char* c : {".y_m", ".z_m", ".y_s_m", ".z_s_m", ".vy_m_s", ".vz_m_s", ".spin_rate_rad_s"})
       columns_.push_back(l + c);
     NodeResult nr;

@@ -161,7 +161,15 @@ ShotModel::ShotModel(const CaseSpec& spec) : impl_(std::make_unique<Impl>()), in
     pin.node = ResolveNode(ps.at);
     pin.components = ps.mode == PinSpec::Mode::kPoint ? std::vector<int>{0, 1, 2} : std::vector<int>{1, 2};
     pin.target = Node(pin.node).p0_GN_G;
-    if (ps.mode == PinSpec::Mode::kAxis) pin.target.tail<2>().setZero();
+    if (ps.mode == PinSpec::Mode::kAxis) {
+      // The initial-condition computation moves only multipliers, so the node must start on the axis.
+      const double off_axis = pin.target.tail<2>().norm();
+      if (off_axis > 1e-12 * std::max(1.0, std::abs(pin.target(0))))
+        throw std::invalid_argument("key 'pin[" + std::to_string(im.pins.size()) + "]': mode \"axis\" at " + NodeLabel(pin.node) +
+                                    ": the node starts " + std::to_string(off_axis) +
+                                    " m off the bore axis (its bow offset); an axis pin needs a node on the axis");
+      pin.target.tail<2>().setZero();
+    }
     pin.constraint = ps.method == PinSpec::Method::kConstraint;
     pin.stiffness = ps.stiffness_n_m;
     pin.damping = ps.damping_n_s_m;
@@ -194,6 +202,14 @@ ShotModel::ShotModel(const CaseSpec& spec) : impl_(std::make_unique<Impl>()), in
     d.spec = ds;
     d.lambda = size++;
     im.drives.push_back(std::move(d));
+  }
+  for (size_t i = 0; i < im.drives.size(); ++i) {
+    const double rate0 = spec.initial.spin_rate_rad_s + spec.initial.angular_velocity_x_rad_s;
+    const double drive0 = DriveRate(i, 0.0);
+    if (std::abs(drive0 - rate0) > 1e-9 * std::max(1.0, std::abs(drive0)))
+      throw std::invalid_argument("key 'spin_drive[" + std::to_string(i) + "].spin_rate': its rate at t = 0 (" + std::to_string(drive0) +
+                                  " rad/s) differs from the initial spin rate (" + std::to_string(rate0) +
+                                  " rad/s); set initial.spin_rate to match");
   }
   for (const NodalForceSpec& fs : spec.forces)
     im.forces.push_back({ResolveNode(fs.at), Vec3<double>(fs.fx_n, fs.fy_n, fs.fz_n)});
@@ -330,14 +346,16 @@ ShotModel::ShotModel(const CaseSpec& spec) : impl_(std::make_unique<Impl>()), in
   }
 }
 
+std::string ShotModel::NodeLabel(int g) const {
+  const int part = PartOfNode(g);
+  return parts_[static_cast<size_t>(part)].name + ".node[" + std::to_string(g - part_first_node_[static_cast<size_t>(part)]) + "]";
+}
+
 std::string ShotModel::ComponentName(int i) const {
   if (i < kNodeStateSize * node_count_) {
     static const char* kNames[kNodeStateSize] = {"px", "py", "pz", "vx", "vy", "vz", "qw",
                                                  "qx", "qy", "qz", "wx", "wy", "wz"};
-    const int g = i / kNodeStateSize;
-    const int part = PartOfNode(g);
-    return parts_[static_cast<size_t>(part)].name + ".node[" + std::to_string(g - part_first_node_[static_cast<size_t>(part)]) +
-           "]." + kNames[i % kNodeStateSize];
+    return NodeLabel(i / kNodeStateSize) + "." + kNames[i % kNodeStateSize];
   }
   return "multiplier[" + std::to_string(i - kNodeStateSize * node_count_) + "]";
 }

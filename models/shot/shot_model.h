@@ -49,6 +49,8 @@ class ShotModel final : public DaeSystem {
   [[nodiscard]] int GlobalNode(int part, int node) const { return part_first_node_[static_cast<size_t>(part)] + node; }
   [[nodiscard]] const MeshNode& Node(int global_node) const;
   [[nodiscard]] int PartOfNode(int global_node) const;
+  /// "part.node[i]" of a global node, for messages and output columns.
+  [[nodiscard]] std::string NodeLabel(int global_node) const;
   /// Resolves a case-file node reference (throws std::invalid_argument if it does not resolve).
   [[nodiscard]] int ResolveNode(const NodeRef& ref) const;
   /// Global node whose spin angle turns the spin axes S (paper eq. 11).

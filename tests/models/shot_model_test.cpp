@@ -73,7 +73,7 @@ TEST_P(AssembledJacobian, MatchesFiniteDifferences) {
   if (jc.drive) {
     SpinDriveSpec d;
     d.at = NodeAt(0);
-    d.spin_rate_rad_s = 100.0;
+    d.spin_rate_rad_s = 1000.0;  // equal to the initial spin, as the model requires
     c.drives.push_back(d);
   }
   if (jc.damping) {
@@ -160,6 +160,36 @@ TEST(ShotModel, InvariantsOfRigidSpin) {
   EXPECT_NEAR(inv.angular_momentum_G(0), polar * 50.0, 1e-12 * polar * 50.0);
   EXPECT_NEAR(inv.kinetic_energy_j, 0.5 * polar * 2500.0, 1e-12);
   EXPECT_NEAR(NodeSpinRate(y, 5), 50.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace shotdyn
+
+namespace shotdyn {
+namespace {
+
+TEST(ShotModel, RejectsAnAxisPinOffTheAxis) {
+  CaseSpec c = shotdyn::testing::RodCase(10, 1.0, 0.01, 1e-3);
+  c.pins.push_back(shotdyn::testing::Pin(5, PinSpec::Mode::kAxis, PinSpec::Method::kConstraint));  // mid-span: 1 mm off
+  try {
+    const ShotModel m(c);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("rod.node[5]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("off the bore axis"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ShotModel, RejectsADriveInconsistentWithTheInitialSpin) {
+  CaseSpec c = shotdyn::testing::RodCase(4);
+  SpinDriveSpec d;
+  d.at = shotdyn::testing::NodeAt(0);
+  d.spin_rate_rad_s = 100.0;
+  c.drives.push_back(d);
+  c.initial.spin_rate_rad_s = 90.0;
+  EXPECT_THROW(ShotModel{c}, std::invalid_argument);
+  c.initial.spin_rate_rad_s = 100.0;
+  EXPECT_NO_THROW(ShotModel{c});
 }
 
 }  // namespace
