@@ -52,10 +52,10 @@ case "$cmd" in
     install_missing
     BUILD="${SHOTDYN_BUILD_DIR:-$ROOT/build/sanitize}"
     cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSHOTDYN_SANITIZE=ON \
-          -DSHOTDYN_WARNINGS_AS_ERRORS=ON -DSHOTDYN_BUILD_BENCHMARKS=OFF >&2
+          -DSHOTDYN_WARNINGS_AS_ERRORS=ON -DSHOTDYN_BUILD_BENCHMARKS=OFF -DSHOTDYN_BUILD_VALIDATION=OFF >&2
     cmake --build "$BUILD" -j "$JOBS" >&2
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-      ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" -LE validation "$@"
+      ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" "$@"
     ;;
   validate)
     install_missing
