@@ -28,7 +28,6 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida sunlinsolklu sunmatrixsparse s
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(Python3 COMPONENTS Interpreter)
 
 add_library(shotdyn_warnings INTERFACE)
 target_compile_options(shotdyn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
