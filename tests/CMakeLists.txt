@@ -19,7 +19,7 @@ function(shotdyn_add_test_folder folder)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endfunction()
 
-shotdyn_add_test_folder(lib shotdyn::core)
+shotdyn_add_test_folder(lib shotdyn::core tomlplusplus::tomlplusplus)
 if(TARGET shotdyn_solvers)
   shotdyn_add_test_folder(solvers shotdyn::solvers)
 endif()

@@ -1,0 +1,45 @@
+#!/usr/bin/env python3
+"""Plot of the V5 conservation validation: drift of the invariants against time.
+
+Usage: plot_conservation.py DIR   (DIR holds history.csv written by check_conservation)
+Writes conservation_drift.png into DIR.
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+
+
+def main(d):
+    h = read(os.path.join(d, "history.csv"))
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    floor = 1e-18  # log axis: exact zeros at t = 0
+    for key, label in (("energy_drift_rel", "energy (relative)"),
+                       ("linear_momentum_drift_rel", "linear momentum / (m Omega a)"),
+                       ("angular_momentum_drift_rel", "angular momentum (relative)")):
+        ax.semilogy(h["t"], [max(v, floor) for v in h[key]], lw=0.8, label=label)
+    ax.axhline(1e-6, color="k", lw=0.8, ls="--", label="limit 1e-6")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("drift")
+    ax.set_title("V5: free spinning bowed rod, conservation")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    out = os.path.join(d, "conservation_drift.png")
+    fig.savefig(out, dpi=120)
+    print("wrote", out)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
