@@ -4,20 +4,11 @@
 Usage: plot_modal.py DIR   (DIR holds the CSVs written by check_modal)
 Writes modal_convergence.png into DIR.
 """
-import csv
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from plotting import plt, read_csv as read  # noqa: E402
 
 
 def main(d):
