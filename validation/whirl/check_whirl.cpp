@@ -89,7 +89,7 @@ double PeakSpeed(const std::vector<RunOut>& runs) {
   const double y0 = runs[k - 1].max_amp_m, y1 = runs[k].max_amp_m, y2 = runs[k + 1].max_amp_m;
   const double d0 = (y1 - y0) / (x1 - x0), d1 = (y2 - y1) / (x2 - x1), a = (d1 - d0) / (x2 - x0);
   if (a >= 0) return x1;
-  return 0.5 * (x0 + x1) - d0 / (2 * a) + 0.0 * x2;
+  return 0.5 * (x0 + x1) - d0 / (2 * a);
 }
 
 std::vector<double> Speeds(bool quick, bool fine) {
@@ -122,34 +122,28 @@ int main(int argc, char** argv) {
   std::map<std::pair<int, double>, RunOut> driven;
   std::vector<std::function<void()>> jobs;
   const std::vector<int> meshes = {10, 50};
+  // The sweep plus the paper's orbit figures at 10, 20, 40 Hz (Figs 1-3), each speed run once.
+  std::vector<double> driven_speeds = Speeds(args.quick, true);
+  driven_speeds.insert(driven_speeds.end(), {10.0, 20.0, 40.0});
+  std::sort(driven_speeds.begin(), driven_speeds.end());
+  driven_speeds.erase(std::unique(driven_speeds.begin(), driven_speeds.end()), driven_speeds.end());
   for (int n : meshes)
-    for (double f : Speeds(args.quick, true))
+    for (double f : driven_speeds)
       jobs.push_back([&, n, f] {
         const bool orbit = (f == 10.0 || f == 20.0 || f == 40.0);
-        RunOut r = RunOne(base, n, f, true, orbit || f == 20.5);
-        std::lock_guard<std::mutex> lock(mu);
-        driven[{n, f}] = std::move(r);
-      });
-  // The paper's orbit figures at 10, 20, 40 Hz (Figs 1-3).
-  for (int n : meshes)
-    for (double f : {10.0, 20.0, 40.0})
-      jobs.push_back([&, n, f] {
-        RunOut r = RunOne(base, n, f, true, true);
+        RunOut r = RunOne(base, n, f, true, orbit);
         std::lock_guard<std::mutex> lock(mu);
         driven[{n, f}] = std::move(r);
       });
   std::map<double, RunOut> free_runs;
-  for (double f : Speeds(true, false))
+  std::vector<double> free_speeds = Speeds(true, false);
+  free_speeds.push_back(20.0);  // its history is the free-spin figure
+  for (double f : free_speeds)
     jobs.push_back([&, f] {
       RunOut r = RunOne(base, 10, f, false, f == 20.0);
       std::lock_guard<std::mutex> lock(mu);
       free_runs[f] = std::move(r);
     });
-  jobs.push_back([&] {
-    RunOut r = RunOne(base, 10, 20.0, false, true);
-    std::lock_guard<std::mutex> lock(mu);
-    free_runs[20.0] = std::move(r);
-  });
   RunOut loose20;  // the same free run at the default rtol 1e-6, to show the drift is the integrator's
   jobs.push_back([&] { loose20 = RunOne(base, 10, 20.0, false, false, 1e-6); });
   RunParallel(std::move(jobs));
