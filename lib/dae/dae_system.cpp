@@ -24,6 +24,8 @@ EvalStatus DaeSystem::Jacobian(double t, std::span<const double> y, std::span<co
   return DoJacobian(t, y, yp, cj, values);
 }
 
+bool DaeSystem::RateDiagonal(std::span<double> /*d*/) const { return false; }
+
 std::string DaeSystem::ComponentName(int i) const { return "y[" + std::to_string(i) + "]"; }
 
 }  // namespace shotdyn

@@ -52,6 +52,13 @@ class DaeSystem {
   /// algebraic components may be left as guesses for the solver's IC computation.
   virtual void InitialState(double t0, std::span<double> y0, std::span<double> yp0) const = 0;
 
+  /// ∂F/∂y' when it is a constant diagonal D (a system written D y' = g(t, y), D = 0 on
+  /// algebraic components): fills d (length Size()) and returns true; false otherwise.
+  /// Where it is true and there are no algebraic components, the ODE form is
+  /// y' = −F(t, y, 0) / D, with ∂y'/∂y = −D⁻¹ ∂F/∂y (Jacobian with cj = 0), so ODE and
+  /// explicit integrators run the same model without a second implementation.
+  virtual bool RateDiagonal(std::span<double> d) const;
+
   /// Optional human-readable name of component i, for diagnostics.
   [[nodiscard]] virtual std::string ComponentName(int i) const;
 

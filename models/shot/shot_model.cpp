@@ -549,6 +549,21 @@ EvalStatus ShotModel::DoJacobian(double /*t*/, std::span<const double> y, std::s
   return EvalStatus::kOk;
 }
 
+bool ShotModel::RateDiagonal(std::span<double> d) const {
+  // F is linear in y' with ∂F/∂y' = diag(1, m, 1, I) per node and 0 on multipliers.
+  std::fill(d.begin(), d.end(), 0.0);
+  for (int n = 0; n < node_count_; ++n) {
+    const size_t un = static_cast<size_t>(n);
+    for (int k = 0; k < kNodeStateSize; ++k) {
+      double diag = 1.0;
+      if (k >= off::kVelocity && k < off::kOrientation) diag = impl_->mass[un];
+      if (k >= off::kAngularVelocity) diag = impl_->inertia[un](k - off::kAngularVelocity);
+      d[static_cast<size_t>(kNodeStateSize * n + k)] = diag;
+    }
+  }
+  return true;
+}
+
 void ShotModel::InitialState(double t0, std::span<double> y0, std::span<double> yp0) const {
   const Impl& im = *impl_;
   std::fill(y0.begin(), y0.end(), 0.0);
@@ -583,18 +598,10 @@ void ShotModel::InitialState(double t0, std::span<double> y0, std::span<double> 
   // Consistent y' for the differential components: F is linear in y' with a
   // diagonal ∂F/∂y' (1, m, 1, I), so y' = −F(y, 0) / diag. Multipliers are left
   // at zero for the solver's initial-condition computation.
-  std::vector<double> r(static_cast<size_t>(size_));
+  std::vector<double> r(static_cast<size_t>(size_)), diag(static_cast<size_t>(size_));
   (void)Residual(t0, y0, yp0, r);
-  for (int n = 0; n < node_count_; ++n) {
-    const size_t un = static_cast<size_t>(n);
-    for (int k = 0; k < kNodeStateSize; ++k) {
-      const size_t i = static_cast<size_t>(kNodeStateSize * n + k);
-      double diag = 1.0;
-      if (k >= off::kVelocity && k < off::kOrientation) diag = im.mass[un];
-      if (k >= off::kAngularVelocity) diag = im.inertia[un](k - off::kAngularVelocity);
-      yp0[i] = -r[i] / diag;
-    }
-  }
+  RateDiagonal(diag);
+  for (size_t i = 0; i < static_cast<size_t>(kNodeStateSize * node_count_); ++i) yp0[i] = -r[i] / diag[i];
 }
 
 double ShotModel::PotentialEnergy(std::span<const double> y) const {

@@ -41,6 +41,7 @@ class ShotModel final : public DaeSystem {
   [[nodiscard]] const CscPattern& JacobianPattern() const override { return pattern_; }
   void InitialState(double t0, std::span<double> y0, std::span<double> yp0) const override;
   [[nodiscard]] std::string ComponentName(int i) const override;
+  bool RateDiagonal(std::span<double> d) const override;
 
   // The model as built.
   [[nodiscard]] const std::vector<PartMesh>& Parts() const { return parts_; }
