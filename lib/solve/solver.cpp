@@ -11,6 +11,8 @@ std::string ToString(TerminationReason reason) {
     case TerminationReason::kResidualFailure: return "residual evaluation failed";
     case TerminationReason::kSetupFailure: return "solver set-up failed";
     case TerminationReason::kStoppedByObserver: return "stopped by the output observer";
+    case TerminationReason::kWallClockLimit: return "wall-clock limit reached";
+    case TerminationReason::kInterrupted: return "interrupted";
   }
   return "unknown";
 }

@@ -2,6 +2,7 @@
 // The integrator interface. Every solver (implementations in solvers/) takes the
 // same SolverOptions and returns the same SolverSummary, so comparisons are fair.
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <span>
@@ -29,10 +30,17 @@ struct SolverOptions {
   double initial_step_s = 0.0;         ///< first step [s]; 0 = solver's choice
   double max_step_s = 0.0;             ///< largest step [s]; 0 = unlimited
   bool compute_initial_conditions = true;  ///< run the solver's IC computation for algebraic components
+  /// Wall-clock budget for the run [s]; 0 = none. A solver checks it at least once per
+  /// internal step and stops with TerminationReason::kWallClockLimit.
+  double max_wall_time_s = 0.0;
+  /// When set, a solver polls it at least once per internal step and stops with
+  /// TerminationReason::kInterrupted once it reads true (set from a signal handler).
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 enum class TerminationReason { kSuccess, kTooMuchWork, kErrorTestFailures, kConvergenceFailures,
-                               kResidualFailure, kSetupFailure, kStoppedByObserver };
+                               kResidualFailure, kSetupFailure, kStoppedByObserver,
+                               kWallClockLimit, kInterrupted };
 
 struct SolverSummary {
   TerminationReason reason = TerminationReason::kSuccess;
