@@ -4,6 +4,8 @@
 add_library(shotdyn_models
   beam/section.cpp
   beam/beam_element.cpp
+  loads/load.cpp
+  loads/build_loads.cpp
   shot/part_mesh.cpp
   shot/shot_model.cpp
   shot/diagnostics.cpp

@@ -1,10 +1,14 @@
 #include "models/shot/shot_model.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
 #include <unsupported/Eigen/AutoDiff>
+
+#include "models/loads/build_loads.h"
+#include "models/loads/nodal_force.h"
 
 namespace shotdyn {
 namespace {
@@ -67,9 +71,9 @@ struct ShotModel::Impl {
     Index w_lambda[3];           // ω rows × λ col
     BlockScatter lambda_qw;      // λ row × [q (4), ω (3)]
   };
-  struct Force {
-    int node;
-    Vec3<double> f;
+  struct LoadSlot {
+    std::unique_ptr<Load> load;
+    BlockScatter scatter;  // rows [v, ω] per node × cols [p, v, q, ω] per node
   };
   std::vector<Element> elements;
   std::vector<NodeScatter> node_scatter;
@@ -78,7 +82,7 @@ struct ShotModel::Impl {
   std::vector<double> c_lin, c_ang;  // nodal damping per unit mass / inertia [1/s]
   std::vector<Pin> pins;
   std::vector<Drive> drives;
-  std::vector<Force> forces;
+  std::vector<LoadSlot> loads;
   bool any_stiffness_damping = false;
 };
 
@@ -139,7 +143,7 @@ double ShotModel::TotalMass_kg() const {
   return m;
 }
 
-ShotModel::ShotModel(const CaseSpec& spec) : impl_(std::make_unique<Impl>()), initial_(spec.initial) {
+ShotModel::ShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loads) : impl_(std::make_unique<Impl>()), initial_(spec.initial) {
   Impl& im = *impl_;
   for (const PartSpec& ps : spec.parts) {
     part_first_node_.push_back(node_count_);
@@ -211,9 +215,16 @@ ShotModel::ShotModel(const CaseSpec& spec) : impl_(std::make_unique<Impl>()), in
                                   " rad/s) differs from the initial spin rate (" + std::to_string(rate0) +
                                   " rad/s); set initial.spin_rate to match");
   }
-  for (const NodalForceSpec& fs : spec.forces)
-    im.forces.push_back({ResolveNode(fs.at), Vec3<double>(fs.fx_n, fs.fy_n, fs.fz_n)});
   size_ = size;
+  for (auto& load : BuildLoads(spec, *this)) im.loads.push_back({std::move(load), {}});
+  for (auto& load : extra_loads) im.loads.push_back({std::move(load), {}});
+  for (const auto& slot : im.loads) {
+    if (slot.load->Nodes().size() > static_cast<size_t>(kMaxLoadNodes))
+      throw std::invalid_argument(slot.load->Name() + " acts on " + std::to_string(slot.load->Nodes().size()) +
+                                  " nodes; a load may act on at most " + std::to_string(kMaxLoadNodes));
+    for (int n : slot.load->Nodes())
+      if (n < 0 || n >= node_count_) throw std::invalid_argument(slot.load->Name() + " refers to node " + std::to_string(n) + ", outside the model");
+  }
 
   // Spin reference: explicit, else the first drive's node, else node 0 of the first part.
   if (spec.run.spin_reference_node) {
@@ -294,6 +305,21 @@ ShotModel::ShotModel(const CaseSpec& spec) : impl_(std::make_unique<Impl>()), in
       }
     }
   }
+  auto load_rows_cols = [&](const Load& load, std::vector<Index>& rows, std::vector<Index>& cols) {
+    rows.clear();
+    cols.clear();
+    for (int n : load.Nodes()) {
+      for (Index r : rows_of(n, off::kVelocity, 3)) rows.push_back(r);
+      for (Index r : rows_of(n, off::kAngularVelocity, 3)) rows.push_back(r);
+      for (Index c : rows_of(n, 0, kNodeStateSize)) cols.push_back(c);
+    }
+  };
+  std::vector<Index> load_rows, load_cols;
+  for (const auto& slot : im.loads)
+    if (!slot.load->ConstantInState()) {
+      load_rows_cols(*slot.load, load_rows, load_cols);
+      pb.AddBlock(load_rows, load_cols);
+    }
   for (auto& d : im.drives) {
     const auto wr = rows_of(d.node, off::kAngularVelocity, 3), qr = rows_of(d.node, off::kOrientation, 4);
     pb.AddBlock(wr, qr);
@@ -334,6 +360,11 @@ ShotModel::ShotModel(const CaseSpec& spec) : impl_(std::make_unique<Impl>()), in
         pin.nz_vp.push_back(pattern_.At(v, p));
         pin.nz_vv.push_back(pattern_.At(v, v));
       }
+    }
+  for (auto& slot : im.loads)
+    if (!slot.load->ConstantInState()) {
+      load_rows_cols(*slot.load, load_rows, load_cols);
+      slot.scatter = BlockScatter(pattern_, load_rows, load_cols);
     }
   for (auto& d : im.drives) {
     const auto wr = rows_of(d.node, off::kAngularVelocity, 3), qr = rows_of(d.node, off::kOrientation, 4);
@@ -399,7 +430,19 @@ Quat<double> GetQ(std::span<const double> y, int node) {
   return {p[0], p[1], p[2], p[3]};
 }
 
+NodeKinematics<double> GatherNode(std::span<const double> y, int node) {
+  return {Get3(y, node, off::kPosition), Get3(y, node, off::kVelocity), GetQ(y, node), Get3(y, node, off::kAngularVelocity)};
+}
+
 }  // namespace
+
+size_t ShotModel::LoadCount() const { return impl_->loads.size(); }
+const Load& ShotModel::LoadAt(size_t i) const { return *impl_->loads[i].load; }
+
+void ShotModel::GatherLoadState(const Load& load, std::span<const double> y, std::span<NodeKinematics<double>> x) const {
+  const auto nodes = load.Nodes();
+  for (size_t k = 0; k < nodes.size(); ++k) x[k] = GatherNode(y, nodes[k]);
+}
 
 EvalStatus ShotModel::DoResidual(double t, std::span<const double> y, std::span<const double> yp,
                                  std::span<double> r) const {
@@ -466,16 +509,27 @@ EvalStatus ShotModel::DoResidual(double t, std::span<const double> y, std::span<
     for (int k = 0; k < 3; ++k) rn[off::kAngularVelocity + k] -= lam * a(k);  // torque λ about x_G
     r[static_cast<size_t>(d.lambda)] = a.dot(w) - DriveRate(i, t);
   }
-  for (const auto& f : im.forces) {
-    double* rn = r.data() + kNodeStateSize * f.node;
-    for (int k = 0; k < 3; ++k) rn[off::kVelocity + k] -= f.f(k);
+  std::array<NodeKinematics<double>, kMaxLoadNodes> x;
+  std::array<NodeWrench<double>, kMaxLoadNodes> w;
+  for (const auto& slot : im.loads) {
+    const auto nodes = slot.load->Nodes();
+    const size_t k_nodes = nodes.size();
+    GatherLoadState(*slot.load, y, std::span(x.data(), k_nodes));
+    slot.load->Evaluate(t, std::span<const NodeKinematics<double>>(x.data(), k_nodes), std::span(w.data(), k_nodes));
+    for (size_t k = 0; k < k_nodes; ++k) {
+      double* rn = r.data() + kNodeStateSize * nodes[k];
+      for (int c = 0; c < 3; ++c) {
+        rn[off::kVelocity + c] -= w[k].f_G(c);
+        rn[off::kAngularVelocity + c] -= w[k].m_L(c);
+      }
+    }
   }
   for (double v : r)
     if (!std::isfinite(v)) return EvalStatus::kRecoverable;
   return EvalStatus::kOk;
 }
 
-EvalStatus ShotModel::DoJacobian(double /*t*/, std::span<const double> y, std::span<const double> /*yp*/, double cj,
+EvalStatus ShotModel::DoJacobian(double t, std::span<const double> y, std::span<const double> /*yp*/, double cj,
                                  std::span<double> values) const {
   const Impl& im = *impl_;
   std::fill(values.begin(), values.end(), 0.0);
@@ -546,6 +600,21 @@ EvalStatus ShotModel::DoJacobian(double /*t*/, std::span<const double> y, std::s
     for (int j = 0; j < 4; ++j) at(d.lambda_qw(0, j)) += dc_dq(j);
     for (int j = 0; j < 3; ++j) at(d.lambda_qw(0, 4 + j)) += a(j);
   }
+  std::array<NodeKinematics<double>, kMaxLoadNodes> x;
+  Eigen::Matrix<double, 6 * kMaxLoadNodes, kLoadStateSize * kMaxLoadNodes> jac_storage;
+  for (const auto& slot : im.loads) {
+    if (slot.load->ConstantInState()) continue;
+    const size_t k_nodes = slot.load->Nodes().size();
+    const auto rows = static_cast<Eigen::Index>(6 * k_nodes), cols = static_cast<Eigen::Index>(kLoadStateSize * k_nodes);
+    GatherLoadState(*slot.load, y, std::span(x.data(), k_nodes));
+    auto jac = jac_storage.topLeftCorner(rows, cols);
+    jac.setZero();
+    slot.load->Jacobian(t, std::span<const NodeKinematics<double>>(x.data(), k_nodes), jac);
+    for (Eigen::Index i = 0; i < rows; ++i)
+      for (Eigen::Index j = 0; j < cols; ++j) at(slot.scatter(static_cast<int>(i), static_cast<int>(j))) -= jac(i, j);
+  }
+  for (double v : values)
+    if (!std::isfinite(v)) return EvalStatus::kRecoverable;
   return EvalStatus::kOk;
 }
 
@@ -618,7 +687,10 @@ double ShotModel::PotentialEnergy(std::span<const double> y) const {
 
 double ShotModel::LoadPotential(std::span<const double> y) const {
   double u = 0.0;
-  for (const auto& f : impl_->forces) u -= f.f.dot(Get3(y, f.node, off::kPosition));
+  for (const auto& slot : impl_->loads) {
+    const auto* force = dynamic_cast<const ConstantNodalForce*>(slot.load.get());
+    if (force != nullptr) u -= force->Force_G().dot(Get3(y, force->Nodes()[0], off::kPosition));
+  }
   return u;
 }
 

@@ -18,6 +18,7 @@
 #include "lib/dae/dae_system.h"
 #include "lib/io/case_spec.h"
 #include "lib/sparse/csc_pattern.h"
+#include "models/loads/load.h"
 #include "models/shot/part_mesh.h"
 
 namespace shotdyn {
@@ -30,7 +31,8 @@ inline constexpr int kPosition = 0, kVelocity = 3, kOrientation = 6, kAngularVel
 class ShotModel final : public DaeSystem {
  public:
   /// Builds the model from a validated case. Node references are resolved here.
-  explicit ShotModel(const CaseSpec& spec);
+  /// `extra_loads` are added to those the case describes (user-defined loads built in C++).
+  explicit ShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loads = {});
   ~ShotModel() override;
   ShotModel(const ShotModel&) = delete;
   ShotModel& operator=(const ShotModel&) = delete;
@@ -61,6 +63,12 @@ class ShotModel final : public DaeSystem {
   /// Prescribed spin rate of drive `i` at time t [rad/s].
   [[nodiscard]] double DriveRate(size_t i, double t) const;
   [[nodiscard]] size_t DriveCount() const;
+
+  /// The loads acting on the shot (bands, pressure, gravity, interfaces, nodal forces…).
+  [[nodiscard]] size_t LoadCount() const;
+  [[nodiscard]] const Load& LoadAt(size_t i) const;
+  /// Gathers the states of a load's nodes from y (into x, one per load node).
+  void GatherLoadState(const Load& load, std::span<const double> y, std::span<NodeKinematics<double>> x) const;
 
   /// Strain energy of all elements plus penalty springs [J] (for diagnostics).
   [[nodiscard]] double PotentialEnergy(std::span<const double> y) const;
