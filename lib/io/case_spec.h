@@ -46,7 +46,11 @@ struct DampingSpec {
 };
 
 struct PartSpec {
+  enum class Model { kFlexible, kRigid };
   std::string name;               ///< `name`, unique
+  /// `model` = "flexible" (beam elements) | "rigid" (one 6-DOF body with the mass, inertias
+  /// and CG of the same lumped mesh; bands and loads attach at the same stations).
+  Model model = Model::kFlexible;
   int elements = 0;               ///< `elements`, 1 ≤ N ≤ 100000
   double base_x_m = 0.0;          ///< `base_x` [m]: axial position of the part's rear end (node 0) in G
   MaterialSpec material;          ///< `[part.material]`
@@ -107,6 +111,110 @@ struct NodalForceSpec {
   double fx_n = 0.0, fy_n = 0.0, fz_n = 0.0;  ///< `force` = [fx, fy, fz] [N]
 };
 
+/// The rigid bore (gun barrel). Axial positions are in gun axes G (x_G down the bore).
+struct BoreSpec {
+  bool present = false;            ///< true when the case has a `[bore]` table
+  double radius_m = 0.0;           ///< `radius` [m], > 0 (half the calibre, land radius)
+  double origin_x_m = 0.0;         ///< `origin_x` [m]: breech end of the bore (rifling start)
+  double muzzle_x_m = 0.0;         ///< `muzzle_x` [m] > origin_x: the muzzle plane
+  /// `profile` = CSV file with columns x, y, z [m]: centreline deviation against axial
+  /// position (measured straightness), x strictly increasing; linear interpolation, held
+  /// constant beyond its ends. Empty = straight.
+  std::string profile_file;
+  std::vector<double> profile_x_m, profile_y_m, profile_z_m;
+  /// `[bore.motion]` `table` = CSV with columns t, y, z, pitch, yaw: prescribed bore motion,
+  /// a translation (y, z) [m] and small rotations [rad] (pitch about z_G: +x towards +y; yaw
+  /// about y_G: +x towards −z) about `pivot_x` [m]. Empty = fixed bore.
+  std::string motion_file;
+  std::vector<double> motion_t_s, motion_y_m, motion_z_m, motion_pitch_rad, motion_yaw_rad;
+  double motion_pivot_x_m = 0.0;
+};
+
+/// How the bore spins the shot (`[bore.rifling]`).
+struct RiflingSpec {
+  enum class Type { kSmooth, kEngraved, kSlipping };
+  /// `type` = "smooth" (no spin torque) | "engraved" (the driving band follows the grooves:
+  /// spin rate = 2π v_x / twist length, by a stiff torsional coupling) | "slipping" (the
+  /// band turns with the grooves but the shot slips in it: torque limited by the band's
+  /// circumferential friction, µ N r).
+  Type type = Type::kSmooth;
+  double twist_calibres = 0.0;       ///< `twist` [calibres per turn] at the muzzle, > 0 (rifled types)
+  double twist_start_calibres = 0.0; ///< `twist_start` [calibres per turn] at origin_x: progressive twist, linear in the twist rate; 0 = constant
+  std::string band;                  ///< `band`: name of the band that engages the rifling (rifled types)
+  double coupling_time_s = 1e-6;     ///< `coupling_time` [s], engraved only: spin-slip relaxation time τ; torque = −(J/τ)(ω_x − k v_x)
+};
+
+/// Base pressure on a part's rear end (node 0), along the base's own axis (follower).
+struct PressureSpec {
+  enum class Curve { kNone, kBuiltIn, kTable };
+  enum class Against { kTime, kTravel };
+  Curve curve = Curve::kNone;    ///< `curve` = "built-in" | "table"; no `[pressure]` table = none
+  std::string part;              ///< `part` it acts on (default: the first part)
+  double area_m2 = 0.0;          ///< `area` [m²] > 0; default π r_bore²
+  /// Built-in interior-ballistics shape: p = p_s + (p_pk − p_s) g(τ) for τ ≤ 1 and p_pk g(τ)
+  /// after, g(τ) = τ^a e^{a (1 − τ)}, τ = t / t_pk (smooth, peak p_pk at t_pk, → 0 later).
+  double peak_pa = 0.0;          ///< `peak` [Pa] > 0
+  double time_to_peak_s = 0.0;   ///< `time_to_peak` [s] > 0
+  double shot_start_pa = 0.0;    ///< `shot_start` [Pa], 0 ≤ p_s ≤ peak: pressure when the shot starts to move (t = 0)
+  double exponent = 2.0;         ///< `exponent` a ≥ 1 of the shape
+  /// `table` = CSV with columns (t, p) or (travel, p) per `against` = "time" | "travel";
+  /// first column strictly increasing, p ≥ 0, linear interpolation, 0 past the end.
+  std::string table_file;
+  Against against = Against::kTime;
+  std::vector<double> table_x, table_p_pa;
+};
+
+/// A distributed axial force along a part (e.g. an electromagnetic launcher's armature
+/// force), per unit length, along x_G, shared among the nodes by tributary length.
+struct DistributedForceSpec {
+  std::string part;                  ///< `part` (default: the first part)
+  double force_per_length_n_m = 0.0; ///< `force_per_length` [N/m]
+  /// Optional time scaling `table_t` [s], `table_scale` [-] (linear, held past the ends).
+  std::vector<double> table_t_s, table_scale;
+};
+
+/// A band (driving band, bourrelet/front band, obturator) on a part, against the bore.
+struct BandSpec {
+  std::string name;              ///< `name`, unique among bands
+  std::string part;              ///< `part` (default: the first part)
+  double station_m = 0.0;        ///< `x` [m] from the part's rear end, within the part
+  double width_m = 0.0;          ///< `width` [m] > 0
+  /// Radial clearance c [m] between band and bore (`clearance`, may be < 0 for an
+  /// interference fit), or from `radius` (band radius) as r_bore − radius. |c| < r_bore.
+  double clearance_m = 0.0;
+  double band_radius_m = 0.0;    ///< contact radius for friction torque: `radius` or r_bore − c
+  double stiffness = 0.0;        ///< `stiffness` k > 0 [N/m^n] in F = k (e − c)ⁿ
+  double exponent = 1.0;         ///< `exponent` n ≥ 1
+  double damping_n_s_m = 0.0;    ///< `damping` [N s/m] ≥ 0, on the radial approach rate while in contact
+  double tilt_stiffness_n_m_rad = 0.0;  ///< `tilt_stiffness` [N m/rad] ≥ 0 over the width, while in contact
+  double friction = 0.0;         ///< `friction` µ ≥ 0, axial
+  double friction_circumferential = -1.0;  ///< `friction_circumferential` µ_c ≥ 0; default = `friction`
+  double seat_force_n = 0.0;     ///< `seat_force` [N] ≥ 0: uniform normal force all round (interference, engraving) for friction
+  double tilt_y_rad = 0.0, tilt_z_rad = 0.0;      ///< `tilt` = [about y_L, about z_L] [rad]: band axis tilted from the part axis
+  double offset_y_m = 0.0, offset_z_m = 0.0;      ///< `offset` = [y, z] [m]: band centre off the part's principal axis
+  double smoothing_m = 1e-6;     ///< `smoothing` [m] > 0: width ε of the smoothed contact onset
+  double slip_velocity_m_s = 0.1;///< `slip_velocity` [m/s] > 0: regularisation of Coulomb friction
+};
+
+/// Coupling of two parts over their common length (sabot and penetrator; paper, end of §2):
+/// node pairs within [from_x, to_x] (G, reference) are joined by springs per unit length on
+/// the resultant relative transverse displacement (circular sections), axially and in torsion.
+struct InterfaceSpec {
+  std::string outer;             ///< `outer` part (the sabot)
+  std::string inner;             ///< `inner` part (the penetrator)
+  double from_x_m = 0.0;         ///< `from_x` [m] in G; default: start of the parts' overlap
+  double to_x_m = 0.0;           ///< `to_x` [m] in G > from_x; default: end of the overlap
+  double radial_stiffness = 0.0;     ///< `radial_stiffness` [N/m per m] > 0 (F = k' l |Δ|ⁿ along Δ)
+  double exponent = 1.0;             ///< `exponent` n ≥ 1
+  double axial_stiffness = 0.0;      ///< `axial_stiffness` [N/m per m] ≥ 0
+  double torsional_stiffness = 0.0;  ///< `torsional_stiffness` [N m/rad per m] ≥ 0
+  double damping_time_s = 0.0;       ///< `damping_time` [s] ≥ 0: dashpots c = τ k on each spring
+};
+
+struct GravitySpec {
+  double gx = 0.0, gy = 0.0, gz = 0.0;  ///< `[gravity]` `acceleration` = [gx, gy, gz] [m/s²]
+};
+
 struct OutputSpec {
   double interval_s = 0.0;                 ///< `interval` [s], > 0; default t_end / 1000
   /// `nodes` = array of node indices of the first part and/or inline tables { part, node | x }
@@ -120,6 +228,10 @@ struct RunSpec {
   std::string solver = "ida-klu";          ///< `solver`, one of SolverNames()
   std::string spin_reference_part;         ///< `spin_reference` part (default: first part)
   std::optional<int> spin_reference_node;  ///< node index of the spin reference (default: a drive's node, else 0)
+  /// `stop_at_shot_exit` (default true when there is a bore): end the run once the shot's
+  /// base passes the muzzle plus `after_exit` [s] ≥ 0; t_end is then an upper limit.
+  bool stop_at_shot_exit = true;
+  double after_exit_s = 0.0;
 };
 
 struct CaseSpec {
@@ -134,6 +246,13 @@ struct CaseSpec {
   std::vector<SpinDriveSpec> drives;    ///< `[[spin_drive]]`
   std::vector<NodalForceSpec> forces;   ///< `[[nodal_force]]`
   InitialSpec initial;                  ///< `[initial]`
+  BoreSpec bore;                        ///< `[bore]`
+  RiflingSpec rifling;                  ///< `[bore.rifling]`
+  PressureSpec pressure;                ///< `[pressure]`
+  std::vector<DistributedForceSpec> distributed_forces;  ///< `[[distributed_force]]`
+  std::vector<BandSpec> bands;          ///< `[[band]]` (need a `[bore]`)
+  std::vector<InterfaceSpec> interfaces;///< `[[interface]]`
+  GravitySpec gravity;                  ///< `[gravity]`
   OutputSpec output;                    ///< `[output]`
 };
 
