@@ -6,6 +6,11 @@ add_library(shotdyn_models
   beam/beam_element.cpp
   loads/load.cpp
   loads/build_loads.cpp
+  loads/part_interface.cpp
+  loads/base_pressure.cpp
+  loads/rifling_coupling.cpp
+  contact/bore.cpp
+  contact/band_contact.cpp
   shot/part_mesh.cpp
   shot/shot_model.cpp
   shot/diagnostics.cpp

@@ -9,6 +9,7 @@
 
 #include <array>
 
+#include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "models/loads/load.h"

@@ -1,9 +1,104 @@
 #include "models/loads/build_loads.h"
 
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "models/contact/band_contact.h"
+#include "models/loads/base_pressure.h"
 #include "models/loads/nodal_force.h"
+#include "models/loads/part_interface.h"
+#include "models/loads/rifling_coupling.h"
+#include "models/loads/timed_nodal_force.h"
 #include "models/shot/shot_model.h"
 
 namespace shotdyn {
+namespace {
+
+/// Unit band axis in the part's local axes, tilted by small angles about y_L and z_L.
+Vec3<double> TiltedAxis(double tilt_y_rad, double tilt_z_rad) {
+  const Quat<double> q = QuatMultiply<double>(QuatFromRotationVector(Vec3<double>(0, 0, tilt_z_rad)),
+                                              QuatFromRotationVector(Vec3<double>(0, tilt_y_rad, 0)));
+  return QuatToMatrix<double>(q).col(0);
+}
+
+void AddBands(const CaseSpec& spec, const ShotModel& model, std::vector<std::unique_ptr<Load>>& loads) {
+  if (spec.bands.empty()) return;
+  if (!model.GetBore()) throw std::invalid_argument("key 'band': bands need a [bore]");
+  const TwistLaw twist = TwistLaw::FromSpec(spec.rifling, spec.bore);
+  for (const BandSpec& b : spec.bands) {
+    const int part = model.PartIndex(b.part);
+    const ShotModel::Attachment at = model.Attach(part, b.station_m, b.offset_y_m, b.offset_z_m);
+    BandContactParams p;
+    p.name = b.name;
+    p.node = at.node;
+    p.offset_L = at.offset_L;
+    p.axis_L = TiltedAxis(b.tilt_y_rad, b.tilt_z_rad);
+    p.clearance_m = b.clearance_m;
+    p.stiffness = b.stiffness;
+    p.exponent = b.exponent;
+    p.damping_n_s_m = b.damping_n_s_m;
+    p.tilt_stiffness_n_m_rad = b.tilt_stiffness_n_m_rad;
+    p.width_m = b.width_m;
+    p.radius_m = b.band_radius_m > 0 ? b.band_radius_m : spec.bore.radius_m - b.clearance_m;
+    p.friction_axial = b.friction;
+    p.friction_circumferential = b.friction_circumferential >= 0 ? b.friction_circumferential : b.friction;
+    p.seat_force_n = b.seat_force_n;
+    p.smoothing_m = b.smoothing_m;
+    p.slip_velocity_m_s = b.slip_velocity_m_s;
+    p.grooves_turn = spec.rifling.type == RiflingSpec::Type::kSlipping && spec.rifling.band == b.name;
+    p.twist = twist;
+    loads.push_back(std::make_unique<BandContact>(std::move(p), model.GetBore()));
+  }
+  if (spec.rifling.type == RiflingSpec::Type::kEngraved) {
+    const BandSpec* band = nullptr;
+    for (const BandSpec& b : spec.bands)
+      if (b.name == spec.rifling.band) band = &b;
+    if (band == nullptr) throw std::invalid_argument("key 'bore.rifling.band': no band named '" + spec.rifling.band + "'");
+    const ShotModel::Attachment at = model.Attach(model.PartIndex(band->part), band->station_m, band->offset_y_m, band->offset_z_m);
+    const double c = model.PolarInertia_kg_m2() / spec.rifling.coupling_time_s;
+    loads.push_back(std::make_unique<RiflingCoupling>(band->name, at.node, at.offset_L, twist, c, spec.bore.muzzle_x_m,
+                                                      band->width_m));
+  }
+}
+
+void AddPressure(const CaseSpec& spec, const ShotModel& model, std::vector<std::unique_ptr<Load>>& loads) {
+  if (spec.pressure.curve == PressureSpec::Curve::kNone) return;
+  const int part = model.PartIndex(spec.pressure.part);
+  const ShotModel::Attachment at = model.Attach(part, 0.0);
+  const double base_x0 = spec.parts[static_cast<size_t>(part)].base_x_m;
+  const double muzzle = model.GetBore() ? model.GetBore()->MuzzleX_m() : std::numeric_limits<double>::infinity();
+  PressureSpec p = spec.pressure;
+  if (p.area_m2 <= 0.0 && model.GetBore()) p.area_m2 = M_PI * spec.bore.radius_m * spec.bore.radius_m;
+  loads.push_back(std::make_unique<BasePressure>(p, at.node, at.offset_L, base_x0, muzzle));
+}
+
+void AddBodyForces(const CaseSpec& spec, const ShotModel& model, std::vector<std::unique_ptr<Load>>& loads) {
+  const Vec3<double> g(spec.gravity.gx, spec.gravity.gy, spec.gravity.gz);
+  if (g.squaredNorm() > 0.0)
+    for (int n = 0; n < model.NodeCount(); ++n)
+      loads.push_back(std::make_unique<ConstantNodalForce>("gravity at " + model.NodeLabel(n), n, model.Node(n).mass_kg * g));
+  for (const DistributedForceSpec& d : spec.distributed_forces) {
+    const int part = model.PartIndex(d.part);
+    const PartMesh& mesh = model.Parts()[static_cast<size_t>(part)];
+    for (int i = 0; i < mesh.NodeCount(); ++i) {
+      // Tributary length: half of each adjacent element (the whole length on a rigid part).
+      double l = mesh.length_m;
+      if (!mesh.rigid) {
+        const auto& st = mesh.nodes;
+        const double lo = i > 0 ? st[static_cast<size_t>(i) - 1].station_m : st[0].station_m;
+        const double hi = i + 1 < mesh.NodeCount() ? st[static_cast<size_t>(i) + 1].station_m : st.back().station_m;
+        l = 0.5 * (hi - lo);
+      }
+      const int node = model.GlobalNode(part, i);
+      loads.push_back(std::make_unique<TimedNodalForce>("distributed force at " + model.NodeLabel(node), node,
+                                                        Vec3<double>(d.force_per_length_n_m * l, 0, 0), d.table_t_s,
+                                                        d.table_scale));
+    }
+  }
+}
+
+}  // namespace
 
 std::vector<std::unique_ptr<Load>> BuildLoads(const CaseSpec& spec, const ShotModel& model) {
   std::vector<std::unique_ptr<Load>> loads;
@@ -13,6 +108,11 @@ std::vector<std::unique_ptr<Load>> BuildLoads(const CaseSpec& spec, const ShotMo
     loads.push_back(std::make_unique<ConstantNodalForce>("nodal_force[" + std::to_string(i) + "] at " + model.NodeLabel(node), node,
                                                          Vec3<double>(fs.fx_n, fs.fy_n, fs.fz_n)));
   }
+  AddBodyForces(spec, model, loads);
+  AddPressure(spec, model, loads);
+  AddBands(spec, model, loads);
+  for (size_t i = 0; i < spec.interfaces.size(); ++i)
+    for (auto& link : BuildPartInterface(spec.interfaces[i], i, model)) loads.push_back(std::move(link));
   return loads;
 }
 

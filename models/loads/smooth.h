@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
 namespace shotdyn {

@@ -27,6 +27,7 @@ Eigen::Vector2d BowOffset(const BowSpec& bow, double length_m, double s) {
 }
 
 int PartMesh::NearestNode(double station_m) const {
+  if (rigid) return 0;
   int best = 0;
   for (int i = 1; i < NodeCount(); ++i)
     if (std::abs(nodes[static_cast<size_t>(i)].station_m - station_m) <
@@ -39,6 +40,40 @@ double PartMesh::TotalMass_kg() const {
   double m = 0.0;
   for (const auto& n : nodes) m += n.mass_kg;
   return m;
+}
+
+PartMesh CollapseToRigid(const PartMesh& flexible) {
+  PartMesh rigid;
+  rigid.name = flexible.name;
+  rigid.length_m = flexible.length_m;
+  rigid.damping = flexible.damping;
+  rigid.rigid = true;
+  MeshNode body;
+  double station = 0.0;
+  Vec3<double> cg = Vec3<double>::Zero();
+  for (const MeshNode& n : flexible.nodes) {
+    body.mass_kg += n.mass_kg;
+    cg += n.mass_kg * n.p0_GN_G;
+    station += n.mass_kg * n.station_m;
+  }
+  cg /= body.mass_kg;
+  body.station_m = station / body.mass_kg;
+  body.p0_GN_G = cg;
+  body.q0_GL = Quat<double>(1, 0, 0, 0);
+  // Inertia tensor about the CG: the nodes' own (rotated to G) plus their point masses.
+  Mat3<double> inertia = Mat3<double>::Zero();
+  for (const MeshNode& n : flexible.nodes) {
+    const Mat3<double> r = QuatToMatrix<double>(n.q0_GL);
+    const Vec3<double> d = n.p0_GN_G - cg;
+    inertia += r * n.inertia_L_kg_m2.asDiagonal() * r.transpose() +
+               n.mass_kg * (d.squaredNorm() * Mat3<double>::Identity() - d * d.transpose());
+    rigid.shape_points_L.push_back(d);
+  }
+  // Node axes are principal by construction; a bow couples the axes at second order in its
+  // amplitude, which the diagonal keeps (the products of inertia are dropped).
+  body.inertia_L_kg_m2 = inertia.diagonal();
+  rigid.nodes.push_back(body);
+  return rigid;
 }
 
 PartMesh BuildPartMesh(const PartSpec& spec) {

@@ -27,6 +27,11 @@ struct PartMesh {
   std::vector<BeamElementData> elements;  ///< N; element e joins nodes e and e + 1
   std::vector<TubeSection> element_sections;
   DampingSpec damping;
+  /// A rigid part has one node at its centre of gravity carrying the whole part's mass
+  /// and inertias; `shape_points_L` are the stations of the equivalent flexible mesh
+  /// relative to that node, in its axes (for the launch parameters' line fit).
+  bool rigid = false;
+  std::vector<Vec3<double>> shape_points_L;
 
   [[nodiscard]] int NodeCount() const { return static_cast<int>(nodes.size()); }
   [[nodiscard]] int ElementCount() const { return static_cast<int>(elements.size()); }
@@ -38,6 +43,10 @@ struct PartMesh {
 /// Elements are shared among the sections in proportion to their length (at
 /// least one each) and are uniform within a section, so section changes fall on nodes.
 [[nodiscard]] PartMesh BuildPartMesh(const PartSpec& spec);
+
+/// The rigid body with the mass, centre of gravity and inertias of a flexible mesh
+/// (parallel-axis sums over its lumped nodes), its axes those of the bore (x_L = x_G).
+[[nodiscard]] PartMesh CollapseToRigid(const PartMesh& flexible);
 
 /// Stress-free bow offset (y, z) at a station along a part of the given length.
 [[nodiscard]] Eigen::Vector2d BowOffset(const BowSpec& bow, double length_m, double station_m);

@@ -124,6 +124,26 @@ int ShotModel::ResolveNode(const NodeRef& ref) const {
   return GlobalNode(part, node);
 }
 
+int ShotModel::PartIndex(const std::string& name) const {
+  if (name.empty()) return 0;
+  for (size_t i = 0; i < parts_.size(); ++i)
+    if (parts_[i].name == name) return static_cast<int>(i);
+  throw std::invalid_argument("no part named '" + name + "'");
+}
+
+ShotModel::Attachment ShotModel::Attach(int part, double station_m, double y_L, double z_L) const {
+  const PartMesh& mesh = parts_[static_cast<size_t>(part)];
+  const int local = mesh.NearestNode(station_m);
+  return {GlobalNode(part, local),
+          Vec3<double>(station_m - mesh.nodes[static_cast<size_t>(local)].station_m, y_L, z_L)};
+}
+
+double ShotModel::PolarInertia_kg_m2() const {
+  double j = 0.0;
+  for (const Vec3<double>& i : impl_->inertia) j += i(0);
+  return j;
+}
+
 size_t ShotModel::DriveCount() const { return impl_->drives.size(); }
 
 double ShotModel::DriveRate(size_t i, double t) const {
@@ -147,7 +167,7 @@ ShotModel::ShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> ex
   Impl& im = *impl_;
   for (const PartSpec& ps : spec.parts) {
     part_first_node_.push_back(node_count_);
-    parts_.push_back(BuildPartMesh(ps));
+    parts_.push_back(ps.model == PartSpec::Model::kRigid ? CollapseToRigid(BuildPartMesh(ps)) : BuildPartMesh(ps));
     node_count_ += parts_.back().NodeCount();
   }
   for (const PartMesh& p : parts_)
@@ -158,6 +178,7 @@ ShotModel::ShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> ex
       im.c_ang.push_back(p.damping.nodal_angular_per_s);
     }
 
+  if (spec.bore.present) bore_ = std::make_shared<RigidBore>(spec.bore);
   int size = kNodeStateSize * node_count_;
   // Pins.
   for (const PinSpec& ps : spec.pins) {

@@ -18,6 +18,7 @@
 #include "lib/dae/dae_system.h"
 #include "lib/io/case_spec.h"
 #include "lib/sparse/csc_pattern.h"
+#include "models/contact/bore.h"
 #include "models/loads/load.h"
 #include "models/shot/part_mesh.h"
 
@@ -64,6 +65,21 @@ class ShotModel final : public DaeSystem {
   [[nodiscard]] double DriveRate(size_t i, double t) const;
   [[nodiscard]] size_t DriveCount() const;
 
+  /// Index of the part named `name` ("" = the first part); throws std::invalid_argument.
+  [[nodiscard]] int PartIndex(const std::string& name) const;
+  /// A material point of a part: the node nearest `station_m` (from the part's rear end)
+  /// and the point's offset from that node in its local axes, (station − node station,
+  /// y_L, z_L). On a rigid part every point attaches to its one node.
+  struct Attachment {
+    int node = 0;
+    Vec3<double> offset_L = Vec3<double>::Zero();
+  };
+  [[nodiscard]] Attachment Attach(int part, double station_m, double y_L = 0.0, double z_L = 0.0) const;
+  /// The bore, or null when the case has none.
+  [[nodiscard]] const std::shared_ptr<const Bore>& GetBore() const { return bore_; }
+  /// Sum of the nodes' polar moments of inertia [kg m²].
+  [[nodiscard]] double PolarInertia_kg_m2() const;
+
   /// The loads acting on the shot (bands, pressure, gravity, interfaces, nodal forces…).
   [[nodiscard]] size_t LoadCount() const;
   [[nodiscard]] const Load& LoadAt(size_t i) const;
@@ -91,6 +107,7 @@ class ShotModel final : public DaeSystem {
   std::vector<ComponentKind> kinds_;
   CscPattern pattern_;
   std::unique_ptr<Impl> impl_;
+  std::shared_ptr<const Bore> bore_;
   InitialSpec initial_;
 };
 

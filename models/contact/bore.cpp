@@ -1,0 +1,57 @@
+#include "models/contact/bore.h"
+
+#include <algorithm>
+
+namespace shotdyn {
+
+void InterpolateTable(const std::vector<double>& x, const std::vector<double>& y, double at, double& value,
+                      double& slope) {
+  if (x.empty()) {
+    value = slope = 0.0;
+    return;
+  }
+  if (at <= x.front() || x.size() == 1) {
+    value = y.front();
+    slope = 0.0;
+    return;
+  }
+  if (at >= x.back()) {
+    value = y.back();
+    slope = 0.0;
+    return;
+  }
+  const size_t k = static_cast<size_t>(std::upper_bound(x.begin(), x.end(), at) - x.begin()) - 1;
+  slope = (y[k + 1] - y[k]) / (x[k + 1] - x[k]);
+  value = y[k] + slope * (at - x[k]);
+}
+
+RigidBore::RigidBore(const BoreSpec& spec) : spec_(spec) {}
+
+BoreSample RigidBore::Centreline(double t, double x_m) const {
+  BoreSample s;
+  double v = 0, d = 0;
+  if (!spec_.profile_x_m.empty()) {
+    InterpolateTable(spec_.profile_x_m, spec_.profile_y_m, x_m, v, d);
+    s.centre_m(0) = v;
+    s.slope(0) = d;
+    InterpolateTable(spec_.profile_x_m, spec_.profile_z_m, x_m, v, d);
+    s.centre_m(1) = v;
+    s.slope(1) = d;
+  }
+  if (!spec_.motion_t_s.empty()) {
+    // Rigid motion of the barrel: translation (y, z) plus small rotations about the pivot,
+    // pitch θ about z_G (+x towards +y) and yaw ψ about y_G (+x towards −z).
+    double y = 0, dy = 0, z = 0, dz = 0, th = 0, dth = 0, ps = 0, dps = 0;
+    InterpolateTable(spec_.motion_t_s, spec_.motion_y_m, t, y, dy);
+    InterpolateTable(spec_.motion_t_s, spec_.motion_z_m, t, z, dz);
+    InterpolateTable(spec_.motion_t_s, spec_.motion_pitch_rad, t, th, dth);
+    InterpolateTable(spec_.motion_t_s, spec_.motion_yaw_rad, t, ps, dps);
+    const double arm = x_m - spec_.motion_pivot_x_m;
+    s.centre_m += Eigen::Vector2d(y + th * arm, z - ps * arm);
+    s.slope += Eigen::Vector2d(th, -ps);
+    s.rate_m_s += Eigen::Vector2d(dy + dth * arm, dz - dps * arm);
+  }
+  return s;
+}
+
+}  // namespace shotdyn

@@ -1,0 +1,218 @@
+#include "models/loads/part_interface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "models/loads/smooth.h"
+#include "models/shot/shot_model.h"
+
+namespace shotdyn {
+namespace {
+
+// Reduced variables of a link: z = [d = p_i − (1 − ξ) p_a − ξ p_b (3), q_i, q_a, q_b (12)].
+// The deformations depend on the positions only through d (translation invariance), so
+// ∂/∂p_i = ∂/∂d, ∂/∂p_a = −(1 − ξ) ∂/∂d, ∂/∂p_b = −ξ ∂/∂d, and Σ forces = 0 by construction.
+constexpr int kZ = 15;
+
+inline double Value(double x) { return x; }
+template <class D>
+double Value(const Eigen::AutoDiffScalar<D>& x) {
+  return Value(x.value());
+}
+
+/// [Δ_x, Δ_y, Δ_z, φ] of the link (header, and docs/theory.md "Part interfaces").
+template <class T>
+Eigen::Matrix<T, 4, 1> LinkDeformation(const InterfaceLinkData& data, const Vec3<T>& d, const Quat<T>& q_i,
+                                       const Quat<T>& q_a, const Quat<T>& q_b) {
+  const Quat<T> qa = QuatNormalized<T>(q_a);
+  Quat<T> qb = QuatNormalized<T>(q_b);
+  if (Value(qa.dot(qb)) < 0.0) qb = -qb;  // q and −q are one rotation: interpolate the short way
+  // nlerp commutes with a rigid rotation Q ⊗ (·), so q_O turns with the outer part.
+  const Quat<T> q_o = QuatNormalized<T>(qa * T(1.0 - data.xi) + qb * T(data.xi));
+  Eigen::Matrix<T, 4, 1> out;
+  out.template head<3>() = QuatToMatrix<T>(q_o).transpose() * d - data.d0_L.cast<T>();
+  // Relative rotation of the inner node from its reference, in the outer's current axes:
+  // identity at the reference and under any common rigid rotation.
+  Quat<T> rho = QuatMultiply<T>(QuatConjugate<T>(q_o), QuatMultiply<T>(QuatNormalized<T>(q_i), data.c_i.cast<T>()));
+  if (Value(rho(0)) < 0.0) rho = -rho;
+  using std::atan2;
+  out(3) = T(2.0) * atan2(rho(1), rho(0));  // swing–twist: the twist about x_O
+  return out;
+}
+
+}  // namespace
+
+template <class S>
+void PartInterfaceLink::Compute(double /*t*/, const std::array<NodeKinematics<S>, 3>& x,
+                                std::array<NodeWrench<S>, 3>& out) const {
+  using T = Eigen::AutoDiffScalar<Eigen::Matrix<S, kZ, 1>>;
+  const double wa = 1.0 - data_.xi, wb = data_.xi;
+  Eigen::Matrix<S, kZ, 1> z;
+  z.template segment<3>(0) = x[0].p_GN_G - x[1].p_GN_G * S(wa) - x[2].p_GN_G * S(wb);
+  for (size_t n = 0; n < 3; ++n) z.template segment<4>(3 + 4 * static_cast<int>(n)) = x[n].q_GL;
+
+  // B = ∂δ/∂z by a forward-AD sweep in T (nested inside S when the Jacobian is wanted).
+  Eigen::Matrix<T, kZ, 1> zt;
+  for (int j = 0; j < kZ; ++j) {
+    zt(j).value() = z(j);
+    zt(j).derivatives().setConstant(S(0.0));
+    zt(j).derivatives()(j) = S(1.0);
+  }
+  const Eigen::Matrix<T, 4, 1> dt =
+      LinkDeformation<T>(data_, Vec3<T>(zt.template segment<3>(0)), Quat<T>(zt.template segment<4>(3)),
+                         Quat<T>(zt.template segment<4>(7)), Quat<T>(zt.template segment<4>(11)));
+  Eigen::Matrix<S, 4, 1> del;
+  Eigen::Matrix<S, 4, kZ> b;
+  for (int k = 0; k < 4; ++k) {
+    del(k) = dt(k).value();
+    b.row(k) = dt(k).derivatives().transpose();
+  }
+
+  // Deformation rates δ̇ = B ż, ż = [v_i − (1 − ξ) v_a − ξ v_b, ½ Ξ(q_k) ω_k].
+  const double tau = data_.damping_time_s;
+  Eigen::Matrix<S, 4, 1> rate = Eigen::Matrix<S, 4, 1>::Zero();
+  if (tau > 0.0) {
+    Eigen::Matrix<S, kZ, 1> zdot;
+    zdot.template segment<3>(0) = x[0].v_GN_G - x[1].v_GN_G * S(wa) - x[2].v_GN_G * S(wb);
+    for (size_t n = 0; n < 3; ++n)
+      zdot.template segment<4>(3 + 4 * static_cast<int>(n)) = QuatRateMatrix<S>(x[n].q_GL) * x[n].w_GN_L * S(0.5);
+    rate = b * zdot;
+  }
+
+  // s = ∂U/∂δ + τ (∂²U/∂δ²) δ̇: Kelvin–Voigt, F = F_s + τ dF_s/dt.
+  const double l = data_.length_m;
+  const double ka = data_.axial_stiffness * l, kt = data_.torsional_stiffness * l, kr = data_.radial_stiffness * l;
+  const double n = data_.exponent;
+  Eigen::Matrix<S, 4, 1> s;
+  s(0) = (del(0) + rate(0) * S(tau)) * S(ka);
+  s(3) = (del(3) + rate(3) * S(tau)) * S(kt);
+  if (n == 1.0) {
+    s(1) = (del(1) + rate(1) * S(tau)) * S(kr);
+    s(2) = (del(2) + rate(2) * S(tau)) * S(kr);
+  } else {
+    // F⊥ = k_r l |Δ⊥|ⁿ⁻¹ Δ⊥, tangent stiffness k_r l |Δ⊥|ⁿ⁻¹ (𝟙 + (n − 1) ê êᵀ).
+    const S r2 = del(1) * del(1) + del(2) * del(2);
+    const S g = PositivePower(r2, 0.5 * (n - 1.0)) * S(kr);  // k_r l |Δ⊥|ⁿ⁻¹ (0 at Δ⊥ = 0)
+    s(1) = g * (del(1) + rate(1) * S(tau));
+    s(2) = g * (del(2) + rate(2) * S(tau));
+    if (tau > 0.0 && Value(r2) > 0.0) {
+      const S c = g * S(tau * (n - 1.0)) * (del(1) * rate(1) + del(2) * rate(2)) / r2;
+      s(1) += c * del(1);
+      s(2) += c * del(2);
+    }
+  }
+
+  // Generalised forces g = Bᵀ s; loads −∂U/∂p on the positions, −½ Ξ(q)ᵀ ∂U/∂q on the rotations.
+  const Eigen::Matrix<S, kZ, 1> gz = b.transpose() * s;
+  const Vec3<S> gd = gz.template segment<3>(0);
+  out[0].f_G = -gd;
+  out[1].f_G = gd * S(wa);
+  out[2].f_G = gd * S(wb);
+  for (size_t k = 0; k < 3; ++k)
+    out[k].m_L = QuatRateMatrix<S>(x[k].q_GL).transpose() * Quat<S>(gz.template segment<4>(3 + 4 * static_cast<int>(k))) * S(-0.5);
+}
+
+template void PartInterfaceLink::Compute<double>(double, const std::array<NodeKinematics<double>, 3>&,
+                                                 std::array<NodeWrench<double>, 3>&) const;
+template void PartInterfaceLink::Compute<PartInterfaceLink::Ad>(double, const std::array<NodeKinematics<Ad>, 3>&,
+                                                                std::array<NodeWrench<Ad>, 3>&) const;
+
+Eigen::Vector4d PartInterfaceLink::Deformation(std::span<const NodeKinematics<double>> x) const {
+  const Vec3<double> d = x[0].p_GN_G - (1.0 - data_.xi) * x[1].p_GN_G - data_.xi * x[2].p_GN_G;
+  return LinkDeformation<double>(data_, d, x[0].q_GL, x[1].q_GL, x[2].q_GL);
+}
+
+double PartInterfaceLink::PotentialEnergy(std::span<const NodeKinematics<double>> x) const {
+  const Eigen::Vector4d d = Deformation(x);
+  const double l = data_.length_m, n = data_.exponent;
+  const double r = std::hypot(d(1), d(2));
+  return data_.radial_stiffness * l * std::pow(r, n + 1.0) / (n + 1.0) + 0.5 * data_.axial_stiffness * l * d(0) * d(0) +
+         0.5 * data_.torsional_stiffness * l * d(3) * d(3);
+}
+
+std::string PartInterfaceLink::ChannelName(int i) const {
+  return data_.name + (i == 0 ? " radial_m" : " twist_rad");
+}
+
+void PartInterfaceLink::Channels(double /*t*/, std::span<const NodeKinematics<double>> x, std::span<double> out) const {
+  const Eigen::Vector4d d = Deformation(x);
+  out[0] = std::hypot(d(1), d(2));
+  out[1] = d(3);
+}
+
+std::vector<std::unique_ptr<Load>> BuildPartInterface(const InterfaceSpec& spec, size_t index, const ShotModel& model) {
+  const std::string key = "key 'interface[" + std::to_string(index) + "]";
+  auto part_index = [&](const std::string& name, const char* field) {
+    const auto& parts = model.Parts();
+    for (size_t p = 0; p < parts.size(); ++p)
+      if (parts[p].name == name) {
+        if (parts[p].NodeCount() < 2)
+          throw std::invalid_argument(key + "." + field + "': part '" + name + "' has no elements (an interface needs flexible parts)");
+        return static_cast<int>(p);
+      }
+    throw std::invalid_argument(key + "." + field + "': no part named '" + name + "'");
+  };
+  const int outer = part_index(spec.outer, "outer"), inner = part_index(spec.inner, "inner");
+  if (outer == inner) throw std::invalid_argument(key + "': outer and inner are the same part '" + spec.outer + "'");
+  const PartMesh& om = model.Parts()[static_cast<size_t>(outer)];
+  const PartMesh& im = model.Parts()[static_cast<size_t>(inner)];
+  auto x0 = [](const PartMesh& m, int i) { return m.nodes[static_cast<size_t>(i)].p0_GN_G(0); };
+  const double o_lo = x0(om, 0), o_hi = x0(om, om.NodeCount() - 1);
+  const double i_lo = x0(im, 0), i_hi = x0(im, im.NodeCount() - 1);
+  // Range: as given, or (to ≤ from, i.e. not set) the parts' overlap; never beyond the inner part.
+  double from = spec.from_x_m, to = spec.to_x_m;
+  if (!(to > from)) {
+    from = std::max(o_lo, i_lo);
+    to = std::min(o_hi, i_hi);
+  }
+  from = std::max(from, i_lo);
+  to = std::min(to, i_hi);
+  const double tol = 1e-9 * std::max({1.0, std::abs(o_lo), std::abs(o_hi), std::abs(i_lo), std::abs(i_hi)});
+  std::vector<int> in_range;
+  for (int j = 0; j < im.NodeCount(); ++j)
+    if (x0(im, j) >= from - tol && x0(im, j) <= to + tol) in_range.push_back(j);
+  if (!(to > from) || in_range.empty())
+    throw std::invalid_argument(key + "': no node of part '" + spec.inner + "' lies in [from_x, to_x] = [" +
+                                std::to_string(spec.from_x_m) + ", " + std::to_string(spec.to_x_m) + "] m within the parts' overlap");
+
+  std::vector<std::unique_ptr<Load>> links;
+  for (size_t k = 0; k < in_range.size(); ++k) {
+    const int j = in_range[k];
+    const double xj = x0(im, j);
+    if (xj < o_lo - tol || xj > o_hi + tol)
+      throw std::invalid_argument(key + "': node " + std::to_string(j) + " of part '" + spec.inner + "' at x = " + std::to_string(xj) +
+                                  " m lies outside part '" + spec.outer + "' (x from " + std::to_string(o_lo) + " to " +
+                                  std::to_string(o_hi) + " m)");
+    // Tributary length: half-way to each in-range neighbour; the first and last take the
+    // range to its ends, so Σ l = to − from.
+    const double lo = k == 0 ? from : 0.5 * (x0(im, in_range[k - 1]) + xj);
+    const double hi = k + 1 == in_range.size() ? to : 0.5 * (xj + x0(im, in_range[k + 1]));
+    int e = 0;
+    while (e + 1 < om.ElementCount() && xj > x0(om, e + 1)) ++e;
+    const MeshNode& a = om.nodes[static_cast<size_t>(e)];
+    const MeshNode& bn = om.nodes[static_cast<size_t>(e) + 1];
+    const MeshNode& ni = im.nodes[static_cast<size_t>(j)];
+    InterfaceLinkData d;
+    d.xi = std::clamp((xj - a.p0_GN_G(0)) / (bn.p0_GN_G(0) - a.p0_GN_G(0)), 0.0, 1.0);
+    const Vec3<double> p0_o = (1.0 - d.xi) * a.p0_GN_G + d.xi * bn.p0_GN_G;
+    Quat<double> qb0 = bn.q0_GL;
+    if (a.q0_GL.dot(qb0) < 0) qb0 = -qb0;
+    const Quat<double> q0_o = QuatNormalized<double>((1.0 - d.xi) * a.q0_GL + d.xi * qb0);
+    d.d0_L = QuatToMatrix<double>(q0_o).transpose() * (ni.p0_GN_G - p0_o);
+    d.c_i = QuatMultiply<double>(QuatConjugate<double>(ni.q0_GL), q0_o);
+    d.nodes = {model.GlobalNode(inner, j), model.GlobalNode(outer, e), model.GlobalNode(outer, e + 1)};
+    d.length_m = std::max(0.0, hi - lo);
+    d.radial_stiffness = spec.radial_stiffness;
+    d.exponent = spec.exponent;
+    d.axial_stiffness = spec.axial_stiffness;
+    d.torsional_stiffness = spec.torsional_stiffness;
+    d.damping_time_s = spec.damping_time_s;
+    d.name = "interface[" + std::to_string(index) + "] " + model.NodeLabel(d.nodes[0]) + " to " + spec.outer + ".element[" +
+             std::to_string(e) + "]";
+    links.push_back(std::make_unique<PartInterfaceLink>(std::move(d)));
+  }
+  return links;
+}
+
+}  // namespace shotdyn

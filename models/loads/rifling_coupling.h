@@ -1,0 +1,38 @@
+#pragma once
+// RiflingCoupling: an engraved driving band that follows the grooves. The spin about
+// the bore axis is tied to travel, ω_x = k(x) v_x, by a stiff torsional coupling of
+// relaxation time τ: T = −(J/τ) s with slip s = ω_x − k(x) v_x, and the grooves'
+// reaction on the travel F_x = +(J/τ) s k(x), so the pair only ever dissipates
+// (power −(J/τ) s² ≤ 0). J is the shot's polar inertia; the spin then lags the grooves
+// by τ ω̇ (≈ 1 rad/s at τ = 1 µs and ω̇ = 10⁶ rad/s²). Fades out past the muzzle.
+
+#include <array>
+#include <string>
+
+#include "models/contact/rifling.h"
+#include "models/loads/autodiff_load.h"
+
+namespace shotdyn {
+
+class RiflingCoupling final : public AutoDiffLoad<RiflingCoupling, 1> {
+ public:
+  RiflingCoupling(std::string band, int node, const Vec3<double>& offset_L, TwistLaw twist, double coefficient_n_m_s,
+                  double muzzle_x_m, double width_m);
+  [[nodiscard]] std::string Name() const override { return "rifling at band '" + band_ + "'"; }
+  [[nodiscard]] std::span<const int> Nodes() const override { return node_; }
+  [[nodiscard]] int ChannelCount() const override { return 1; }
+  [[nodiscard]] std::string ChannelName(int) const override { return "rifling_torque_N_m"; }
+  void Channels(double t, std::span<const NodeKinematics<double>> x, std::span<double> out) const override;
+
+  template <class S>
+  void Compute(double t, const std::array<NodeKinematics<S>, 1>& x, std::array<NodeWrench<S>, 1>& out) const;
+
+ private:
+  std::string band_;
+  std::array<int, 1> node_;
+  Vec3<double> offset_L_;
+  TwistLaw twist_;
+  double c_, muzzle_x_m_, width_m_;
+};
+
+}  // namespace shotdyn

@@ -1,0 +1,247 @@
+// Firing loads through the Load interface: band contact (open, closed, interference,
+// friction, tilt, muzzle exit), base pressure (follower, against time and travel) and
+// the rifling coupling, each against a hand calculation, and each load's exact
+// Jacobian against central finite differences at random states.
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "models/contact/band_contact.h"
+#include "models/loads/base_pressure.h"
+#include "models/loads/rifling_coupling.h"
+#include "support/jacobian_check.h"
+
+namespace shotdyn {
+namespace {
+
+std::shared_ptr<const Bore> StraightBore(double radius = 0.06, double muzzle = 5.0) {
+  BoreSpec b;
+  b.present = true;
+  b.radius_m = radius;
+  b.origin_x_m = 0.0;
+  b.muzzle_x_m = muzzle;
+  return std::make_shared<RigidBore>(b);
+}
+
+NodeKinematics<double> At(const Vec3<double>& p, const Vec3<double>& v = Vec3<double>::Zero(),
+                          const Quat<double>& q = Quat<double>(1, 0, 0, 0), const Vec3<double>& w = Vec3<double>::Zero()) {
+  return {p, v, q, w};
+}
+
+NodeWrench<double> Eval(const Load& load, const NodeKinematics<double>& x, double t = 0.0) {
+  NodeWrench<double> w;
+  load.Evaluate(t, std::span(&x, 1), std::span(&w, 1));
+  return w;
+}
+
+BandContactParams FrontBand() {
+  BandContactParams p;
+  p.name = "front";
+  p.clearance_m = 2e-4;
+  p.stiffness = 1e8;
+  p.width_m = 0.02;
+  p.radius_m = 0.0598;
+  p.smoothing_m = 1e-6;
+  return p;
+}
+
+TEST(BandContact, OpenWithinTheClearance) {
+  const BandContact band(FrontBand(), StraightBore());
+  // 0.1 mm offset inside a 0.2 mm clearance: 100 ε from contact, force e^{-100} k ε ≈ 0.
+  const NodeWrench<double> w = Eval(band, At(Vec3<double>(1.0, 1e-4, 0)));
+  EXPECT_LT(w.f_G.norm(), 1e-12);
+}
+
+TEST(BandContact, ClosedFollowsThePowerLaw) {
+  for (double n : {1.0, 1.5}) {
+    BandContactParams p = FrontBand();
+    p.exponent = n;
+    p.stiffness = n == 1.0 ? 1e8 : 1e10;
+    const BandContact band(p, StraightBore());
+    // Offset 0.3 mm along a diagonal: penetration 0.1 mm = 100 ε, so the smoothed ramp
+    // equals the penetration to ε e^{-100}; force k δⁿ pointing back to the axis.
+    const double e = 3e-4, a = 0.6;
+    const NodeWrench<double> w = Eval(band, At(Vec3<double>(1.0, e * std::cos(a), e * std::sin(a))));
+    const double expected = p.stiffness * std::pow(1e-4, n);
+    EXPECT_NEAR(w.f_G(1), -expected * std::cos(a), 1e-9 * expected);
+    EXPECT_NEAR(w.f_G(2), -expected * std::sin(a), 1e-9 * expected);
+    EXPECT_NEAR(w.f_G(0), 0.0, 1e-12);
+  }
+}
+
+TEST(BandContact, InterferenceFitCentresTheBand) {
+  BandContactParams p = FrontBand();
+  p.clearance_m = -1e-4;  // 0.1 mm interference
+  const BandContact band(p, StraightBore());
+  EXPECT_LT(Eval(band, At(Vec3<double>(1.0, 0, 0))).f_G.norm(), 1e-9);
+  // Within the interference both sides push: F = k[(e + i) − (i − e)] = 2 k e (n = 1).
+  const NodeWrench<double> w = Eval(band, At(Vec3<double>(1.0, 0, 2e-5)));
+  EXPECT_NEAR(w.f_G(2), -2.0 * p.stiffness * 2e-5, 1e-6 * 2.0 * p.stiffness * 2e-5);
+}
+
+TEST(BandContact, CoulombFrictionAxiallyAndInSpin) {
+  BandContactParams p = FrontBand();
+  p.friction_axial = 0.1;
+  p.friction_circumferential = 0.2;
+  p.seat_force_n = 1e4;
+  p.slip_velocity_m_s = 0.01;
+  const BandContact band(p, StraightBore());
+  // 100 m/s forward and 100 rad/s spin: slip ≫ v_s, so tanh = 1 to e^{-200}.
+  const NodeWrench<double> w =
+      Eval(band, At(Vec3<double>(1.0, 0, 0), Vec3<double>(100, 0, 0), Quat<double>(1, 0, 0, 0), Vec3<double>(100, 0, 0)));
+  EXPECT_NEAR(w.f_G(0), -0.1 * 1e4, 1e-9);
+  EXPECT_NEAR(w.m_L(0), -0.2 * 1e4 * p.radius_m, 1e-9);
+}
+
+TEST(BandContact, TiltMomentRestoresTheAxis) {
+  BandContactParams p = FrontBand();
+  p.clearance_m = -1e-4;  // in contact all round
+  p.tilt_stiffness_n_m_rad = 1e5;
+  const BandContact band(p, StraightBore());
+  // Node pitched by 1 mrad about z: restoring moment −k_θ sin θ about z.
+  const Quat<double> q = QuatFromRotationVector(Vec3<double>(0, 0, 1e-3));
+  const NodeWrench<double> w = Eval(band, At(Vec3<double>(1.0, 0, 0), Vec3<double>::Zero(), q));
+  EXPECT_NEAR(w.m_L(2), -1e5 * std::sin(1e-3), 1e-6);
+}
+
+TEST(BandContact, StopsTouchingPastTheMuzzle) {
+  BandContactParams p = FrontBand();
+  const BandContact band(p, StraightBore(0.06, 5.0));
+  const Vec3<double> off(0, 3e-4, 0);
+  EXPECT_GT(Eval(band, At(Vec3<double>(4.9, 0, 0) + off)).f_G.norm(), 1e3);
+  // One width past the muzzle the fade factor is 1/(1 + e^{8}) ≈ 3e-4: the band is out.
+  EXPECT_LT(Eval(band, At(Vec3<double>(5.02, 0, 0) + off)).f_G.norm(), 4e-4 * 1e4);
+}
+
+TEST(BasePressure, FollowerForceAlongTheBaseAxis) {
+  PressureSpec s;
+  s.curve = PressureSpec::Curve::kBuiltIn;
+  s.part = "shot";
+  s.area_m2 = 0.01;
+  s.peak_pa = 500e6;
+  s.time_to_peak_s = 2e-3;
+  s.shot_start_pa = 50e6;
+  const BasePressure load(s, 0, Vec3<double>::Zero(), 0.0, 5.0);
+  const Quat<double> q = QuatFromRotationVector(Vec3<double>(0, 0, 0.01));
+  const NodeWrench<double> at_peak = Eval(load, At(Vec3<double>(1.0, 0, 0), Vec3<double>::Zero(), q), 2e-3);
+  EXPECT_NEAR(at_peak.f_G.norm(), 500e6 * 0.01, 1.0);
+  EXPECT_NEAR(at_peak.f_G(1) / at_peak.f_G(0), std::tan(0.01), 1e-12);
+  EXPECT_NEAR(Eval(load, At(Vec3<double>(1.0, 0, 0)), 0.0).f_G(0), 50e6 * 0.01, 1e-6);
+  // τ = 2: g = 4 e^{-2}.
+  EXPECT_NEAR(Eval(load, At(Vec3<double>(1.0, 0, 0)), 4e-3).f_G(0), 500e6 * 4 * std::exp(-2.0) * 0.01, 1e-3);
+  // Past the muzzle the push fades as 1/(1 + e^{d/1 mm}): 10 mm out it is e^{-10} of p A,
+  // 30 mm out nothing is left (e^{-30} p A ≈ 5e-7 N).
+  EXPECT_NEAR(Eval(load, At(Vec3<double>(5.01, 0, 0)), 2e-3).f_G.norm(), 5e6 / (1 + std::exp(10.0)), 1e-6);
+  EXPECT_LT(Eval(load, At(Vec3<double>(5.03, 0, 0)), 2e-3).f_G.norm(), 1e-6);
+}
+
+TEST(BasePressure, TableAgainstTravel) {
+  PressureSpec s;
+  s.curve = PressureSpec::Curve::kTable;
+  s.against = PressureSpec::Against::kTravel;
+  s.area_m2 = 0.01;
+  s.table_x = {0.0, 1.0, 2.0};
+  s.table_p_pa = {100e6, 300e6, 100e6};
+  const BasePressure load(s, 0, Vec3<double>::Zero(), 0.5, 10.0);
+  EXPECT_NEAR(Eval(load, At(Vec3<double>(1.0, 0, 0))).f_G(0), 200e6 * 0.01, 1e-3);  // travel 0.5
+}
+
+TEST(RiflingCoupling, TorqueOnlyWhileSlippingAndNeverProducesPower) {
+  TwistLaw twist;
+  twist.k_origin_rad_m = twist.k_muzzle_rad_m = 2 * std::numbers::pi / 3.6;  // 30 calibres per turn of 120 mm
+  twist.muzzle_x_m = 5.0;
+  const RiflingCoupling load("driving", 0, Vec3<double>::Zero(), twist, 1e3, 5.0, 0.02);
+  const double v = 500.0, k = twist.k_muzzle_rad_m;
+  const NodeWrench<double> locked =
+      Eval(load, At(Vec3<double>(1, 0, 0), Vec3<double>(v, 0, 0), Quat<double>(1, 0, 0, 0), Vec3<double>(k * v, 0, 0)));
+  EXPECT_NEAR(locked.m_L.norm() + locked.f_G.norm(), 0.0, 1e-9);
+  for (double slip : {-5.0, 3.0}) {
+    const Vec3<double> w(k * v + slip, 0, 0), vel(v, 0, 0);
+    const NodeWrench<double> f = Eval(load, At(Vec3<double>(1, 0, 0), vel, Quat<double>(1, 0, 0, 0), w));
+    EXPECT_NEAR(f.m_L(0), -1e3 * slip, 1e-9);
+    const double power = f.f_G.dot(vel) + f.m_L.dot(w);
+    EXPECT_NEAR(power, -1e3 * slip * slip, 1e-6 * 1e3 * slip * slip);
+  }
+}
+
+/// Packs / unpacks one node state as 13 numbers, for the finite-difference check.
+Eigen::VectorXd Pack(const NodeKinematics<double>& x) {
+  Eigen::VectorXd v(13);
+  v << x.p_GN_G, x.v_GN_G, x.q_GL, x.w_GN_L;
+  return v;
+}
+NodeKinematics<double> Unpack(const Eigen::VectorXd& v) {
+  return {v.segment<3>(0), v.segment<3>(3), v.segment<4>(6), v.segment<3>(10)};
+}
+
+void ExpectExactJacobian(const Load& load, const NodeKinematics<double>& x, double t) {
+  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(6, 13);
+  load.Jacobian(t, std::span(&x, 1), jac);
+  auto f = [&](const Eigen::VectorXd& s, Eigen::VectorXd& out) {
+    const NodeWrench<double> w = Eval(load, Unpack(s), t);
+    out.resize(6);
+    out << w.f_G, w.m_L;
+  };
+  // Relative step 1e-7 of max(|x|, 1) is ≤ 1e-7 m, well inside the 1 µm smoothing and the
+  // 0.01 m/s friction regularisation; central differences are then good to ~1e-6 relative.
+  EXPECT_TRUE(testing::CheckJacobian(f, Pack(x), jac, 1e-5, 1e-7)) << load.Name();
+}
+
+TEST(FiringLoads, ExactJacobiansAtRandomStates) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  BandContactParams p = FrontBand();
+  p.damping_n_s_m = 1e3;
+  p.tilt_stiffness_n_m_rad = 1e5;
+  p.friction_axial = 0.1;
+  p.friction_circumferential = 0.15;
+  p.seat_force_n = 2e3;
+  p.offset_L = Vec3<double>(0.01, 2e-5, -1e-5);
+  p.axis_L = Vec3<double>(1, 1e-3, 0).normalized();
+  p.slip_velocity_m_s = 1.0;
+  p.smoothing_m = 2e-5;
+  p.grooves_turn = true;
+  p.twist.k_origin_rad_m = 1.0;
+  p.twist.k_muzzle_rad_m = 2.0;
+  p.twist.muzzle_x_m = 5.0;
+  BoreSpec bent;
+  bent.present = true;
+  bent.radius_m = 0.06;
+  bent.muzzle_x_m = 5.0;
+  bent.profile_x_m = {0.0, 2.0, 5.0};
+  bent.profile_y_m = {0.0, 1e-4, -5e-5};
+  bent.profile_z_m = {0.0, -2e-5, 3e-5};
+  bent.motion_t_s = {0.0, 1.0};
+  bent.motion_y_m = {0.0, 1e-3};
+  bent.motion_z_m = {0.0, -1e-3};
+  bent.motion_pitch_rad = {0.0, 1e-4};
+  bent.motion_yaw_rad = {0.0, 2e-4};
+  const BandContact band(p, std::make_shared<RigidBore>(bent));
+  PressureSpec ps;
+  ps.curve = PressureSpec::Curve::kTable;
+  ps.against = PressureSpec::Against::kTravel;
+  ps.area_m2 = 0.01;
+  ps.table_x = {0.0, 3.0};
+  ps.table_p_pa = {1e8, 3e8};
+  const BasePressure pressure(ps, 0, Vec3<double>(-0.1, 0, 0), 0.0, 5.0);
+  TwistLaw twist = p.twist;
+  const RiflingCoupling rifling("driving", 0, Vec3<double>(0.02, 0, 0), twist, 1e2, 5.0, 0.02);
+  for (int trial = 0; trial < 20; ++trial) {
+    // Offsets straddling contact (clearance 0.2 mm ± 60 µm), travel in the bore, spinning.
+    const double r = 2e-4 + 6e-5 * u(rng), a = 3.0 * u(rng);
+    const NodeKinematics<double> x = At(Vec3<double>(2.5 + u(rng), r * std::cos(a), r * std::sin(a)),
+                                        Vec3<double>(300 + 100 * u(rng), 0.5 * u(rng), 0.5 * u(rng)),
+                                        QuatFromRotationVector(Vec3<double>(3 * u(rng), 2e-3 * u(rng), 2e-3 * u(rng))) * (1 + 1e-3 * u(rng)),
+                                        Vec3<double>(500 * u(rng), 2 * u(rng), 2 * u(rng)));
+    ExpectExactJacobian(band, x, 0.3 + 0.2 * u(rng));
+    ExpectExactJacobian(pressure, x, 0.0);
+    ExpectExactJacobian(rifling, x, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace shotdyn
