@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -11,10 +12,12 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <utility>
 
+#include "lib/io/csv_table.h"
 #include "lib/io/number_text.h"
 
 namespace shotdyn {
@@ -225,6 +228,14 @@ class Table {
     return text->get();
   }
 
+  [[nodiscard]] std::optional<bool> OptionalBool(std::string_view key) const {
+    const toml::node* node = Find(key);
+    if (node == nullptr) return std::nullopt;
+    const auto* flag = node->as_boolean();
+    if (flag == nullptr) Fail(key, "expected true or false, got " + Describe(*node));
+    return flag->get();
+  }
+
   /// An array of finite numbers, each passing `ok`; `count` fixes its length.
   [[nodiscard]] std::optional<std::vector<double>> OptionalNumbers(std::string_view key,
                                                                    std::string_view element_expectation,
@@ -352,24 +363,55 @@ std::string Range(double lo, double hi, char open, char close) {
   return std::string(1, open) + FormatDouble(lo) + ", " + FormatDouble(hi) + std::string(1, close);
 }
 
+/// A position in G to 12 significant digits: base_x + length is often 0.30000000000000004,
+/// which says nothing more to the reader of a message than 0.3.
+std::string Station(double x_m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", x_m);
+  return text;
+}
+
+std::string StationRange(double lo, double hi, char open, char close) {
+  return std::string(1, open) + Station(lo) + ", " + Station(hi) + std::string(1, close);
+}
+
 /// Nearest node of the uniform mesh to station `x_m`.
 int NearestNode(const PartSpec& part, double x_m) {
   const double position = std::round(x_m / PartLength(part) * part.elements);
   return std::clamp(static_cast<int>(position), 0, part.elements);
 }
 
+/// The part called `name`, given at `key`; fails with a did-you-mean when there is none.
+const PartSpec& PartCalled(const Table& t, std::string_view key, const std::string& name,
+                           const std::vector<PartSpec>& parts) {
+  const auto found = std::find_if(parts.begin(), parts.end(), [&](const PartSpec& p) { return p.name == name; });
+  if (found != parts.end()) return *found;
+  const std::vector<std::string_view> names = PartNames(parts);
+  std::string message = "no part named " + Quoted(name, '"');
+  if (const auto best = Closest(name, names)) message += "; did you mean " + Quoted(*best, '"') + "?";
+  message += " (parts: " + JoinQuoted(names, '"') + ")";
+  t.Fail(key, std::move(message));
+}
+
+/// The part named at `key`, the first part when the key is absent.
+const PartSpec& PartOrFirst(const Table& t, std::string_view key, const std::vector<PartSpec>& parts) {
+  const auto name = t.OptionalString(key, "the name of a part");
+  return name ? PartCalled(t, key, *name, parts) : parts.front();
+}
+
+/// The part named at `key`, which is required.
+const PartSpec& RequiredPart(const Table& t, std::string_view key, const std::vector<PartSpec>& parts) {
+  const std::string expectation = "the name of one of the parts " + JoinQuoted(PartNames(parts), '"');
+  const auto name = t.OptionalString(key, expectation);
+  if (!name) t.FailMissing(key, expectation);
+  return PartCalled(t, key, *name, parts);
+}
+
 NodeRef ReadNodeRef(const Table& t, const std::vector<PartSpec>& parts) {
   const std::vector<std::string_view> names = PartNames(parts);
   const PartSpec* part = nullptr;
   if (const auto name = t.OptionalString("part", "the name of a part")) {
-    const auto found = std::find_if(parts.begin(), parts.end(), [&](const PartSpec& p) { return p.name == *name; });
-    if (found == parts.end()) {
-      std::string message = "no part named " + Quoted(*name, '"');
-      if (const auto best = Closest(*name, names)) message += "; did you mean " + Quoted(*best, '"') + "?";
-      message += " (parts: " + JoinQuoted(names, '"') + ")";
-      t.Fail("part", std::move(message));
-    }
-    part = &*found;
+    part = &PartCalled(t, "part", *name, parts);
   } else if (parts.size() == 1) {
     part = &parts.front();
   } else {
@@ -492,6 +534,9 @@ PartSpec ReadPart(const Table& t) {
   if (!name) t.FailMissing("name", "a non-empty string (the part's name)");
   if (name->empty()) t.Fail("name", "expected a non-empty string (the part's name), got an empty string");
   p.name = *name;
+  p.model = t.Choice<PartSpec::Model>(
+      "model", {{"flexible", PartSpec::Model::kFlexible}, {"rigid", PartSpec::Model::kRigid}},
+      PartSpec::Model::kFlexible);
   p.elements = static_cast<int>(t.Integer("elements", 1, kMaxElements,
                                           "an integer in 1.." + std::to_string(kMaxElements) + " (number of elements)"));
   p.base_x_m = t.NumberOr("base_x", 0.0, "a finite number [m]", kAnyFinite);
@@ -645,6 +690,302 @@ OutputSpec ReadOutput(const Table& t, const std::vector<PartSpec>& parts, double
   return output;
 }
 
+// ---------------------------------------------------------------------------
+// Bore, rifling, loads, bands, interfaces
+
+namespace fs = std::filesystem;
+
+/// `text` (a path written in the case) resolved against the case file's folder.
+std::string ResolvePath(const fs::path& case_dir, const std::string& text) {
+  fs::path path(text);
+  if (path.is_relative() && !case_dir.empty()) path = case_dir / path;
+  return path.lexically_normal().string();
+}
+
+/// The CSV path at `key`, resolved; nothing when the key is absent.
+std::optional<std::string> OptionalCsvPath(const Table& t, std::string_view key, const fs::path& case_dir) {
+  const char* const kExpectation = "a non-empty string (path of a CSV file, relative to the case file's folder)";
+  const auto text = t.OptionalString(key, kExpectation);
+  if (!text) return std::nullopt;
+  if (text->empty()) t.Fail(key, std::string("expected ") + kExpectation + ", got an empty string");
+  return ResolvePath(case_dir, *text);
+}
+
+/// Reads the CSV at `path` (given at `key`) with the named columns required. A CSV
+/// error is reported at the key, with the CSV's own file, line and column after it:
+/// "case.toml:12: key 'pressure.table': pressure.csv:7: column 'p': ...".
+CsvTable ReadCsvAt(const Table& t, std::string_view key, const std::string& path,
+                   const std::vector<std::string>& columns) {
+  CsvTableRules rules;
+  rules.required_columns = columns;
+  // The independent column is checked by name (RequireIncreasingColumn), whatever its position.
+  rules.first_column_strictly_increasing = false;
+  try {
+    return ReadCsvTable(path, rules);
+  } catch (const InputError& error) {
+    t.Fail(key, error.what());
+  }
+}
+
+[[noreturn]] void FailCsvCell(const Table& t, std::string_view key, const CsvTable& csv, std::size_t row,
+                              std::string_view column, const std::string& message) {
+  t.Fail(key, InputError(csv.source, "", csv.row_lines[row], "column " + Quoted(column) + ": " + message).what());
+}
+
+void RequireIncreasingColumn(const Table& t, std::string_view key, const CsvTable& csv, std::string_view column) {
+  const std::vector<double>& values = csv.Column(column);
+  for (std::size_t i = 1; i < values.size(); ++i) {
+    if (!(values[i] > values[i - 1])) {
+      FailCsvCell(t, key, csv, i, column,
+                  "expected strictly increasing values, got " + FormatDouble(values[i]) + " after " +
+                      FormatDouble(values[i - 1]) + " (line " + std::to_string(csv.row_lines[i - 1]) + ")");
+    }
+  }
+}
+
+BoreSpec ReadBore(const Table& t, const fs::path& case_dir) {
+  BoreSpec bore;
+  bore.present = true;
+  bore.radius_m = t.Number("radius", "a positive number [m] (half the calibre)", kPositive);
+  bore.origin_x_m = t.NumberOr("origin_x", 0.0, "a finite number [m]", kAnyFinite);
+  const double origin_x_m = bore.origin_x_m;
+  bore.muzzle_x_m = t.Number("muzzle_x", "a number [m] greater than origin_x = " + FormatDouble(origin_x_m),
+                             [&](double v) { return v > origin_x_m; });
+  if (auto path = OptionalCsvPath(t, "profile", case_dir)) {
+    bore.profile_file = std::move(*path);
+    const CsvTable csv = ReadCsvAt(t, "profile", bore.profile_file, {"x", "y", "z"});
+    RequireIncreasingColumn(t, "profile", csv, "x");
+    bore.profile_x_m = csv.Column("x");
+    bore.profile_y_m = csv.Column("y");
+    bore.profile_z_m = csv.Column("z");
+  }
+  if (const auto motion = t.OptionalTable("motion", {"table", "pivot_x"})) {
+    auto path = OptionalCsvPath(*motion, "table", case_dir);
+    if (!path) motion->FailMissing("table", "a CSV file with columns t, y, z, pitch, yaw");
+    bore.motion_file = std::move(*path);
+    const CsvTable csv = ReadCsvAt(*motion, "table", bore.motion_file, {"t", "y", "z", "pitch", "yaw"});
+    RequireIncreasingColumn(*motion, "table", csv, "t");
+    bore.motion_t_s = csv.Column("t");
+    bore.motion_y_m = csv.Column("y");
+    bore.motion_z_m = csv.Column("z");
+    bore.motion_pitch_rad = csv.Column("pitch");
+    bore.motion_yaw_rad = csv.Column("yaw");
+    bore.motion_pivot_x_m = motion->NumberOr("pivot_x", bore.origin_x_m, "a finite number [m]", kAnyFinite);
+  }
+  return bore;
+}
+
+RiflingSpec ReadRifling(const Table& t, const std::vector<BandSpec>& bands) {
+  RiflingSpec rifling;
+  rifling.type = t.Choice<RiflingSpec::Type>("type",
+                                             {{"smooth", RiflingSpec::Type::kSmooth},
+                                              {"engraved", RiflingSpec::Type::kEngraved},
+                                              {"slipping", RiflingSpec::Type::kSlipping}},
+                                             RiflingSpec::Type::kSmooth);
+  if (rifling.type == RiflingSpec::Type::kSmooth) {
+    for (auto key : {"twist", "twist_start", "band", "coupling_time"}) {
+      t.Reject(key, "with type = \"smooth\" (the default); it applies only to a rifled bore");
+    }
+    return rifling;
+  }
+  rifling.twist_calibres = t.Number("twist", "a positive number [calibres per turn]", kPositive);
+  rifling.twist_start_calibres = t.NumberOr(
+      "twist_start", 0.0, "a non-negative number [calibres per turn] (0 = constant twist)", kNonNegative);
+  std::vector<std::string_view> names;
+  for (const BandSpec& band : bands) names.emplace_back(band.name);
+  if (bands.empty()) {
+    t.Fail(t.Has("band") ? "band" : "type",
+           "a rifled bore needs a [[band]] to engage the rifling; the case has no [[band]] tables");
+  }
+  if (const auto name = t.OptionalString("band", "the name of a band")) {
+    if (std::find(names.begin(), names.end(), *name) == names.end()) {
+      std::string message = "no band named " + Quoted(*name, '"');
+      if (const auto best = Closest(*name, names)) message += "; did you mean " + Quoted(*best, '"') + "?";
+      message += " (bands: " + JoinQuoted(names, '"') + ")";
+      t.Fail("band", std::move(message));
+    }
+    rifling.band = *name;
+  } else if (bands.size() == 1) {
+    rifling.band = bands.front().name;
+  } else {
+    t.FailMissing("band", "the name of the band that engages the rifling, one of " + JoinQuoted(names, '"') +
+                              " (required when the case has several bands)");
+  }
+  if (rifling.type == RiflingSpec::Type::kEngraved) {
+    rifling.coupling_time_s = t.NumberOr("coupling_time", rifling.coupling_time_s, "a positive number [s]", kPositive);
+  } else {
+    t.Reject("coupling_time", "unless type = \"engraved\"");
+  }
+  return rifling;
+}
+
+PressureSpec ReadPressure(const Table& t, const std::vector<PartSpec>& parts, const BoreSpec& bore,
+                          const fs::path& case_dir) {
+  PressureSpec pressure;
+  pressure.curve = t.Choice<PressureSpec::Curve>(
+      "curve", {{"built-in", PressureSpec::Curve::kBuiltIn}, {"table", PressureSpec::Curve::kTable}}, std::nullopt);
+  pressure.part = PartOrFirst(t, "part", parts).name;
+  if (bore.present) {
+    pressure.area_m2 = t.NumberOr("area", std::numbers::pi * bore.radius_m * bore.radius_m,
+                                  "a positive number [m^2]", kPositive);
+  } else {
+    pressure.area_m2 = t.Number("area", "a positive number [m^2] (required without a [bore]; with one the default is pi r_bore^2)",
+                                kPositive);
+  }
+  const char* const kBuiltInOnly = "unless curve = \"built-in\"";
+  const char* const kTableOnly = "unless curve = \"table\"";
+  if (pressure.curve == PressureSpec::Curve::kBuiltIn) {
+    for (auto key : {"table", "against"}) t.Reject(key, kTableOnly);
+    pressure.peak_pa = t.Number("peak", "a positive number [Pa]", kPositive);
+    pressure.time_to_peak_s = t.Number("time_to_peak", "a positive number [s]", kPositive);
+    const double peak_pa = pressure.peak_pa;
+    pressure.shot_start_pa = t.NumberOr("shot_start", 0.0,
+                                        "a number in " + Range(0.0, peak_pa, '[', ']') + " [Pa] (0 up to peak)",
+                                        [&](double v) { return v >= 0.0 && v <= peak_pa; });
+    pressure.exponent = t.NumberOr("exponent", pressure.exponent, "a number >= 1", [](double v) { return v >= 1.0; });
+    return pressure;
+  }
+  for (auto key : {"peak", "time_to_peak", "shot_start", "exponent"}) t.Reject(key, kBuiltInOnly);
+  pressure.against = t.Choice<PressureSpec::Against>(
+      "against", {{"time", PressureSpec::Against::kTime}, {"travel", PressureSpec::Against::kTravel}},
+      PressureSpec::Against::kTime);
+  const std::string first = pressure.against == PressureSpec::Against::kTime ? "t" : "travel";
+  auto path = OptionalCsvPath(t, "table", case_dir);
+  if (!path) t.FailMissing("table", "a CSV file with columns " + first + ", p");
+  pressure.table_file = std::move(*path);
+  const CsvTable csv = ReadCsvAt(t, "table", pressure.table_file, {first, "p"});
+  RequireIncreasingColumn(t, "table", csv, first);
+  const std::vector<double>& p = csv.Column("p");
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p[i] < 0.0) FailCsvCell(t, "table", csv, i, "p", "expected a non-negative pressure [Pa], got " + FormatDouble(p[i]));
+  }
+  pressure.table_x = csv.Column(first);
+  pressure.table_p_pa = p;
+  return pressure;
+}
+
+DistributedForceSpec ReadDistributedForce(const Table& t, const std::vector<PartSpec>& parts) {
+  DistributedForceSpec force;
+  force.part = PartOrFirst(t, "part", parts).name;
+  force.force_per_length_n_m = t.Number("force_per_length", "a finite number [N/m]", kAnyFinite);
+  if (t.Has("table_t") || t.Has("table_scale")) {
+    force.table_t_s = t.Numbers("table_t", "times [s]", kAnyFinite);
+    force.table_scale = t.Numbers("table_scale", "scale factors", kAnyFinite);
+    if (force.table_t_s.empty()) t.Fail("table_t", "expected at least 1 point, got an empty array");
+    if (force.table_scale.size() != force.table_t_s.size()) {
+      t.Fail("table_scale", "expected " + std::to_string(force.table_t_s.size()) +
+                                " scale factors (one per time in 'table_t'), got " +
+                                std::to_string(force.table_scale.size()));
+    }
+    RequireStrictlyIncreasing(t, "table_t", force.table_t_s, "times");
+  }
+  return force;
+}
+
+BandSpec ReadBand(const Table& t, const std::vector<PartSpec>& parts, const BoreSpec& bore) {
+  BandSpec band;
+  const auto name = t.OptionalString("name", "a non-empty string (the band's name)");
+  if (!name) t.FailMissing("name", "a non-empty string (the band's name)");
+  if (name->empty()) t.Fail("name", "expected a non-empty string (the band's name), got an empty string");
+  band.name = *name;
+  const PartSpec& part = PartOrFirst(t, "part", parts);
+  band.part = part.name;
+  const double length_m = PartLength(part);
+  const double slack = kStationTolerance * length_m;
+  band.station_m = t.Number("x", "a station in " + Range(0.0, length_m, '[', ']') + " m along part " + Quoted(part.name, '"'),
+                            [&](double v) { return v >= -slack && v <= length_m + slack; });
+  band.width_m = t.Number("width", "a positive number [m]", kPositive);
+
+  const double r = bore.radius_m;
+  const bool has_clearance = t.Has("clearance");
+  const bool has_radius = t.Has("radius");
+  if (has_clearance && has_radius) t.Fail("radius", "give either 'clearance' or 'radius', not both");
+  if (has_clearance) {
+    band.clearance_m = t.Number("clearance",
+                                "a number in " + Range(-r, r, '(', ')') + " [m] (|clearance| below the bore radius " +
+                                    FormatDouble(r) + " m; < 0 is an interference fit)",
+                                [&](double v) { return std::abs(v) < r; });
+    band.band_radius_m = r - band.clearance_m;
+  } else if (has_radius) {
+    band.band_radius_m = t.Number("radius",
+                                  "a number in " + Range(0.0, 2.0 * r, '(', ')') +
+                                      " [m] (the band radius; clearance = bore radius " + FormatDouble(r) +
+                                      " m - radius, |clearance| below the bore radius)",
+                                  [&](double v) { return v > 0.0 && v < 2.0 * r; });
+    band.clearance_m = r - band.band_radius_m;
+  } else {
+    t.FailMissing("clearance", "either 'clearance' (radial clearance [m], in " + Range(-r, r, '(', ')') +
+                                   ") or 'radius' (band radius [m], in " + Range(0.0, 2.0 * r, '(', ')') + ")");
+  }
+  band.stiffness = t.Number("stiffness", "a positive number [N/m^n] (k in F = k (e - c)^n)", kPositive);
+  band.exponent = t.NumberOr("exponent", band.exponent, "a number >= 1", [](double v) { return v >= 1.0; });
+  band.damping_n_s_m = t.NumberOr("damping", 0.0, "a non-negative number [N s/m]", kNonNegative);
+  band.tilt_stiffness_n_m_rad = t.NumberOr("tilt_stiffness", 0.0, "a non-negative number [N m/rad]", kNonNegative);
+  band.friction = t.NumberOr("friction", 0.0, "a non-negative number (friction coefficient)", kNonNegative);
+  band.friction_circumferential = t.NumberOr("friction_circumferential", band.friction,
+                                             "a non-negative number (friction coefficient)", kNonNegative);
+  band.seat_force_n = t.NumberOr("seat_force", 0.0, "a non-negative number [N]", kNonNegative);
+  if (const auto tilt = t.OptionalNumbers("tilt", "[about y_L, about z_L] in rad", kAnyFinite, 2)) {
+    band.tilt_y_rad = (*tilt)[0];
+    band.tilt_z_rad = (*tilt)[1];
+  }
+  if (const auto offset = t.OptionalNumbers("offset", "[y, z] in m", kAnyFinite, 2)) {
+    band.offset_y_m = (*offset)[0];
+    band.offset_z_m = (*offset)[1];
+  }
+  band.smoothing_m = t.NumberOr("smoothing", band.smoothing_m, "a positive number [m]", kPositive);
+  band.slip_velocity_m_s = t.NumberOr("slip_velocity", band.slip_velocity_m_s, "a positive number [m/s]", kPositive);
+  return band;
+}
+
+void RequireUniqueBandNames(const std::vector<Table>& tables, const std::vector<BandSpec>& bands) {
+  for (std::size_t i = 0; i < bands.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (bands[i].name == bands[j].name) {
+        tables[i].Fail("name", "duplicate band name " + Quoted(bands[i].name, '"') + " (also the name of band[" +
+                                   std::to_string(j) + "]); band names must be unique");
+      }
+    }
+  }
+}
+
+InterfaceSpec ReadInterface(const Table& t, const std::vector<PartSpec>& parts) {
+  InterfaceSpec coupling;
+  const PartSpec& outer = RequiredPart(t, "outer", parts);
+  const PartSpec& inner = RequiredPart(t, "inner", parts);
+  coupling.outer = outer.name;
+  coupling.inner = inner.name;
+  if (outer.name == inner.name) {
+    t.Fail("inner", "expected a part other than the outer part " + Quoted(outer.name, '"') +
+                        ", got the same part (an interface joins two different parts)");
+  }
+  const double outer_end_m = outer.base_x_m + PartLength(outer);
+  const double inner_end_m = inner.base_x_m + PartLength(inner);
+  const double from_m = std::max(outer.base_x_m, inner.base_x_m);
+  const double to_m = std::min(outer_end_m, inner_end_m);
+  if (!(to_m > from_m)) {
+    t.Fail("inner", "parts " + Quoted(outer.name, '"') + " (x_G in " + StationRange(outer.base_x_m, outer_end_m, '[', ']') +
+                        " m) and " + Quoted(inner.name, '"') + " (x_G in " + StationRange(inner.base_x_m, inner_end_m, '[', ']') +
+                        " m) do not overlap: an interface joins two parts over their common length");
+  }
+  const double slack = kStationTolerance * std::max({std::abs(from_m), std::abs(to_m), to_m - from_m});
+  const std::string within = " m in G, within both parts (their overlap " + StationRange(from_m, to_m, '[', ']') + " m)";
+  coupling.from_x_m = t.NumberOr("from_x", from_m, "a number in " + StationRange(from_m, to_m, '[', ')') + within,
+                                  [&](double v) { return v >= from_m - slack && v < to_m; });
+  const double start_m = coupling.from_x_m;
+  coupling.to_x_m = t.NumberOr("to_x", to_m,
+                                "a number in " + StationRange(start_m, to_m, '(', ']') + within + ", greater than from_x",
+                                [&](double v) { return v > start_m && v <= to_m + slack; });
+  coupling.radial_stiffness =
+      t.Number("radial_stiffness", "a positive number [N/m per m] (k' in F = k' l |Δ|^n)", kPositive);
+  coupling.exponent = t.NumberOr("exponent", coupling.exponent, "a number >= 1", [](double v) { return v >= 1.0; });
+  coupling.axial_stiffness = t.NumberOr("axial_stiffness", 0.0, "a non-negative number [N/m per m]", kNonNegative);
+  coupling.torsional_stiffness =
+      t.NumberOr("torsional_stiffness", 0.0, "a non-negative number [N m/rad per m]", kNonNegative);
+  coupling.damping_time_s = t.NumberOr("damping_time", 0.0, "a non-negative number [s]", kNonNegative);
+  return coupling;
+}
+
 void RequireUniquePartNames(const std::vector<Table>& tables, const std::vector<PartSpec>& parts) {
   for (std::size_t i = 0; i < parts.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
@@ -656,18 +997,26 @@ void RequireUniquePartNames(const std::vector<Table>& tables, const std::vector<
   }
 }
 
-CaseSpec ReadCase(const toml::table& document, const std::string& file, const std::vector<std::string>& solver_names) {
+CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs::path& case_dir,
+                  const std::vector<std::string>& solver_names) {
   const Table root(file, document, "",
                    {"title", "description", "run", "solver", "part", "pin", "spin_drive", "nodal_force", "initial",
-                    "output"},
+                    "output", "bore", "pressure", "distributed_force", "band", "interface", "gravity"},
                    0);
   CaseSpec spec;
   spec.source = file;
   spec.title = root.OptionalString("title", "a string").value_or("");
   spec.description = root.OptionalString("description", "a string").value_or("");
 
-  const Table run = root.TableOrEmpty("run", {"t_end", "solver", "spin_reference"});
+  const Table run =
+      root.TableOrEmpty("run", {"t_end", "solver", "spin_reference", "stop_at_shot_exit", "after_exit"});
   spec.run.t_end_s = run.Number("t_end", "a positive number [s] (the end time)", kPositive);
+  spec.run.stop_at_shot_exit = run.OptionalBool("stop_at_shot_exit").value_or(spec.run.stop_at_shot_exit);
+  if (spec.run.stop_at_shot_exit) {
+    spec.run.after_exit_s = run.NumberOr("after_exit", 0.0, "a non-negative number [s]", kNonNegative);
+  } else {
+    run.Reject("after_exit", "with stop_at_shot_exit = false");
+  }
   std::vector<std::string_view> solvers(solver_names.begin(), solver_names.end());
   const std::string solver_expectation =
       solvers.empty() ? std::string("a solver name (none are registered)") : "one of " + JoinQuoted(solvers, '"');
@@ -688,13 +1037,48 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const st
                  "max_steps", "initial_step", "max_step"}));
 
   const std::vector<Table> part_tables =
-      root.Tables("part", {"name", "elements", "base_x", "material", "section", "bow", "damping"});
+      root.Tables("part", {"name", "model", "elements", "base_x", "material", "section", "bow", "damping"});
   if (part_tables.empty()) {
     if (root.Has("part")) root.Fail("part", "expected at least one [[part]] table, got an empty array");
     root.FailMissing("part", "at least one [[part]] table");
   }
   for (const Table& table : part_tables) spec.parts.push_back(ReadPart(table));
   RequireUniquePartNames(part_tables, spec.parts);
+
+  const auto bore = root.OptionalTable("bore", {"radius", "origin_x", "muzzle_x", "profile", "motion", "rifling"});
+  if (bore) spec.bore = ReadBore(*bore, case_dir);
+  const std::vector<Table> band_tables =
+      root.Tables("band", {"name", "part", "x", "width", "clearance", "radius", "stiffness", "exponent", "damping",
+                           "tilt_stiffness", "friction", "friction_circumferential", "seat_force", "tilt", "offset",
+                           "smoothing", "slip_velocity"});
+  if (!band_tables.empty() && !spec.bore.present) {
+    Fail(file, band_tables.front().path(), band_tables.front().line(),
+         "a band needs a [bore] to bear on; add a [bore] table (radius, muzzle_x)");
+  }
+  for (const Table& t : band_tables) spec.bands.push_back(ReadBand(t, spec.parts, spec.bore));
+  RequireUniqueBandNames(band_tables, spec.bands);
+  if (bore) {
+    if (const auto rifling = bore->OptionalTable("rifling", {"type", "twist", "twist_start", "band", "coupling_time"})) {
+      spec.rifling = ReadRifling(*rifling, spec.bands);
+    }
+  }
+  if (const auto pressure = root.OptionalTable(
+          "pressure", {"curve", "part", "area", "peak", "time_to_peak", "shot_start", "exponent", "table", "against"})) {
+    spec.pressure = ReadPressure(*pressure, spec.parts, spec.bore, case_dir);
+  }
+  for (const Table& t : root.Tables("distributed_force", {"part", "force_per_length", "table_t", "table_scale"})) {
+    spec.distributed_forces.push_back(ReadDistributedForce(t, spec.parts));
+  }
+  for (const Table& t : root.Tables("interface", {"outer", "inner", "from_x", "to_x", "radial_stiffness", "exponent",
+                                                  "axial_stiffness", "torsional_stiffness", "damping_time"})) {
+    spec.interfaces.push_back(ReadInterface(t, spec.parts));
+  }
+  if (const auto gravity = root.OptionalTable("gravity", {"acceleration"})) {
+    const std::vector<double> g = gravity->Numbers("acceleration", "[gx, gy, gz] in m/s^2", kAnyFinite, 3);
+    spec.gravity.gx = g[0];
+    spec.gravity.gy = g[1];
+    spec.gravity.gz = g[2];
+  }
 
   for (const Table& t : root.Tables("pin", NodeRefKeysPlus({"mode", "method", "stiffness", "damping"}))) {
     spec.pins.push_back(ReadPin(t, spec.parts));
@@ -724,17 +1108,22 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const st
   return spec;
 }
 
-}  // namespace
-
-CaseSpec ReadCaseString(std::string_view toml_text, const std::string& source_name,
-                        const std::vector<std::string>& solver_names) {
+CaseSpec ReadCaseText(std::string_view toml_text, const std::string& source_name, const fs::path& case_dir,
+                      const std::vector<std::string>& solver_names) {
   toml::table document;
   try {
     document = toml::parse(toml_text, std::string_view(source_name));
   } catch (const toml::parse_error& error) {
     throw InputError(source_name, "", LineOf(error.source()), "invalid TOML: " + std::string(error.description()));
   }
-  return ReadCase(document, source_name, solver_names);
+  return ReadCase(document, source_name, case_dir, solver_names);
+}
+
+}  // namespace
+
+CaseSpec ReadCaseString(std::string_view toml_text, const std::string& source_name,
+                        const std::vector<std::string>& solver_names) {
+  return ReadCaseText(toml_text, source_name, fs::path(), solver_names);
 }
 
 CaseSpec ReadCaseFile(const std::string& path, const std::vector<std::string>& solver_names) {
@@ -745,7 +1134,7 @@ CaseSpec ReadCaseFile(const std::string& path, const std::vector<std::string>& s
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path, "", 0, "cannot read the case file: " + std::string(std::strerror(errno)));
-  return ReadCaseString(text.str(), path, solver_names);
+  return ReadCaseText(text.str(), path, fs::path(path).parent_path(), solver_names);
 }
 
 }  // namespace shotdyn

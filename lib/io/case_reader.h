@@ -14,7 +14,20 @@
 // `run.spin_reference` = first part, the node of the first spin drive on it
 // (else node 0); [solver] options = the SolverOptions defaults. A NodeRef given
 // by `x` is resolved to the nearest node (round(x / length · elements)) and keeps
-// both `x_m` and `node`.
+// both `x_m` and `node`. `part.model` = flexible; `run.stop_at_shot_exit` = true
+// (kept without a bore), `run.after_exit` = 0; `bore.origin_x` = 0,
+// `bore.motion.pivot_x` = origin_x, rifling smooth, `rifling.band` = the only band,
+// `coupling_time` = 1e-6 s; pressure, band and distributed-force `part` = the first
+// part, `pressure.area` = π r_bore² (required without a bore); a band's clearance
+// and radius each from the other (radius = r_bore − c), `friction_circumferential`
+// = `friction`; an interface's `from_x` / `to_x` = the overlap of its two parts'
+// extents [base_x, base_x + length].
+//
+// CSV tables (`bore.profile`, `bore.motion.table`, `pressure.table`) are read here
+// with ReadCsvTable (lib/io/csv_table.h); a relative path is resolved against the
+// case file's folder (the current directory for ReadCaseString) and the resolved
+// path is stored. A CSV error becomes an InputError at the case key, its message
+// carrying the CSV's own file, line and column.
 
 #include <string>
 #include <string_view>

@@ -2,7 +2,12 @@
 // get their documented defaults, and errors name file, key and line.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -13,7 +18,8 @@ namespace shotdyn {
 namespace {
 
 const std::vector<std::string> kSolvers = {"ida-klu", "ida-dense"};
-const std::string kFullCase = std::string(SHOTDYN_TEST_DATA_DIR) + "/cases/good/full.toml";
+const std::string kGoodCases = std::string(SHOTDYN_TEST_DATA_DIR) + "/cases/good";
+const std::string kFullCase = kGoodCases + "/full.toml";
 
 // One part, only required keys.
 constexpr const char* kMinimal = R"(
@@ -96,7 +102,9 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
 
   const PartSpec& sabot = spec.parts[1];
   EXPECT_EQ(sabot.name, "sabot");
-  EXPECT_EQ(sabot.base_x_m, 0.5);
+  EXPECT_EQ(sabot.base_x_m, 0.3);
+  EXPECT_EQ(body.model, PartSpec::Model::kFlexible);
+  EXPECT_EQ(sabot.model, PartSpec::Model::kRigid);
   EXPECT_EQ(sabot.material.shear_modulus_pa, 2.6e10);  // G given directly
   EXPECT_EQ(sabot.bow.shape, BowSpec::Shape::kHalfSine);
   EXPECT_EQ(sabot.bow.amplitude_y_m, 2e-5);
@@ -147,6 +155,107 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
   EXPECT_EQ(spec.output.history_nodes[2].node, 10);
   EXPECT_EQ(spec.output.history_nodes[3].x_m, 0.5);
   EXPECT_EQ(spec.output.history_nodes[3].node, 40);
+
+  EXPECT_TRUE(spec.run.stop_at_shot_exit);
+  EXPECT_EQ(spec.run.after_exit_s, 1e-3);
+
+  const BoreSpec& bore = spec.bore;
+  EXPECT_TRUE(bore.present);
+  EXPECT_EQ(bore.radius_m, 0.0201);
+  EXPECT_EQ(bore.origin_x_m, -0.1);
+  EXPECT_EQ(bore.muzzle_x_m, 4.5);
+  EXPECT_EQ(bore.profile_file, kGoodCases + "/bore_profile.csv");  // resolved against the case file's folder
+  EXPECT_EQ(bore.profile_x_m, (std::vector<double>{-0.1, 2.0, 4.5}));
+  EXPECT_EQ(bore.profile_y_m, (std::vector<double>{0.0, -1e-4, -3e-4}));
+  EXPECT_EQ(bore.profile_z_m, (std::vector<double>{0.0, 2e-5, 0.0}));
+  EXPECT_EQ(bore.motion_file, kGoodCases + "/bore_motion.csv");
+  EXPECT_EQ(bore.motion_t_s, (std::vector<double>{0.0, 0.005, 0.01}));
+  EXPECT_EQ(bore.motion_y_m, (std::vector<double>{0.0, 1e-5, 3e-5}));
+  EXPECT_EQ(bore.motion_z_m, (std::vector<double>{0.0, 0.0, -1e-5}));
+  EXPECT_EQ(bore.motion_pitch_rad, (std::vector<double>{0.0, 2e-4, 5e-4}));
+  EXPECT_EQ(bore.motion_yaw_rad, (std::vector<double>{0.0, -1e-4, -2e-4}));
+  EXPECT_EQ(bore.motion_pivot_x_m, 1.2);
+
+  EXPECT_EQ(spec.rifling.type, RiflingSpec::Type::kEngraved);
+  EXPECT_EQ(spec.rifling.twist_calibres, 25.0);
+  EXPECT_EQ(spec.rifling.twist_start_calibres, 50.0);
+  EXPECT_EQ(spec.rifling.band, "driving");
+  EXPECT_EQ(spec.rifling.coupling_time_s, 2e-6);
+
+  const PressureSpec& pressure = spec.pressure;
+  EXPECT_EQ(pressure.curve, PressureSpec::Curve::kBuiltIn);
+  EXPECT_EQ(pressure.part, "body");
+  EXPECT_EQ(pressure.area_m2, 1.2e-3);
+  EXPECT_EQ(pressure.peak_pa, 4e8);
+  EXPECT_EQ(pressure.time_to_peak_s, 2e-3);
+  EXPECT_EQ(pressure.shot_start_pa, 3e7);
+  EXPECT_EQ(pressure.exponent, 3.0);
+  EXPECT_TRUE(pressure.table_file.empty());
+
+  ASSERT_EQ(spec.distributed_forces.size(), 1U);
+  EXPECT_EQ(spec.distributed_forces[0].part, "sabot");
+  EXPECT_EQ(spec.distributed_forces[0].force_per_length_n_m, 1e5);
+  EXPECT_EQ(spec.distributed_forces[0].table_t_s, (std::vector<double>{0.0, 1e-3, 5e-3}));
+  EXPECT_EQ(spec.distributed_forces[0].table_scale, (std::vector<double>{0.0, 1.0, 0.5}));
+
+  ASSERT_EQ(spec.bands.size(), 2U);
+  const BandSpec& driving = spec.bands[0];
+  EXPECT_EQ(driving.name, "driving");
+  EXPECT_EQ(driving.part, "body");
+  EXPECT_EQ(driving.station_m, 0.05);
+  EXPECT_EQ(driving.width_m, 0.01);
+  EXPECT_EQ(driving.clearance_m, -5e-5);
+  EXPECT_EQ(driving.band_radius_m, 0.0201 - -5e-5);  // r_bore − c, same operations
+  EXPECT_EQ(driving.stiffness, 2e9);
+  EXPECT_EQ(driving.exponent, 1.5);
+  EXPECT_EQ(driving.damping_n_s_m, 300.0);
+  EXPECT_EQ(driving.tilt_stiffness_n_m_rad, 4e4);
+  EXPECT_EQ(driving.friction, 0.1);
+  EXPECT_EQ(driving.friction_circumferential, 0.2);
+  EXPECT_EQ(driving.seat_force_n, 1e4);
+  EXPECT_EQ(driving.tilt_y_rad, 1e-3);
+  EXPECT_EQ(driving.tilt_z_rad, 0.0);
+  EXPECT_EQ(driving.offset_y_m, 0.0);
+  EXPECT_EQ(driving.offset_z_m, 2e-5);
+  EXPECT_EQ(driving.smoothing_m, 2e-6);
+  EXPECT_EQ(driving.slip_velocity_m_s, 0.05);
+  const BandSpec& front = spec.bands[1];
+  EXPECT_EQ(front.part, "sabot");
+  EXPECT_EQ(front.band_radius_m, 0.0199);
+  EXPECT_EQ(front.clearance_m, 0.0201 - 0.0199);  // from `radius`
+
+  ASSERT_EQ(spec.interfaces.size(), 1U);
+  const InterfaceSpec& coupling = spec.interfaces[0];
+  EXPECT_EQ(coupling.outer, "sabot");
+  EXPECT_EQ(coupling.inner, "body");
+  EXPECT_EQ(coupling.from_x_m, 0.31);
+  EXPECT_EQ(coupling.to_x_m, 0.39);
+  EXPECT_EQ(coupling.radial_stiffness, 1e10);
+  EXPECT_EQ(coupling.exponent, 1.0);
+  EXPECT_EQ(coupling.axial_stiffness, 5e9);
+  EXPECT_EQ(coupling.torsional_stiffness, 1e5);
+  EXPECT_EQ(coupling.damping_time_s, 1e-6);
+
+  EXPECT_EQ(spec.gravity.gx, 0.0);
+  EXPECT_EQ(spec.gravity.gy, -9.81);
+  EXPECT_EQ(spec.gravity.gz, 0.0);
+}
+
+TEST(CaseReader, PressureTableAgainstTravelWithDefaultPartAndArea) {
+  const CaseSpec spec = ReadCaseFile(kGoodCases + "/pressure_table.toml", kSolvers);
+  const PressureSpec& pressure = spec.pressure;
+  EXPECT_EQ(pressure.curve, PressureSpec::Curve::kTable);
+  EXPECT_EQ(pressure.against, PressureSpec::Against::kTravel);
+  EXPECT_EQ(pressure.part, "shot");
+  EXPECT_EQ(pressure.area_m2, std::numbers::pi * 0.02 * 0.02);  // π r_bore²
+  EXPECT_EQ(pressure.table_file, kGoodCases + "/pressure_travel.csv");
+  EXPECT_EQ(pressure.table_x, (std::vector<double>{0.0, 0.5, 2.0, 4.6}));
+  EXPECT_EQ(pressure.table_p_pa, (std::vector<double>{5e7, 4e8, 2e8, 5e7}));
+  EXPECT_EQ(pressure.peak_pa, 0.0);
+  EXPECT_EQ(spec.rifling.type, RiflingSpec::Type::kSmooth);
+  EXPECT_EQ(spec.bore.origin_x_m, 0.0);
+  EXPECT_TRUE(spec.bore.profile_file.empty());
+  EXPECT_TRUE(spec.bore.motion_file.empty());
 }
 
 TEST(CaseReader, OmittedKeysGetTheirDefaults) {
@@ -176,6 +285,186 @@ TEST(CaseReader, OmittedKeysGetTheirDefaults) {
   EXPECT_EQ(spec.output.history_nodes[0].node, 0);
   EXPECT_EQ(spec.output.history_nodes[1].node, 4);
   EXPECT_EQ(spec.output.history_nodes[2].node, 9);
+
+  EXPECT_EQ(rod.model, PartSpec::Model::kFlexible);
+  EXPECT_FALSE(spec.bore.present);
+  EXPECT_EQ(spec.rifling.type, RiflingSpec::Type::kSmooth);
+  EXPECT_EQ(spec.pressure.curve, PressureSpec::Curve::kNone);
+  EXPECT_TRUE(spec.bands.empty());
+  EXPECT_TRUE(spec.interfaces.empty());
+  EXPECT_TRUE(spec.distributed_forces.empty());
+  EXPECT_EQ(spec.gravity.gy, 0.0);
+  EXPECT_TRUE(spec.run.stop_at_shot_exit);  // kept without a bore; it only acts with one
+  EXPECT_EQ(spec.run.after_exit_s, 0.0);
+}
+
+// A second part, a sabot over the rod's middle: x_G in [0.2, 0.3].
+constexpr const char* kSabot = R"(
+[[part]]
+name = "sabot"
+elements = 4
+base_x = 0.2
+[part.material]
+E = 7e10
+nu = 0.33
+rho = 2700
+[[part.section]]
+length = 0.1
+outer_diameter = 0.04
+inner_diameter = 0.02
+)";
+
+constexpr const char* kBore = "[bore]\nradius = 0.02\nmuzzle_x = 3\n";
+
+TEST(CaseReader, BandDefaults) {
+  const CaseSpec spec = ReadMinimalWith(std::string(kSabot) + kBore +
+                                        "[[band]]\nname = \"b\"\nx = 0.1\nwidth = 0.01\nclearance = 1e-4\n"
+                                        "stiffness = 1e9\nfriction = 0.3\n");
+  ASSERT_EQ(spec.bands.size(), 1U);
+  const BandSpec& band = spec.bands[0];
+  EXPECT_EQ(band.part, "rod");  // the first part, even with several
+  EXPECT_EQ(band.clearance_m, 1e-4);
+  EXPECT_EQ(band.band_radius_m, 0.02 - 1e-4);
+  EXPECT_EQ(band.exponent, 1.0);
+  EXPECT_EQ(band.damping_n_s_m, 0.0);
+  EXPECT_EQ(band.tilt_stiffness_n_m_rad, 0.0);
+  EXPECT_EQ(band.friction_circumferential, 0.3);  // = friction
+  EXPECT_EQ(band.seat_force_n, 0.0);
+  EXPECT_EQ(band.tilt_y_rad, 0.0);
+  EXPECT_EQ(band.offset_z_m, 0.0);
+  EXPECT_EQ(band.smoothing_m, 1e-6);
+  EXPECT_EQ(band.slip_velocity_m_s, 0.1);
+  EXPECT_EQ(spec.bore.origin_x_m, 0.0);
+}
+
+TEST(CaseReader, BandRadiusGivesTheClearanceAndNegativeClearanceIsAnInterference) {
+  const CaseSpec spec = ReadMinimalWith(std::string(kBore) +
+                                        "[[band]]\nname = \"a\"\nx = 0\nwidth = 0.01\nradius = 0.0201\nstiffness = 1\n"
+                                        "[[band]]\nname = \"b\"\nx = 0.5\nwidth = 0.01\nclearance = -1e-4\nstiffness = 1\n");
+  EXPECT_EQ(spec.bands.at(0).band_radius_m, 0.0201);
+  EXPECT_EQ(spec.bands.at(0).clearance_m, 0.02 - 0.0201);
+  EXPECT_LT(spec.bands.at(0).clearance_m, 0.0);
+  EXPECT_EQ(spec.bands.at(1).band_radius_m, 0.02 + 1e-4);
+}
+
+TEST(CaseReader, RiflingBandDefaultsToTheOnlyBandAndCouplingTimeToItsDefault) {
+  const CaseSpec spec = ReadMinimalWith(std::string(kBore) +
+                                        "[bore.rifling]\ntype = \"engraved\"\ntwist = 20\n"
+                                        "[[band]]\nname = \"drive\"\nx = 0.1\nwidth = 0.01\nclearance = 0\nstiffness = 1\n");
+  EXPECT_EQ(spec.rifling.band, "drive");
+  EXPECT_EQ(spec.rifling.twist_start_calibres, 0.0);  // constant twist
+  EXPECT_EQ(spec.rifling.coupling_time_s, 1e-6);
+}
+
+TEST(CaseReader, RiflingBandIsRequiredWithSeveralBands) {
+  const InputError error = ErrorOf([] {
+    (void)ReadMinimalWith(std::string(kBore) +
+                          "[bore.rifling]\ntype = \"slipping\"\ntwist = 20\n"
+                          "[[band]]\nname = \"a\"\nx = 0.1\nwidth = 0.01\nclearance = 0\nstiffness = 1\n"
+                          "[[band]]\nname = \"b\"\nx = 0.4\nwidth = 0.01\nclearance = 0\nstiffness = 1\n");
+  });
+  EXPECT_EQ(error.key(), "bore.rifling.band");
+  EXPECT_EQ(error.expectation(),
+            "missing required key; expected the name of the band that engages the rifling, one of \"a\", \"b\" "
+            "(required when the case has several bands)");
+}
+
+TEST(CaseReader, InterfaceDefaultsToTheOverlapOfItsParts) {
+  const CaseSpec spec =
+      ReadMinimalWith(std::string(kSabot) + "[[interface]]\nouter = \"sabot\"\ninner = \"rod\"\nradial_stiffness = 1e9\n");
+  ASSERT_EQ(spec.interfaces.size(), 1U);
+  const InterfaceSpec& coupling = spec.interfaces[0];
+  EXPECT_EQ(coupling.from_x_m, 0.2);
+  EXPECT_EQ(coupling.to_x_m, 0.2 + 0.1);  // the sabot's front end, base_x + length
+  EXPECT_EQ(coupling.exponent, 1.0);
+  EXPECT_EQ(coupling.axial_stiffness, 0.0);
+  EXPECT_EQ(coupling.torsional_stiffness, 0.0);
+  EXPECT_EQ(coupling.damping_time_s, 0.0);
+}
+
+TEST(CaseReader, InterfaceFromXMustLieWithinBothParts) {
+  const InputError error = ErrorOf([] {
+    (void)ReadMinimalWith(std::string(kSabot) +
+                          "[[interface]]\nouter = \"sabot\"\ninner = \"rod\"\nfrom_x = 0.1\nradial_stiffness = 1e9\n");
+  });
+  EXPECT_EQ(error.key(), "interface[0].from_x");
+  EXPECT_EQ(error.expectation(),
+            "expected a number in [0.2, 0.3) m in G, within both parts (their overlap [0.2, 0.3] m), got 0.1");
+}
+
+TEST(CaseReader, PressureBuiltInDefaultsAndAreaFromTheBore) {
+  const CaseSpec spec = ReadMinimalWith(std::string(kSabot) + kBore +
+                                        "[pressure]\ncurve = \"built-in\"\npeak = 5e8\ntime_to_peak = 3e-3\n");
+  EXPECT_EQ(spec.pressure.part, "rod");
+  EXPECT_EQ(spec.pressure.area_m2, std::numbers::pi * 0.02 * 0.02);
+  EXPECT_EQ(spec.pressure.shot_start_pa, 0.0);
+  EXPECT_EQ(spec.pressure.exponent, 2.0);
+  EXPECT_EQ(spec.pressure.against, PressureSpec::Against::kTime);
+}
+
+TEST(CaseReader, PressureWithoutABoreNeedsItsArea) {
+  const CaseSpec spec = ReadMinimalWith("[pressure]\ncurve = \"built-in\"\npart = \"rod\"\narea = 1e-3\n"
+                                        "peak = 5e8\ntime_to_peak = 3e-3\n");
+  EXPECT_EQ(spec.pressure.area_m2, 1e-3);
+}
+
+TEST(CaseReader, DistributedForceDefaultsToTheFirstPartWithoutScaling) {
+  const CaseSpec spec = ReadMinimalWith(std::string(kSabot) + "[[distributed_force]]\nforce_per_length = -2e4\n");
+  ASSERT_EQ(spec.distributed_forces.size(), 1U);
+  EXPECT_EQ(spec.distributed_forces[0].part, "rod");
+  EXPECT_EQ(spec.distributed_forces[0].force_per_length_n_m, -2e4);
+  EXPECT_TRUE(spec.distributed_forces[0].table_t_s.empty());
+}
+
+TEST(CaseReader, StopAtShotExitCanBeTurnedOffAndThenTakesNoAfterExit) {
+  const std::string text = std::string(kMinimal);
+  const CaseSpec spec =
+      ReadCaseString("[run]\nt_end = 1\nstop_at_shot_exit = false\n" + text.substr(text.find("[[part]]")), "off.toml", kSolvers);
+  EXPECT_FALSE(spec.run.stop_at_shot_exit);
+  const InputError error = ErrorOf([&] {
+    (void)ReadCaseString("[run]\nt_end = 1\nstop_at_shot_exit = false\nafter_exit = 1e-3\n" +
+                             text.substr(text.find("[[part]]")),
+                         "off.toml", kSolvers);
+  });
+  EXPECT_EQ(error.key(), "run.after_exit");
+  EXPECT_EQ(error.line(), 4);
+  EXPECT_EQ(error.expectation(), "not used with stop_at_shot_exit = false");
+}
+
+/// Writes `text` to `name` in this process's temporary folder and returns its path.
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("shotdyn-reader-test-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(CaseReader, CsvErrorNamesTheCaseFileKeyAndLineThenTheCsvFileLineAndColumn) {
+  const std::string csv = WriteTemp("p_nan.csv", "t, p\n0, 1e7\n1e-3, nan\n");
+  const InputError error = ErrorOf([&] {
+    (void)ReadMinimalWith(std::string(kBore) + "[pressure]\ncurve = \"table\"\ntable = \"" + csv + "\"\n");
+  });
+  EXPECT_EQ(error.key(), "pressure.table");
+  EXPECT_EQ(error.line(), 22);
+  EXPECT_EQ(std::string(error.what()),
+            "minimal.toml:22: key 'pressure.table': " + csv +
+                ":3: column 'p': expected a finite number, got 'nan' (NaN and infinity are not allowed)");
+}
+
+TEST(CaseReader, CsvColumnsMayComeInAnyOrderAndExtraColumnsAreIgnored) {
+  const std::string csv = WriteTemp("profile.csv", "# measured\nz, note, x, y\n0, 1, 0, 0\n1e-5, 2, 1.5, -2e-5\n");
+  const CaseSpec spec = ReadMinimalWith(std::string(kBore) + "profile = \"" + csv + "\"\n");
+  EXPECT_EQ(spec.bore.profile_x_m, (std::vector<double>{0.0, 1.5}));
+  EXPECT_EQ(spec.bore.profile_y_m, (std::vector<double>{0.0, -2e-5}));
+  EXPECT_EQ(spec.bore.profile_z_m, (std::vector<double>{0.0, 1e-5}));
+}
+
+TEST(CaseReader, CsvPathInACaseStringIsRelativeToTheCurrentDirectory) {
+  const InputError error = ErrorOf([] { (void)ReadMinimalWith(std::string(kBore) + "profile = \"no/such.csv\"\n"); });
+  EXPECT_EQ(error.key(), "bore.profile");
+  EXPECT_EQ(error.expectation().rfind("no/such.csv: cannot open the CSV file", 0), 0U) << error.expectation();
 }
 
 TEST(CaseReader, NodeReferenceWithoutPartUsesTheOnlyPart) {
