@@ -14,6 +14,7 @@ add_library(shotdyn_models
   shot/part_mesh.cpp
   shot/shot_model.cpp
   shot/diagnostics.cpp
+  output/launch_parameters.cpp
   output/recorder.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)

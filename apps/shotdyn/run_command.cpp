@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/shotdyn/default_case.h"
+#include "apps/shotdyn/launch_report.h"
 #include "lib/io/case_reader.h"
 #include "lib/io/output_dir.h"
 #include "models/output/recorder.h"
@@ -179,6 +180,9 @@ int RunCommand(const RunCommandOptions& options) {
     ro.snapshot_times_s = spec.output.snapshot_times_s;
     ro.history_csv = out.Path("history.csv");
     ro.snapshot_dir = out.Path("snapshots");
+    ro.launch_csv = out.Path("launch.csv");
+    ro.stop_at_shot_exit = spec.run.stop_at_shot_exit;
+    ro.after_exit_s = spec.run.after_exit_s;
     fs::create_directories(ro.snapshot_dir);
     Recorder recorder(*model, ro);
 
@@ -190,11 +194,15 @@ int RunCommand(const RunCommandOptions& options) {
       std::cerr << "shotdyn: running '" << (spec.title.empty() ? spec.source : spec.title) << "': "
                 << model->NodeCount() << " nodes, DAE size " << model->Size() << ", t_end " << spec.run.t_end_s
                 << " s, solver " << spec.run.solver << "\n";
-    const SolverSummary summary =
-        solver->Solve(*model, 0.0, y0, yp0, times, [&](double t, std::span<const double> y, std::span<const double>) {
-          recorder.Observe(t, y);
-          return true;
+    SolverSummary summary =
+        solver->Solve(*model, 0.0, y0, yp0, times, [&](double t, std::span<const double> y, std::span<const double> yp) {
+          recorder.Observe(t, y, yp);
+          return !recorder.Done();
         });
+    if (summary.reason == TerminationReason::kStoppedByObserver && recorder.Done()) {
+      summary.reason = TerminationReason::kSuccess;  // the shot has left the bore: the run is complete
+      summary.message = "stopped after shot exit at t = " + std::to_string(recorder.Results().at_exit.t_s) + " s";
+    }
     recorder.Close();
 
     json doc;
@@ -203,6 +211,7 @@ int RunCommand(const RunCommandOptions& options) {
     doc["inputs"] = InputsJson(spec, *model);
     doc["solver_summary"] = SummaryJson(summary);
     doc["results"] = ResultsJson(recorder.Results());
+    doc["launch"] = LaunchJson(*model, recorder.Results());
     {
       std::ofstream f(out.Path("summary.json"));
       f << doc.dump(2) << "\n";
@@ -219,15 +228,20 @@ int RunCommand(const RunCommandOptions& options) {
                 summary.Succeeded() ? "finished" : "FAILED", summary.t_reached_s, summary.steps, summary.wall_time_s);
     for (const NodeResult& n : r.nodes)
       std::printf("  %-22s max radial offset %.6g mm\n", n.label.c_str(), 1e3 * n.max_radial_offset_m);
-    std::printf("  spin rate (reference node): initial %.6g, final %.6g, min %.6g rad/s\n", r.spin_rate_initial_rad_s,
-                r.spin_rate_final_rad_s, r.spin_rate_min_rad_s);
+    if (!model->GetBore())
+      std::printf("  spin rate (reference node): initial %.6g, final %.6g, min %.6g rad/s\n", r.spin_rate_initial_rad_s,
+                  r.spin_rate_final_rad_s, r.spin_rate_min_rad_s);
     const bool damped = std::any_of(spec.parts.begin(), spec.parts.end(), [](const PartSpec& p) {
       return p.damping.nodal_linear_per_s > 0 || p.damping.nodal_angular_per_s > 0 || p.damping.stiffness_proportional_s > 0;
     });
     const bool work_done = !spec.drives.empty() || !spec.forces.empty() || damped;
-    std::printf("  energy change max %.3g (relative%s), quaternion drift max %.3g\n", r.max_energy_error_rel,
-                work_done ? "; drives, loads or damping do work" : "; conserved by the model", r.max_quaternion_drift);
-    std::printf("shotdyn: outputs written to %s (summary.json, history.csv, snapshots/)\n", out_path.string().c_str());
+    if (model->GetBore())  // a firing: the gas does the work, an energy balance says nothing here
+      std::printf("  quaternion drift max %.3g\n", r.max_quaternion_drift);
+    else
+      std::printf("  energy change max %.3g (relative%s), quaternion drift max %.3g\n", r.max_energy_error_rel,
+                  work_done ? "; drives, loads or damping do work" : "; conserved by the model", r.max_quaternion_drift);
+    PrintLaunch(*model, r);
+    std::printf("shotdyn: outputs written to %s (summary.json, history.csv, launch.csv, snapshots/)\n", out_path.string().c_str());
     if (!summary.Succeeded()) {
       std::cerr << "shotdyn: error: integration failed at t = " << summary.t_reached_s << " s: " << summary.message << "\n";
       return kExitSolverFailure;

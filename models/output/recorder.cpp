@@ -7,7 +7,9 @@
 
 namespace shotdyn {
 
-Recorder::Recorder(const ShotModel& model, RecorderOptions options) : model_(model), options_(std::move(options)) {
+Recorder::Recorder(const ShotModel& model, RecorderOptions options)
+    : model_(model), options_(std::move(options)), launch_(model) {
+  if (!options_.launch_csv.empty()) launch_csv_ = std::make_unique<CsvWriter>(options_.launch_csv, launch_.Columns());
   std::sort(options_.snapshot_times_s.begin(), options_.snapshot_times_s.end());
   columns_ = {"t",        "spin_angle_rad", "spin_rate_rad_s", "kinetic_energy_j", "potential_energy_j",
               "total_energy_j", "linear_momentum_x", "linear_momentum_y", "linear_momentum_z",
@@ -28,7 +30,21 @@ Recorder::Recorder(const ShotModel& model, RecorderOptions options) : model_(mod
 
 Recorder::~Recorder() = default;
 
-void Recorder::Observe(double t, std::span<const double> y) {
+void Recorder::Observe(double t, std::span<const double> y, std::span<const double> yp) {
+  const LaunchState ls = launch_.Compute(t, y, yp);
+  if (launch_csv_) launch_csv_->WriteRow(launch_.Values(ls));
+  if (const auto& bore = model_.GetBore(); bore && results_.outputs > 0 && !results_.shot_exited &&
+                                          ls.base_x_m >= bore->MuzzleX_m()) {
+    // Between the previous output and this one the base crossed the muzzle plane.
+    const LaunchState& a = results_.last_launch;
+    const double f = std::clamp((bore->MuzzleX_m() - a.base_x_m) / (ls.base_x_m - a.base_x_m), 0.0, 1.0);
+    results_.at_exit = launch_.Interpolate(a, ls, f);
+    results_.shot_exited = true;
+  }
+  if (!results_.shot_exited) results_.max_bend_m = std::max(results_.max_bend_m, ls.bend_m);
+  results_.last_launch = ls;
+  if (results_.shot_exited && options_.stop_at_shot_exit && t >= results_.at_exit.t_s + options_.after_exit_s) done_ = true;
+
   const ShotInvariants inv = ComputeInvariants(model_, y);
   const int ref = model_.SpinReferenceNode();
   const double raw = NodeSpinAngle(model_, y, ref);
@@ -109,6 +125,7 @@ void Recorder::WriteSnapshot(double t, std::span<const double> y, size_t index) 
 
 void Recorder::Close() {
   if (history_) history_->Close();
+  if (launch_csv_) launch_csv_->Close();
 }
 
 }  // namespace shotdyn

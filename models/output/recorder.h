@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lib/io/csv_writer.h"
+#include "models/output/launch_parameters.h"
 #include "models/shot/diagnostics.h"
 #include "models/shot/shot_model.h"
 
@@ -21,6 +22,10 @@ struct RecorderOptions {
   std::vector<double> snapshot_times_s;
   std::filesystem::path history_csv;  ///< where the time history goes ("" = keep in memory only)
   std::filesystem::path snapshot_dir; ///< where snapshot_<k>.csv files go
+  std::filesystem::path launch_csv;   ///< launch-parameter history ("" = in memory only)
+  /// With a bore: stop once the base has passed the muzzle and `after_exit_s` more.
+  bool stop_at_shot_exit = true;
+  double after_exit_s = 0.0;
 };
 
 /// Per history node: the largest radial offset from the bore axis.
@@ -42,6 +47,12 @@ struct RunResults {
   double spin_rate_initial_rad_s = 0.0, spin_rate_final_rad_s = 0.0;
   double spin_rate_min_rad_s = 0.0, spin_rate_max_rad_s = 0.0;
   std::vector<NodeResult> nodes;
+  /// Launch parameters at shot exit (the base passing the muzzle), interpolated linearly
+  /// in time between the two outputs around it; `shot_exited` false if it never did.
+  bool shot_exited = false;
+  LaunchState at_exit;
+  LaunchState last_launch;  ///< at the last output
+  double max_bend_m = 0.0;  ///< largest bend over the run (up to exit when it exits)
 };
 
 class Recorder {
@@ -49,7 +60,11 @@ class Recorder {
   Recorder(const ShotModel& model, RecorderOptions options);
   ~Recorder();
   /// Records the state at time t. Throws std::runtime_error if an output file cannot be written.
-  void Observe(double t, std::span<const double> y);
+  void Observe(double t, std::span<const double> y, std::span<const double> yp = {});
+  /// True once the run may stop: the shot has left the bore (plus the margin) and the
+  /// options ask to stop there.
+  [[nodiscard]] bool Done() const { return done_; }
+  [[nodiscard]] const LaunchParameters& Launch() const { return launch_; }
   /// Flushes and closes the history file.
   void Close();
   [[nodiscard]] const RunResults& Results() const { return results_; }
@@ -66,6 +81,9 @@ class Recorder {
   RunResults results_;
   double spin_angle_unwrapped_ = 0.0, last_raw_angle_ = 0.0;
   size_t next_snapshot_ = 0;
+  LaunchParameters launch_;
+  std::unique_ptr<CsvWriter> launch_csv_;
+  bool done_ = false;
 };
 
 }  // namespace shotdyn

@@ -162,3 +162,27 @@ snapshot_times = [0.01]
 }
 
 }  // namespace
+
+namespace shotdyn {
+namespace {
+
+// `shotdyn run` with no case fires the built-in APFSDS round to shot exit and reports its
+// launch parameters; the exit values follow the paper's definitions (tested in
+// tests/models/launch_parameters_test.cpp), here only that the run gets there.
+TEST(ShotdynProgram, DefaultRunFiresTheRoundAndPrintsLaunchParameters) {
+  const fs::path dir = TempDir("default");
+  fs::create_directories(dir);
+  const Result r = RunProgram("run -o " + (dir / "out").string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* s : {"shot exit at t =", "pitch rate", "yaw rate", "bounce vel y", "bend"})
+    EXPECT_NE(r.output.find(s), std::string::npos) << s << " missing from: " << r.output;
+  std::ifstream summary(dir / "out" / "summary.json");
+  std::stringstream ss;
+  ss << summary.rdbuf();
+  EXPECT_NE(ss.str().find("\"shot_exited\": true"), std::string::npos);
+  EXPECT_NE(ss.str().find("\"pitch_rate_rad_s\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "out" / "launch.csv"));
+}
+
+}  // namespace
+}  // namespace shotdyn

@@ -1,0 +1,54 @@
+#include "apps/shotdyn/launch_report.h"
+
+#include <cstdio>
+
+namespace shotdyn {
+
+nlohmann::json LaunchJson(const ShotModel& model, const RunResults& r) {
+  nlohmann::json j;
+  j["shot_exited"] = r.shot_exited;
+  j["max_bend_in_bore_m"] = r.max_bend_m;
+  if (!r.shot_exited) return j;
+  const LaunchState& e = r.at_exit;
+  j["at_exit"] = {{"t_s", e.t_s},
+                  {"travel_m", e.travel_m},
+                  {"axial_velocity_m_s", e.axial_velocity_m_s},
+                  {"axial_acceleration_m_s2", e.axial_acceleration_m_s2},
+                  {"bounce_y_m", e.bounce_y_m},
+                  {"bounce_z_m", e.bounce_z_m},
+                  {"bounce_velocity_y_m_s", e.bounce_velocity_y_m_s},
+                  {"bounce_velocity_z_m_s", e.bounce_velocity_z_m_s},
+                  {"pitch_rad", e.pitch_rad},
+                  {"yaw_rad", e.yaw_rad},
+                  {"pitch_rate_rad_s", e.pitch_rate_rad_s},
+                  {"yaw_rate_rad_s", e.yaw_rate_rad_s},
+                  {"spin_rate_rad_s", e.spin_rate_rad_s},
+                  {"bend_m", e.bend_m}};
+  for (size_t p = 0; p < model.Parts().size() && p < e.part_bend_m.size(); ++p)
+    j["at_exit"]["bend_by_part_m"][model.Parts()[p].name] = e.part_bend_m[p];
+  return j;
+}
+
+void PrintLaunch(const ShotModel& model, const RunResults& r) {
+  if (!model.GetBore()) return;
+  if (!r.shot_exited) {
+    std::printf("  the shot did not leave the bore (base at x = %.6g m, muzzle at %.6g m)\n", r.last_launch.base_x_m,
+                model.GetBore()->MuzzleX_m());
+    return;
+  }
+  const LaunchState& e = r.at_exit;
+  std::printf("  shot exit at t = %.6g ms, travel %.6g m, velocity %.6g m/s\n", 1e3 * e.t_s, e.travel_m,
+              e.axial_velocity_m_s);
+  std::printf("  launch parameters at exit:\n");
+  std::printf("    pitch        %+.6g mrad     yaw        %+.6g mrad\n", 1e3 * e.pitch_rad, 1e3 * e.yaw_rad);
+  std::printf("    pitch rate   %+.6g rad/s    yaw rate   %+.6g rad/s\n", e.pitch_rate_rad_s, e.yaw_rate_rad_s);
+  std::printf("    bounce y     %+.6g mm       bounce z   %+.6g mm\n", 1e3 * e.bounce_y_m, 1e3 * e.bounce_z_m);
+  std::printf("    bounce vel y %+.6g m/s      bounce vel z %+.6g m/s\n", e.bounce_velocity_y_m_s, e.bounce_velocity_z_m_s);
+  std::printf("    spin rate    %+.6g rad/s (%.5g rev/s)\n", e.spin_rate_rad_s, e.spin_rate_rad_s / (2 * 3.141592653589793));
+  std::printf("    bend         %.6g mm at exit, %.6g mm largest in bore", 1e3 * e.bend_m, 1e3 * r.max_bend_m);
+  for (size_t p = 0; p < model.Parts().size() && p < e.part_bend_m.size(); ++p)
+    std::printf("%s %s %.4g mm", p == 0 ? "; by part:" : ",", model.Parts()[p].name.c_str(), 1e3 * e.part_bend_m[p]);
+  std::printf("\n");
+}
+
+}  // namespace shotdyn
