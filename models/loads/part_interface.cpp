@@ -10,10 +10,10 @@
 namespace shotdyn {
 namespace {
 
-// Reduced variables of a link: z = [d = p_i − (1 − ξ) p_a − ξ p_b (3), q_i, q_a, q_b (12)].
-// The deformations depend on the positions only through d (translation invariance), so
-// ∂/∂p_i = ∂/∂d, ∂/∂p_a = −(1 − ξ) ∂/∂d, ∂/∂p_b = −ξ ∂/∂d, and Σ forces = 0 by construction.
-constexpr int kZ = 15;
+// Reduced variables of a link: z = [p_i − p_a (3), c = p_b − p_a (3), q_i, q_a, q_b (12)].
+// The deformations depend on the positions only through these differences (translation
+// invariance), so ∂/∂p_i = ∂/∂z₀, ∂/∂p_b = ∂/∂z₁, ∂/∂p_a = −∂/∂z₀ − ∂/∂z₁: Σ forces = 0 by construction.
+constexpr int kZ = 18;
 
 inline double Value(double x) { return x; }
 template <class D>
@@ -21,17 +21,36 @@ double Value(const Eigen::AutoDiffScalar<D>& x) {
   return Value(x.value());
 }
 
+/// Outer material point at ξ relative to node a, p_O − p_a: the cubic Hermite curve through
+/// the two nodes with end tangents along their x_L axes scaled by the chord length |c|,
+///   p_O − p_a = h₀₁ c + |c| (h₁₀ t_a + h₁₁ t_b),
+/// the beam element's own cubic shape (exactly linear when t_a = t_b = ĉ); linear
+/// interpolation instead locks a stiff interface on non-matching meshes (docs/theory.md).
+template <class T>
+Vec3<T> OuterPoint(double xi, const Vec3<T>& c, const Quat<T>& qa_unit, const Quat<T>& qb_unit) {
+  using std::sqrt;
+  const double x2 = xi * xi, x3 = x2 * xi;
+  const double h01 = 3 * x2 - 2 * x3, h10 = x3 - 2 * x2 + xi, h11 = x3 - x2;
+  const T lc = sqrt(c.squaredNorm());
+  return c * T(h01) + (QuatUnitXAxis<T>(qa_unit) * T(h10) + QuatUnitXAxis<T>(qb_unit) * T(h11)) * lc;
+}
+
+/// Outer frame at ξ: q_O = nlerp(q_a, q_b; ξ) of the unit quaternions, q_b's sign aligned.
+/// nlerp commutes with a rigid rotation Q ⊗ (·), so q_O turns with the outer part.
+template <class T>
+Quat<T> OuterFrame(double xi, const Quat<T>& qa_unit, Quat<T> qb_unit) {
+  if (Value(qa_unit.dot(qb_unit)) < 0.0) qb_unit = -qb_unit;  // q and −q are one rotation: the short way
+  return QuatNormalized<T>(qa_unit * T(1.0 - xi) + qb_unit * T(xi));
+}
+
 /// [Δ_x, Δ_y, Δ_z, φ] of the link (header, and docs/theory.md "Part interfaces").
 template <class T>
-Eigen::Matrix<T, 4, 1> LinkDeformation(const InterfaceLinkData& data, const Vec3<T>& d, const Quat<T>& q_i,
-                                       const Quat<T>& q_a, const Quat<T>& q_b) {
-  const Quat<T> qa = QuatNormalized<T>(q_a);
-  Quat<T> qb = QuatNormalized<T>(q_b);
-  if (Value(qa.dot(qb)) < 0.0) qb = -qb;  // q and −q are one rotation: interpolate the short way
-  // nlerp commutes with a rigid rotation Q ⊗ (·), so q_O turns with the outer part.
-  const Quat<T> q_o = QuatNormalized<T>(qa * T(1.0 - data.xi) + qb * T(data.xi));
+Eigen::Matrix<T, 4, 1> LinkDeformation(const InterfaceLinkData& data, const Vec3<T>& d_ia, const Vec3<T>& c,
+                                       const Quat<T>& q_i, const Quat<T>& q_a, const Quat<T>& q_b) {
+  const Quat<T> qa = QuatNormalized<T>(q_a), qb = QuatNormalized<T>(q_b);
+  const Quat<T> q_o = OuterFrame<T>(data.xi, qa, qb);
   Eigen::Matrix<T, 4, 1> out;
-  out.template head<3>() = QuatToMatrix<T>(q_o).transpose() * d - data.d0_L.cast<T>();
+  out.template head<3>() = QuatToMatrix<T>(q_o).transpose() * (d_ia - OuterPoint<T>(data.xi, c, qa, qb)) - data.d0_L.cast<T>();
   // Relative rotation of the inner node from its reference, in the outer's current axes:
   // identity at the reference and under any common rigid rotation.
   Quat<T> rho = QuatMultiply<T>(QuatConjugate<T>(q_o), QuatMultiply<T>(QuatNormalized<T>(q_i), data.c_i.cast<T>()));
@@ -47,10 +66,10 @@ template <class S>
 void PartInterfaceLink::Compute(double /*t*/, const std::array<NodeKinematics<S>, 3>& x,
                                 std::array<NodeWrench<S>, 3>& out) const {
   using T = Eigen::AutoDiffScalar<Eigen::Matrix<S, kZ, 1>>;
-  const double wa = 1.0 - data_.xi, wb = data_.xi;
   Eigen::Matrix<S, kZ, 1> z;
-  z.template segment<3>(0) = x[0].p_GN_G - x[1].p_GN_G * S(wa) - x[2].p_GN_G * S(wb);
-  for (size_t n = 0; n < 3; ++n) z.template segment<4>(3 + 4 * static_cast<int>(n)) = x[n].q_GL;
+  z.template segment<3>(0) = x[0].p_GN_G - x[1].p_GN_G;
+  z.template segment<3>(3) = x[2].p_GN_G - x[1].p_GN_G;
+  for (size_t n = 0; n < 3; ++n) z.template segment<4>(6 + 4 * static_cast<int>(n)) = x[n].q_GL;
 
   // B = ∂δ/∂z by a forward-AD sweep in T (nested inside S when the Jacobian is wanted).
   Eigen::Matrix<T, kZ, 1> zt;
@@ -60,8 +79,8 @@ void PartInterfaceLink::Compute(double /*t*/, const std::array<NodeKinematics<S>
     zt(j).derivatives()(j) = S(1.0);
   }
   const Eigen::Matrix<T, 4, 1> dt =
-      LinkDeformation<T>(data_, Vec3<T>(zt.template segment<3>(0)), Quat<T>(zt.template segment<4>(3)),
-                         Quat<T>(zt.template segment<4>(7)), Quat<T>(zt.template segment<4>(11)));
+      LinkDeformation<T>(data_, Vec3<T>(zt.template segment<3>(0)), Vec3<T>(zt.template segment<3>(3)),
+                         Quat<T>(zt.template segment<4>(6)), Quat<T>(zt.template segment<4>(10)), Quat<T>(zt.template segment<4>(14)));
   Eigen::Matrix<S, 4, 1> del;
   Eigen::Matrix<S, 4, kZ> b;
   for (int k = 0; k < 4; ++k) {
@@ -69,14 +88,15 @@ void PartInterfaceLink::Compute(double /*t*/, const std::array<NodeKinematics<S>
     b.row(k) = dt(k).derivatives().transpose();
   }
 
-  // Deformation rates δ̇ = B ż, ż = [v_i − (1 − ξ) v_a − ξ v_b, ½ Ξ(q_k) ω_k].
+  // Deformation rates δ̇ = B ż, ż = [v_i − v_a, v_b − v_a, ½ Ξ(q_k) ω_k].
   const double tau = data_.damping_time_s;
   Eigen::Matrix<S, 4, 1> rate = Eigen::Matrix<S, 4, 1>::Zero();
   if (tau > 0.0) {
     Eigen::Matrix<S, kZ, 1> zdot;
-    zdot.template segment<3>(0) = x[0].v_GN_G - x[1].v_GN_G * S(wa) - x[2].v_GN_G * S(wb);
+    zdot.template segment<3>(0) = x[0].v_GN_G - x[1].v_GN_G;
+    zdot.template segment<3>(3) = x[2].v_GN_G - x[1].v_GN_G;
     for (size_t n = 0; n < 3; ++n)
-      zdot.template segment<4>(3 + 4 * static_cast<int>(n)) = QuatRateMatrix<S>(x[n].q_GL) * x[n].w_GN_L * S(0.5);
+      zdot.template segment<4>(6 + 4 * static_cast<int>(n)) = QuatRateMatrix<S>(x[n].q_GL) * x[n].w_GN_L * S(0.5);
     rate = b * zdot;
   }
 
@@ -105,12 +125,12 @@ void PartInterfaceLink::Compute(double /*t*/, const std::array<NodeKinematics<S>
 
   // Generalised forces g = Bᵀ s; loads −∂U/∂p on the positions, −½ Ξ(q)ᵀ ∂U/∂q on the rotations.
   const Eigen::Matrix<S, kZ, 1> gz = b.transpose() * s;
-  const Vec3<S> gd = gz.template segment<3>(0);
-  out[0].f_G = -gd;
-  out[1].f_G = gd * S(wa);
-  out[2].f_G = gd * S(wb);
+  const Vec3<S> g_ia = gz.template segment<3>(0), g_c = gz.template segment<3>(3);
+  out[0].f_G = -g_ia;
+  out[1].f_G = g_ia + g_c;
+  out[2].f_G = -g_c;
   for (size_t k = 0; k < 3; ++k)
-    out[k].m_L = QuatRateMatrix<S>(x[k].q_GL).transpose() * Quat<S>(gz.template segment<4>(3 + 4 * static_cast<int>(k))) * S(-0.5);
+    out[k].m_L = QuatRateMatrix<S>(x[k].q_GL).transpose() * Quat<S>(gz.template segment<4>(6 + 4 * static_cast<int>(k))) * S(-0.5);
 }
 
 template void PartInterfaceLink::Compute<double>(double, const std::array<NodeKinematics<double>, 3>&,
@@ -119,8 +139,8 @@ template void PartInterfaceLink::Compute<PartInterfaceLink::Ad>(double, const st
                                                                 std::array<NodeWrench<Ad>, 3>&) const;
 
 Eigen::Vector4d PartInterfaceLink::Deformation(std::span<const NodeKinematics<double>> x) const {
-  const Vec3<double> d = x[0].p_GN_G - (1.0 - data_.xi) * x[1].p_GN_G - data_.xi * x[2].p_GN_G;
-  return LinkDeformation<double>(data_, d, x[0].q_GL, x[1].q_GL, x[2].q_GL);
+  return LinkDeformation<double>(data_, x[0].p_GN_G - x[1].p_GN_G, x[2].p_GN_G - x[1].p_GN_G, x[0].q_GL, x[1].q_GL,
+                                 x[2].q_GL);
 }
 
 double PartInterfaceLink::PotentialEnergy(std::span<const NodeKinematics<double>> x) const {
@@ -195,11 +215,10 @@ std::vector<std::unique_ptr<Load>> BuildPartInterface(const InterfaceSpec& spec,
     const MeshNode& ni = im.nodes[static_cast<size_t>(j)];
     InterfaceLinkData d;
     d.xi = std::clamp((xj - a.p0_GN_G(0)) / (bn.p0_GN_G(0) - a.p0_GN_G(0)), 0.0, 1.0);
-    const Vec3<double> p0_o = (1.0 - d.xi) * a.p0_GN_G + d.xi * bn.p0_GN_G;
-    Quat<double> qb0 = bn.q0_GL;
-    if (a.q0_GL.dot(qb0) < 0) qb0 = -qb0;
-    const Quat<double> q0_o = QuatNormalized<double>((1.0 - d.xi) * a.q0_GL + d.xi * qb0);
-    d.d0_L = QuatToMatrix<double>(q0_o).transpose() * (ni.p0_GN_G - p0_o);
+    const Quat<double> qa0 = QuatNormalized<double>(a.q0_GL), qb0 = QuatNormalized<double>(bn.q0_GL);
+    const Quat<double> q0_o = OuterFrame<double>(d.xi, qa0, qb0);
+    const Vec3<double> r0_o = OuterPoint<double>(d.xi, bn.p0_GN_G - a.p0_GN_G, qa0, qb0);
+    d.d0_L = QuatToMatrix<double>(q0_o).transpose() * (ni.p0_GN_G - a.p0_GN_G - r0_o);
     d.c_i = QuatMultiply<double>(QuatConjugate<double>(ni.q0_GL), q0_o);
     d.nodes = {model.GlobalNode(inner, j), model.GlobalNode(outer, e), model.GlobalNode(outer, e + 1)};
     d.length_m = std::max(0.0, hi - lo);

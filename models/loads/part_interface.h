@@ -3,13 +3,14 @@
 // §2): every node of the inner part whose reference x lies in [from_x, to_x] is joined to
 // the material point of the outer part at the same reference x, interpolated between the
 // two nodes of the outer element it lies in (so the meshes need not match). Each such
-// link is one load on K = 3 nodes [inner, outer a, outer b] (docs/theory.md §11).
+// link is one load on K = 3 nodes [inner, outer a, outer b] (docs/theory.md, "Part interfaces").
 //
 // Deformations of a link, in the outer part's local axes at the point (co-rotational: any
 // rigid motion of the two parts together leaves them unchanged):
 //   Δ = R_Oᵀ (p_i − p_O) − R0_Oᵀ (p0_i − p0_O)    relative displacement (Δ_x axial, Δ⊥ = (Δ_y, Δ_z))
 //   φ = twist about x_O of ρ = q_O* ⊗ q_i ⊗ (q0_i* ⊗ q0_O)   relative rotation from the reference
-// with p_O = (1 − ξ) p_a + ξ p_b and q_O = nlerp(q_a, q_b; ξ). Energy, for tributary length l:
+// with p_O the cubic Hermite point of the outer element at ξ (from the two nodes' positions and
+// x_L axes, the beam's own cubic shape) and q_O = nlerp(q_a, q_b; ξ). Energy, for tributary length l:
 //   U = k_r l |Δ⊥|ⁿ⁺¹/(n + 1) + ½ k_a l Δ_x² + ½ k_t l φ²
 // (transverse force k_r l |Δ⊥|ⁿ along Δ⊥, circular sections). Loads are −∂U/∂(p, q), so
 // forces and moments are equal and opposite and consistent with their lines of action

@@ -173,9 +173,11 @@ TEST_P(InterfaceJacobian, MatchesFiniteDifferences) {
     Eigen::MatrixXd jac(18, 39);
     link->Jacobian(0.0, x, jac);
     // Force rows and moment rows separately, each relative to its own largest entry (k l ~ 5e6
-    // N/m for forces, ~1e3 for moments): central differences with h = 1e-7 are good to ~1e-8 of
-    // it (truncation h² ~ 1e-14, rounding ε·|f|/h ~ 1e-9 relative); a wrong or missing term
-    // (geometric, damping, moment arm, Ξ) is ≥ 1e-5 of the scale here.
+    // N/m for forces, ~1e3 for moments). Central differences with h = 1e-8: rounding ε·|f|/h is
+    // ~1e-8 relative; truncation is (h/r)² relative for a law that curves on the scale r of the
+    // relative displacement, negligible for n = 1, and ~1e-8 for the power laws at r ~ 1e-4 m,
+    // hence 1e-7 and 1e-6. A wrong or missing term (geometric, damping, moment arm, Ξ) is
+    // ≥ 1e-5 of the scale here.
     for (int block : {0, 3}) {
       auto rows = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
         Eigen::VectorXd all;
@@ -185,7 +187,7 @@ TEST_P(InterfaceJacobian, MatchesFiniteDifferences) {
       };
       Eigen::MatrixXd sub(9, 39);
       for (int k = 0; k < 3; ++k) sub.middleRows<3>(3 * k) = jac.middleRows<3>(6 * k + block);
-      EXPECT_TRUE(shotdyn::testing::CheckJacobian(rows, x_vec, sub, 1e-7, 1e-7))
+      EXPECT_TRUE(shotdyn::testing::CheckJacobian(rows, x_vec, sub, jc.exponent == 1.0 ? 1e-7 : 1e-6, 1e-8))
           << link->Name() << (block == 0 ? " force rows" : " moment rows");
     }
   }
@@ -252,15 +254,22 @@ TEST(PartInterface, StiffnessAndDampingMatchTheHandCalculation) {
   const ShotModel m(TwoPieceCase(1.0, tau));
   const PartInterfaceLink& link = *Links(m)[1];  // inner node at x = 0.26, ξ = 0.04, l = 0.16 m
   const double l = 0.16, xi = 0.04, d = 1e-6;
-  // Transverse: inner node moved by d in y and z → F_i = −k_r l d on each, the outer's nodes
-  // take (1 − ξ) and ξ of the reaction.
+  // Transverse: inner node moved by d in y and z → F_i = −k_r l d on each; the outer's nodes
+  // take the reaction as the consistent nodal loads of a point load on a cubic beam element,
+  // h₀₀(ξ) = 1 − 3ξ² + 2ξ³ and h₀₁(ξ) = 3ξ² − 2ξ³ of it.
+  const double h00 = 1 - 3 * xi * xi + 2 * xi * xi * xi, h01 = 3 * xi * xi - 2 * xi * xi * xi;
   std::array<Kin, 3> x = Reference(m, link);
   x[0].p_GN_G += Vec3<double>(0, d, -2 * d);
   auto w = Eval(link, x);
   EXPECT_NEAR(w[0].f_G(1), -kKr * l * d, 1e-9 * kKr * l * d);
   EXPECT_NEAR(w[0].f_G(2), 2 * kKr * l * d, 1e-9 * kKr * l * d);
-  EXPECT_NEAR(w[1].f_G(1), (1 - xi) * kKr * l * d, 1e-9 * kKr * l * d);
-  EXPECT_NEAR(w[2].f_G(1), xi * kKr * l * d, 1e-9 * kKr * l * d);
+  EXPECT_NEAR(w[1].f_G(1), h00 * kKr * l * d, 1e-9 * kKr * l * d);
+  EXPECT_NEAR(w[2].f_G(1), h01 * kKr * l * d, 1e-9 * kKr * l * d);
+  // … and the moments h₁₀ L F and h₁₁ L F about z (L = 0.25 m the element, h₁₀ = ξ(1 − ξ)²,
+  // h₁₁ = −ξ²(1 − ξ)): a +y force at ξ turns node a positively about z, node b negatively.
+  const double big_l = 0.25, h10 = xi * (1 - xi) * (1 - xi), h11 = -xi * xi * (1 - xi);
+  EXPECT_NEAR(w[1].m_L(2), h10 * big_l * kKr * l * d, 1e-8 * big_l * kKr * l * d);
+  EXPECT_NEAR(w[2].m_L(2), h11 * big_l * kKr * l * d, 1e-8 * big_l * kKr * l * d);
   EXPECT_NEAR(w[0].f_G(0), 0.0, 1e-12 * kKr * l * d);
   // Axial.
   x = Reference(m, link);
