@@ -643,6 +643,7 @@ InitialSpec ReadInitial(const Table& t) {
     initial.angular_velocity_y_rad_s = (*w)[1];
     initial.angular_velocity_z_rad_s = (*w)[2];
   }
+  initial.seated = t.OptionalBool("seated").value_or(initial.seated);
   return initial;
 }
 
@@ -1009,7 +1010,10 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
   spec.description = root.OptionalString("description", "a string").value_or("");
 
   const Table run =
-      root.TableOrEmpty("run", {"t_end", "solver", "spin_reference", "stop_at_shot_exit", "after_exit"});
+      root.TableOrEmpty("run", {"t_end", "solver", "spin_reference", "stop_at_shot_exit", "after_exit", "shot_model"});
+  spec.run.shot_model = run.Choice<RunSpec::ShotModel>(
+      "shot_model", {{"flexible", RunSpec::ShotModel::kFlexible}, {"rigid", RunSpec::ShotModel::kRigid}},
+      RunSpec::ShotModel::kFlexible);
   spec.run.t_end_s = run.Number("t_end", "a positive number [s] (the end time)", kPositive);
   spec.run.stop_at_shot_exit = run.OptionalBool("stop_at_shot_exit").value_or(spec.run.stop_at_shot_exit);
   if (spec.run.stop_at_shot_exit) {
@@ -1102,7 +1106,7 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
     spec.run.spin_reference_node = drive != spec.drives.end() ? *drive->at.node : 0;
   }
 
-  spec.initial = ReadInitial(root.TableOrEmpty("initial", {"spin_rate", "velocity", "angular_velocity"}));
+  spec.initial = ReadInitial(root.TableOrEmpty("initial", {"spin_rate", "velocity", "angular_velocity", "seated"}));
   spec.output = ReadOutput(root.TableOrEmpty("output", {"interval", "snapshot_times", "nodes"}), spec.parts,
                            spec.run.t_end_s);
   return spec;

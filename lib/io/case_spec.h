@@ -103,6 +103,11 @@ struct InitialSpec {
   double angular_velocity_x_rad_s = 0.0;
   double angular_velocity_y_rad_s = 0.0;
   double angular_velocity_z_rad_s = 0.0;
+  /// `seated` (default true): with a bore, start the shot translated in y, z so that its
+  /// seated bands (clearance ≤ 0: interference or line-to-line) are centred in the bore on
+  /// average, as a rammed round sits, instead of starting with their interference unevenly
+  /// loaded (an offset principal axis then shows as the shot's axis off the bore axis).
+  bool seated = true;
 };
 
 /// A constant force (global axes) on one node, e.g. an end load on a column.
@@ -232,6 +237,12 @@ struct RunSpec {
   /// base passes the muzzle plus `after_exit` [s] ≥ 0; t_end is then an upper limit.
   bool stop_at_shot_exit = true;
   double after_exit_s = 0.0;
+  /// `shot_model` = "flexible" (each part as its `model` says) | "rigid": the whole shot,
+  /// all parts fused, as one 6-DOF rigid body with the mass, CG and inertias of the
+  /// flexible model; bands and pressure attach at the same points; interfaces (internal
+  /// to the body) are then ignored. The paper's rigid-versus-flexible comparison.
+  enum class ShotModel { kFlexible, kRigid };
+  ShotModel shot_model = ShotModel::kFlexible;
 };
 
 struct CaseSpec {

@@ -30,16 +30,28 @@ BandContact::Detail<S> BandContact::Evaluate(double t, const NodeKinematics<S>& 
   const S e = sqrt(ey * ey + ez * ez + S(1e-6 * eps * eps));  // |e| regularised 1e-3 ε at e = 0
   const S uy = ey / e, uz = ez / e;
   const S near = SmoothRamp<S>(e - p_.clearance_m, eps), far = SmoothRamp<S>(-e - p_.clearance_m, eps);
-  const S f_elastic = p_.stiffness * (PositivePower<S>(near, p_.exponent) - PositivePower<S>(far, p_.exponent));
+  const S f_near = p_.stiffness * PositivePower<S>(near, p_.exponent);
+  const S f_far = p_.stiffness * PositivePower<S>(far, p_.exponent);
   const S in_contact = SmoothStep<S>(e - p_.clearance_m, eps);
   // Leaving the muzzle: the band's forces fade over an eighth of its width.
   const S on = SmoothStep<S>(S(bore_->MuzzleX_m()) - pt.r_G(0), std::max(0.125 * p_.width_m, 1e-6));
   // Radial approach rate relative to the (possibly moving, inclined) centreline.
   const S edy = pt.v_G(1) - b.rate_m_s(0) - b.slope(0) * pt.v_G(0);
   const S edz = pt.v_G(2) - b.rate_m_s(1) - b.slope(1) * pt.v_G(0);
-  const S radial = (f_elastic + p_.damping_n_s_m * in_contact * (uy * edy + uz * edz)) * on;
+  // Dashpot on each side that touches (half each when both do), each side's push kept ≥ 0:
+  // F = f_el · r(1 + f_d / f_el) with r a smooth max(·, 0) of width 0.05, so a band that
+  // separates fast never pulls on the bore, and F → f_el + f_d wherever |f_d| ≪ f_el.
+  const S approach = uy * edy + uz * edz;
+  const S near_touch = in_contact, far_touch = SmoothStep<S>(-e - p_.clearance_m, eps);
+  const double c_side = p_.clearance_m < 0.0 ? 0.5 * p_.damping_n_s_m : p_.damping_n_s_m;
+  auto side = [&](const S& f_el, const S& f_damp) {
+    return f_el * SmoothRamp<S>(S(1) + f_damp / (f_el + S(1e-30)), 0.05);
+  };
+  const S f_side_near = side(f_near, c_side * near_touch * approach);
+  const S f_side_far = side(f_far, -c_side * far_touch * approach);
+  const S radial = (f_side_near - f_side_far) * on;
   Vec3<S> f_G(S(0), -radial * uy, -radial * uz);
-  const S normal = (f_elastic + p_.seat_force_n) * on;
+  const S normal = (f_side_near + f_side_far + p_.seat_force_n) * on;
   f_G(0) = -p_.friction_axial * normal * SmoothSign<S>(pt.v_G(0), p_.slip_velocity_m_s);
   // Circumferential friction torque about x_G, against the grooves' rate (slipping band) or 0.
   const S groove = p_.grooves_turn ? p_.twist.Rate<S>(pt.r_G(0)) * pt.v_G(0) : S(0);

@@ -27,8 +27,7 @@ void AddBands(const CaseSpec& spec, const ShotModel& model, std::vector<std::uni
   if (!model.GetBore()) throw std::invalid_argument("key 'band': bands need a [bore]");
   const TwistLaw twist = TwistLaw::FromSpec(spec.rifling, spec.bore);
   for (const BandSpec& b : spec.bands) {
-    const int part = model.PartIndex(b.part);
-    const ShotModel::Attachment at = model.Attach(part, b.station_m, b.offset_y_m, b.offset_z_m);
+    const ShotModel::Attachment at = model.Attach(b.part, b.station_m, b.offset_y_m, b.offset_z_m);
     BandContactParams p;
     p.name = b.name;
     p.node = at.node;
@@ -55,7 +54,7 @@ void AddBands(const CaseSpec& spec, const ShotModel& model, std::vector<std::uni
     for (const BandSpec& b : spec.bands)
       if (b.name == spec.rifling.band) band = &b;
     if (band == nullptr) throw std::invalid_argument("key 'bore.rifling.band': no band named '" + spec.rifling.band + "'");
-    const ShotModel::Attachment at = model.Attach(model.PartIndex(band->part), band->station_m, band->offset_y_m, band->offset_z_m);
+    const ShotModel::Attachment at = model.Attach(band->part, band->station_m, band->offset_y_m, band->offset_z_m);
     const double c = model.PolarInertia_kg_m2() / spec.rifling.coupling_time_s;
     loads.push_back(std::make_unique<RiflingCoupling>(band->name, at.node, at.offset_L, twist, c, spec.bore.muzzle_x_m,
                                                       band->width_m));
@@ -64,9 +63,11 @@ void AddBands(const CaseSpec& spec, const ShotModel& model, std::vector<std::uni
 
 void AddPressure(const CaseSpec& spec, const ShotModel& model, std::vector<std::unique_ptr<Load>>& loads) {
   if (spec.pressure.curve == PressureSpec::Curve::kNone) return;
-  const int part = model.PartIndex(spec.pressure.part);
-  const ShotModel::Attachment at = model.Attach(part, 0.0);
-  const double base_x0 = spec.parts[static_cast<size_t>(part)].base_x_m;
+  const ShotModel::Attachment at = model.Attach(spec.pressure.part, 0.0);
+  const PartSpec* part = &spec.parts.front();
+  for (const PartSpec& p : spec.parts)
+    if (p.name == spec.pressure.part) part = &p;
+  const double base_x0 = part->base_x_m;
   const double muzzle = model.GetBore() ? model.GetBore()->MuzzleX_m() : std::numeric_limits<double>::infinity();
   PressureSpec p = spec.pressure;
   if (p.area_m2 <= 0.0 && model.GetBore()) p.area_m2 = M_PI * spec.bore.radius_m * spec.bore.radius_m;
@@ -81,15 +82,22 @@ void AddBodyForces(const CaseSpec& spec, const ShotModel& model, std::vector<std
   for (const DistributedForceSpec& d : spec.distributed_forces) {
     const int part = model.PartIndex(d.part);
     const PartMesh& mesh = model.Parts()[static_cast<size_t>(part)];
+    if (mesh.rigid) {  // the whole part's share on the body's node (fused or one rigid part)
+      double length = mesh.length_m;
+      for (const PartSpec& p : spec.parts)
+        if (p.name == d.part) length = PartLength(p);
+      const int node = model.GlobalNode(part, 0);
+      loads.push_back(std::make_unique<TimedNodalForce>("distributed force on " + d.part, node,
+                                                        Vec3<double>(d.force_per_length_n_m * length, 0, 0), d.table_t_s,
+                                                        d.table_scale));
+      continue;
+    }
     for (int i = 0; i < mesh.NodeCount(); ++i) {
-      // Tributary length: half of each adjacent element (the whole length on a rigid part).
-      double l = mesh.length_m;
-      if (!mesh.rigid) {
-        const auto& st = mesh.nodes;
-        const double lo = i > 0 ? st[static_cast<size_t>(i) - 1].station_m : st[0].station_m;
-        const double hi = i + 1 < mesh.NodeCount() ? st[static_cast<size_t>(i) + 1].station_m : st.back().station_m;
-        l = 0.5 * (hi - lo);
-      }
+      // Tributary length: half of each adjacent element.
+      const auto& st = mesh.nodes;
+      const double lo = i > 0 ? st[static_cast<size_t>(i) - 1].station_m : st[0].station_m;
+      const double hi = i + 1 < mesh.NodeCount() ? st[static_cast<size_t>(i) + 1].station_m : st.back().station_m;
+      const double l = 0.5 * (hi - lo);
       const int node = model.GlobalNode(part, i);
       loads.push_back(std::make_unique<TimedNodalForce>("distributed force at " + model.NodeLabel(node), node,
                                                         Vec3<double>(d.force_per_length_n_m * l, 0, 0), d.table_t_s,
@@ -111,7 +119,8 @@ std::vector<std::unique_ptr<Load>> BuildLoads(const CaseSpec& spec, const ShotMo
   AddBodyForces(spec, model, loads);
   AddPressure(spec, model, loads);
   AddBands(spec, model, loads);
-  for (size_t i = 0; i < spec.interfaces.size(); ++i)
+  // A fused rigid shot has its interfaces inside the one body.
+  for (size_t i = 0; i < spec.interfaces.size() && !model.FusedRigid(); ++i)
     for (auto& link : BuildPartInterface(spec.interfaces[i], i, model)) loads.push_back(std::move(link));
   return loads;
 }

@@ -42,35 +42,40 @@ double PartMesh::TotalMass_kg() const {
   return m;
 }
 
-PartMesh CollapseToRigid(const PartMesh& flexible) {
+PartMesh CollapseToRigid(std::span<const PartMesh> meshes, const std::string& name) {
   PartMesh rigid;
-  rigid.name = flexible.name;
-  rigid.length_m = flexible.length_m;
-  rigid.damping = flexible.damping;
+  rigid.name = name;
+  rigid.damping = meshes.front().damping;
   rigid.rigid = true;
   MeshNode body;
-  double station = 0.0;
   Vec3<double> cg = Vec3<double>::Zero();
-  for (const MeshNode& n : flexible.nodes) {
-    body.mass_kg += n.mass_kg;
-    cg += n.mass_kg * n.p0_GN_G;
-    station += n.mass_kg * n.station_m;
+  double base = meshes.front().nodes.front().p0_GN_G(0), front = base;
+  for (const PartMesh& mesh : meshes) {
+    base = std::min(base, mesh.nodes.front().p0_GN_G(0));
+    front = std::max(front, mesh.nodes.back().p0_GN_G(0));
+    for (const MeshNode& n : mesh.nodes) {
+      body.mass_kg += n.mass_kg;
+      cg += n.mass_kg * n.p0_GN_G;
+    }
   }
   cg /= body.mass_kg;
-  body.station_m = station / body.mass_kg;
+  rigid.length_m = front - base;
+  body.station_m = cg(0) - base;
   body.p0_GN_G = cg;
   body.q0_GL = Quat<double>(1, 0, 0, 0);
   // Inertia tensor about the CG: the nodes' own (rotated to G) plus their point masses.
   Mat3<double> inertia = Mat3<double>::Zero();
-  for (const MeshNode& n : flexible.nodes) {
-    const Mat3<double> r = QuatToMatrix<double>(n.q0_GL);
-    const Vec3<double> d = n.p0_GN_G - cg;
-    inertia += r * n.inertia_L_kg_m2.asDiagonal() * r.transpose() +
-               n.mass_kg * (d.squaredNorm() * Mat3<double>::Identity() - d * d.transpose());
-    rigid.shape_points_L.push_back(d);
-  }
-  // Node axes are principal by construction; a bow couples the axes at second order in its
-  // amplitude, which the diagonal keeps (the products of inertia are dropped).
+  for (const PartMesh& mesh : meshes)
+    for (const MeshNode& n : mesh.nodes) {
+      const Mat3<double> r = QuatToMatrix<double>(n.q0_GL);
+      const Vec3<double> d = n.p0_GN_G - cg;
+      inertia += r * n.inertia_L_kg_m2.asDiagonal() * r.transpose() +
+                 n.mass_kg * (d.squaredNorm() * Mat3<double>::Identity() - d * d.transpose());
+      rigid.shape_points_L.push_back(d);
+    }
+  // The body axes are taken as principal: a bow or an off-axis part couples them only at
+  // second order in its small offsets, and the products of inertia that would carry it
+  // are dropped (documented in docs/theory.md §13).
   body.inertia_L_kg_m2 = inertia.diagonal();
   rigid.nodes.push_back(body);
   return rigid;

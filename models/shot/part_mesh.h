@@ -3,6 +3,7 @@
 // principal inertias, and beam elements, all on the stress-free reference
 // geometry (which may be bowed). Built once from a PartSpec; immutable.
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -44,9 +45,10 @@ struct PartMesh {
 /// least one each) and are uniform within a section, so section changes fall on nodes.
 [[nodiscard]] PartMesh BuildPartMesh(const PartSpec& spec);
 
-/// The rigid body with the mass, centre of gravity and inertias of a flexible mesh
-/// (parallel-axis sums over its lumped nodes), its axes those of the bore (x_L = x_G).
-[[nodiscard]] PartMesh CollapseToRigid(const PartMesh& flexible);
+/// The rigid body with the mass, centre of gravity and inertias of one or more flexible
+/// meshes (parallel-axis sums over their lumped nodes), its axes those of the bore
+/// (x_L = x_G). Its node's station is the CG's distance from the rearmost base.
+[[nodiscard]] PartMesh CollapseToRigid(std::span<const PartMesh> flexible, const std::string& name);
 
 /// Stress-free bow offset (y, z) at a station along a part of the given length.
 [[nodiscard]] Eigen::Vector2d BowOffset(const BowSpec& bow, double length_m, double station_m);

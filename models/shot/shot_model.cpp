@@ -7,6 +7,7 @@
 
 #include <unsupported/Eigen/AutoDiff>
 
+#include "models/contact/band_contact.h"
 #include "models/loads/build_loads.h"
 #include "models/loads/nodal_force.h"
 
@@ -101,12 +102,14 @@ const MeshNode& ShotModel::Node(int g) const {
 
 int ShotModel::ResolveNode(const NodeRef& ref) const {
   int part = -1;
-  if (ref.part.empty()) {
+  if (ref.part.empty() || FusedRigid()) {
+    if (FusedRigid()) return 0;
     if (parts_.size() != 1) throw std::invalid_argument("a node reference needs 'part' when there are several parts");
     part = 0;
   } else {
     for (size_t i = 0; i < parts_.size(); ++i)
       if (parts_[i].name == ref.part) part = static_cast<int>(i);
+    if (part < 0 && FusedRigid()) part = PartIndex(ref.part);  // any part of the fused body
     if (part < 0) throw std::invalid_argument("no part named '" + ref.part + "'");
   }
   const PartMesh& mesh = parts_[static_cast<size_t>(part)];
@@ -126,12 +129,24 @@ int ShotModel::ResolveNode(const NodeRef& ref) const {
 
 int ShotModel::PartIndex(const std::string& name) const {
   if (name.empty()) return 0;
+  if (FusedRigid()) {
+    for (const auto& n : fused_part_names_)
+      if (n == name) return 0;
+  }
   for (size_t i = 0; i < parts_.size(); ++i)
     if (parts_[i].name == name) return static_cast<int>(i);
   throw std::invalid_argument("no part named '" + name + "'");
 }
 
-ShotModel::Attachment ShotModel::Attach(int part, double station_m, double y_L, double z_L) const {
+ShotModel::Attachment ShotModel::Attach(const std::string& part_name, double station_m, double y_L, double z_L) const {
+  const int part = PartIndex(part_name);
+  if (FusedRigid()) {
+    size_t k = 0;
+    while (k + 1 < fused_part_names_.size() && !part_name.empty() && fused_part_names_[k] != part_name) ++k;
+    // The body's axes are G's at the start: the offset is the reference point from the CG.
+    const Vec3<double> point = fused_part_base_G_[k] + Vec3<double>(station_m, y_L, z_L);
+    return {0, point - parts_[0].nodes[0].p0_GN_G};
+  }
   const PartMesh& mesh = parts_[static_cast<size_t>(part)];
   const int local = mesh.NearestNode(station_m);
   return {GlobalNode(part, local),
@@ -165,10 +180,23 @@ double ShotModel::TotalMass_kg() const {
 
 ShotModel::ShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loads) : impl_(std::make_unique<Impl>()), initial_(spec.initial) {
   Impl& im = *impl_;
-  for (const PartSpec& ps : spec.parts) {
-    part_first_node_.push_back(node_count_);
-    parts_.push_back(ps.model == PartSpec::Model::kRigid ? CollapseToRigid(BuildPartMesh(ps)) : BuildPartMesh(ps));
-    node_count_ += parts_.back().NodeCount();
+  if (spec.run.shot_model == RunSpec::ShotModel::kRigid) {
+    std::vector<PartMesh> flexible;
+    for (const PartSpec& ps : spec.parts) {
+      flexible.push_back(BuildPartMesh(ps));
+      fused_part_names_.push_back(ps.name);
+      fused_part_base_G_.push_back(flexible.back().nodes.front().p0_GN_G);
+    }
+    part_first_node_.push_back(0);
+    parts_.push_back(CollapseToRigid(flexible, "shot"));
+    node_count_ = 1;
+  } else {
+    for (const PartSpec& ps : spec.parts) {
+      part_first_node_.push_back(node_count_);
+      PartMesh mesh = BuildPartMesh(ps);
+      parts_.push_back(ps.model == PartSpec::Model::kRigid ? CollapseToRigid(std::span(&mesh, 1), ps.name) : std::move(mesh));
+      node_count_ += parts_.back().NodeCount();
+    }
   }
   for (const PartMesh& p : parts_)
     for (const MeshNode& n : p.nodes) {
@@ -654,6 +682,21 @@ bool ShotModel::RateDiagonal(std::span<double> d) const {
   return true;
 }
 
+Vec3<double> ShotModel::SeatingShift(double t0) const {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int count = 0;
+  for (const auto& slot : impl_->loads) {
+    const auto* band = dynamic_cast<const BandContact*>(slot.load.get());
+    if (band == nullptr || band->Params().clearance_m > 0.0) continue;
+    const MeshNode& node = Node(band->Params().node);
+    const Vec3<double> c = node.p0_GN_G + QuatToMatrix<double>(node.q0_GL) * band->Params().offset_L;
+    sum += c.tail<2>() - bore_->Centreline(t0, c(0)).centre_m;
+    ++count;
+  }
+  if (count == 0) return Vec3<double>::Zero();
+  return {0.0, -sum(0) / count, -sum(1) / count};
+}
+
 void ShotModel::InitialState(double t0, std::span<double> y0, std::span<double> yp0) const {
   const Impl& im = *impl_;
   std::fill(y0.begin(), y0.end(), 0.0);
@@ -672,10 +715,11 @@ void ShotModel::InitialState(double t0, std::span<double> y0, std::span<double> 
   const Vec3<double> w0(initial_.angular_velocity_x_rad_s, initial_.angular_velocity_y_rad_s,
                         initial_.angular_velocity_z_rad_s);
   const Vec3<double> v0(initial_.velocity_x_m_s, initial_.velocity_y_m_s, initial_.velocity_z_m_s);
+  const Vec3<double> seat = initial_.seated ? SeatingShift(t0) : Vec3<double>::Zero();
   for (int n = 0; n < node_count_; ++n) {
     const MeshNode& node = Node(n);
     double* yn = y0.data() + kNodeStateSize * n;
-    const Vec3<double> p = node.p0_GN_G;
+    const Vec3<double> p = node.p0_GN_G + seat;
     const Vec3<double> v = v0 + spin.cross(Vec3<double>(0, p(1), p(2))) + w0.cross(p - cg);
     const Vec3<double> w_l = QuatToMatrix<double>(node.q0_GL).transpose() * (spin + w0);
     for (int k = 0; k < 3; ++k) {

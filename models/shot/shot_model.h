@@ -74,9 +74,17 @@ class ShotModel final : public DaeSystem {
     int node = 0;
     Vec3<double> offset_L = Vec3<double>::Zero();
   };
-  [[nodiscard]] Attachment Attach(int part, double station_m, double y_L = 0.0, double z_L = 0.0) const;
+  /// `part` is a case-file part name ("" = the first); on a fused rigid shot
+  /// (run.shot_model = "rigid") the point attaches to the one body at its reference place.
+  [[nodiscard]] Attachment Attach(const std::string& part, double station_m, double y_L = 0.0, double z_L = 0.0) const;
+  /// True when the whole shot is one fused rigid body.
+  [[nodiscard]] bool FusedRigid() const { return !fused_part_names_.empty(); }
   /// The bore, or null when the case has none.
   [[nodiscard]] const std::shared_ptr<const Bore>& GetBore() const { return bore_; }
+  /// The y, z translation that centres the seated bands (clearance ≤ 0) in the bore on
+  /// average at t0 (zero without such bands); applied to the initial state when
+  /// initial.seated is set.
+  [[nodiscard]] Vec3<double> SeatingShift(double t0) const;
   /// Sum of the nodes' polar moments of inertia [kg m²].
   [[nodiscard]] double PolarInertia_kg_m2() const;
 
@@ -108,6 +116,9 @@ class ShotModel final : public DaeSystem {
   CscPattern pattern_;
   std::unique_ptr<Impl> impl_;
   std::shared_ptr<const Bore> bore_;
+  // Fused rigid shot: the case's part names and their rear ends' reference positions.
+  std::vector<std::string> fused_part_names_;
+  std::vector<Vec3<double>> fused_part_base_G_;
   InitialSpec initial_;
 };
 

@@ -73,6 +73,21 @@ TEST(BandContact, ClosedFollowsThePowerLaw) {
   }
 }
 
+TEST(BandContact, DampingNeverPullsOnTheBore) {
+  BandContactParams p = FrontBand();
+  p.damping_n_s_m = 1e5;
+  const BandContact band(p, StraightBore());
+  // 10 µm into contact (k δ = 1000 N) and separating at 1 m/s: the dashpot's −1e5 N would
+  // pull; the band instead lets go (force ≥ 0 towards the axis, i.e. f_y ≤ 0 here).
+  const NodeWrench<double> w = Eval(band, At(Vec3<double>(1.0, 2.1e-4, 0), Vec3<double>(0, -1.0, 0)));
+  // What is left is the smooth max's tail, k δ · 0.05 e^{-99/0.05}: zero to any precision.
+  EXPECT_LT(std::abs(w.f_G(1)), 1e-12);
+  // Pressing further in at 1 cm/s the dashpot adds c v = 1000 N to k δ = 1000 N (the
+  // smooth max of width 0.05 changes 1 + f_d/f_el = 2 by 0.05 e^{-40}).
+  const NodeWrench<double> a = Eval(band, At(Vec3<double>(1.0, 2.1e-4, 0), Vec3<double>(0, 0.01, 0)));
+  EXPECT_NEAR(a.f_G(1), -2000.0, 2.0);
+}
+
 TEST(BandContact, InterferenceFitCentresTheBand) {
   BandContactParams p = FrontBand();
   p.clearance_m = -1e-4;  // 0.1 mm interference
