@@ -1,0 +1,139 @@
+// Launch parameters (paper section 4) on states with known answers: a straight rod moved
+// and turned rigidly (pitch, yaw, their rates, bounce and its velocity), a bowed rod (bend),
+// the rigid shot against its flexible twin (same mass, CG, inertias, so the same launch
+// parameters for the same rigid motion), and a fired round's spin against the rifling.
+
+#include "models/output/launch_parameters.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "lib/io/case_reader.h"
+#include "models/output/recorder.h"
+#include "models/shot/diagnostics.h"
+#include "solvers/solver_factory.h"
+#include "support/case_builders.h"
+
+namespace shotdyn {
+namespace {
+
+/// Sets every node of `model` to the rigid motion p = c + R (p0 − c0), v = v_c + ω × (p − c),
+/// q = R q0, ω_L = Rᵀ... (ω in G); y must already hold the initial state.
+void RigidMotion(const ShotModel& model, std::vector<double>& y, const Vec3<double>& shift, const Vec3<double>& rot,
+                 const Vec3<double>& v_c, const Vec3<double>& w_G) {
+  Vec3<double> c0 = Vec3<double>::Zero();
+  double m = 0;
+  for (int g = 0; g < model.NodeCount(); ++g) {
+    c0 += model.Node(g).mass_kg * model.Node(g).p0_GN_G;
+    m += model.Node(g).mass_kg;
+  }
+  c0 /= m;
+  const Quat<double> q_rot = QuatFromRotationVector(rot);
+  const Mat3<double> r = QuatToMatrix<double>(q_rot);
+  for (int g = 0; g < model.NodeCount(); ++g) {
+    const MeshNode& n = model.Node(g);
+    double* yn = y.data() + kNodeStateSize * g;
+    const Vec3<double> p = c0 + shift + r * (n.p0_GN_G - c0);
+    const Vec3<double> v = v_c + w_G.cross(p - c0 - shift);
+    const Quat<double> q = QuatMultiply<double>(q_rot, n.q0_GL);
+    const Vec3<double> w_l = QuatToMatrix<double>(q).transpose() * w_G;
+    for (int k = 0; k < 3; ++k) {
+      yn[node_offset::kPosition + k] = p(k);
+      yn[node_offset::kVelocity + k] = v(k);
+      yn[node_offset::kAngularVelocity + k] = w_l(k);
+    }
+    for (int k = 0; k < 4; ++k) yn[node_offset::kOrientation + k] = q(k);
+  }
+}
+
+LaunchState Evaluate(const CaseSpec& c, const Vec3<double>& shift, const Vec3<double>& rot, const Vec3<double>& v,
+                     const Vec3<double>& w) {
+  const ShotModel model(c);
+  std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size());
+  model.InitialState(0.0, y, yp);
+  RigidMotion(model, y, shift, rot, v, w);
+  return LaunchParameters(model).Compute(0.0, y, {});
+}
+
+TEST(LaunchParameters, RigidMotionOfAStraightRod) {
+  const CaseSpec c = testing::RodCase(10, 0.8, 0.02);
+  // Pitched 2 mrad (about z_G, nose up +y) and yawed 1 mrad (about y_G, nose to −z).
+  const LaunchState s = Evaluate(c, Vec3<double>(0.3, 1e-3, -2e-3), Vec3<double>(0, 1e-3, 2e-3),
+                                 Vec3<double>(500, 0.2, -0.3), Vec3<double>(0, 4.0, -3.0));
+  // The rotation vector's small-angle components are the angles to O(θ²) ≈ 1e-6 relative.
+  EXPECT_NEAR(s.pitch_rad, 2e-3, 1e-8);
+  EXPECT_NEAR(s.yaw_rad, 1e-3, 1e-8);
+  // For a rigid body H = I ω about the CG, so H_z / I_zz = ω_z exactly (the axis is tilted
+  // by mrad, coupling ω_y and ω_z through products of inertia at ~1e-6 relative).
+  EXPECT_NEAR(s.pitch_rate_rad_s, -3.0, 3.0 * 1e-5);
+  EXPECT_NEAR(s.yaw_rate_rad_s, 4.0, 4.0 * 1e-5);
+  EXPECT_NEAR(s.bounce_y_m, 1e-3, 1e-12);
+  EXPECT_NEAR(s.bounce_z_m, -2e-3, 1e-12);
+  EXPECT_NEAR(s.bounce_velocity_y_m_s, 0.2, 1e-12);
+  EXPECT_NEAR(s.bounce_velocity_z_m_s, -0.3, 1e-12);
+  EXPECT_NEAR(s.axial_velocity_m_s, 500.0, 1e-9);
+  EXPECT_NEAR(s.travel_m, 0.3, 1e-12);
+  EXPECT_LT(s.bend_m, 1e-12);  // a straight rod turned rigidly stays on its fitted line
+}
+
+TEST(LaunchParameters, BendOfABowedRodIsItsDeviationFromTheFittedLine) {
+  const double bow = 1e-3;
+  const LaunchState s = Evaluate(testing::RodCase(20, 1.0, 0.01, bow), Vec3<double>::Zero(), Vec3<double>::Zero(),
+                                 Vec3<double>::Zero(), Vec3<double>::Zero());
+  // Least-squares line through a half-sine δ sin(πs) sampled at 21 nodes: a horizontal line
+  // at its mean, ≈ 2δ/π (the discrete mean of 21 samples differs by < 0.2 %). The largest
+  // deviation is at the ends, the mean itself: δ · mean.
+  double mean = 0;
+  for (int i = 0; i <= 20; ++i) mean += bow * std::sin(std::numbers::pi * i / 20.0) / 21.0;
+  EXPECT_NEAR(s.bend_m, std::max(mean, bow - mean), 1e-12);
+  EXPECT_NEAR(s.pitch_rad, 0.0, 1e-15);
+}
+
+TEST(LaunchParameters, RigidShotMatchesItsFlexibleTwinInRigidMotion) {
+  CaseSpec flexible = testing::RodCase(12, 0.6, 0.03);
+  flexible.parts[0].sections = {{0.2, 0.03, 0.0}, {0.4, 0.02, 0.008}};  // stepped, partly hollow
+  CaseSpec rigid = flexible;
+  rigid.run.shot_model = RunSpec::ShotModel::kRigid;
+  const Vec3<double> shift(0.1, 2e-4, 1e-4), rot(0.3, -1e-3, 2e-3), v(800, 0.1, 0.2), w(1000.0, 2.0, -1.5);
+  const LaunchState a = Evaluate(flexible, shift, rot, v, w), b = Evaluate(rigid, shift, rot, v, w);
+  // Same mass, CG and inertia tensor (parallel-axis sums of the same lumped nodes), so the
+  // same momenta; the rigid body's shape points are the flexible nodes' stations. The spin
+  // of 1000 rad/s couples into H_y, H_z through products of inertia of the mrad tilt, which
+  // both carry alike except the dropped products of the rigid body (~1e-6 relative).
+  EXPECT_NEAR(a.pitch_rad, b.pitch_rad, 1e-12);
+  EXPECT_NEAR(a.yaw_rad, b.yaw_rad, 1e-12);
+  EXPECT_NEAR(a.pitch_rate_rad_s, b.pitch_rate_rad_s, 1e-3);
+  EXPECT_NEAR(a.yaw_rate_rad_s, b.yaw_rate_rad_s, 1e-3);
+  EXPECT_NEAR(a.spin_rate_rad_s, b.spin_rate_rad_s, 1e-6 * 1000.0);
+  EXPECT_NEAR(a.bounce_velocity_y_m_s, b.bounce_velocity_y_m_s, 1e-12);
+  EXPECT_NEAR(a.bounce_y_m, b.bounce_y_m, 1e-15);
+}
+
+// The rifled 30 mm round (cases/rifled_30mm.toml), fired through the library: an engraved
+// band makes the spin follow the rifling, ω_x = 2π v / (twist · calibre) at the muzzle.
+TEST(FiredRound, SpinAtExitFollowsTheRifling) {
+  const CaseSpec c = ReadCaseFile(std::string(SHOTDYN_SOURCE_DIR) + "/cases/rifled_30mm.toml", SolverNames());
+  const ShotModel model(c);
+  RecorderOptions ro;
+  Recorder recorder(model, ro);
+  std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size()), times;
+  model.InitialState(0.0, y, yp);
+  for (int i = 1; i <= 1200; ++i) times.push_back(i * 5e-6);
+  auto solver = CreateSolver("ida-klu", c.solver);
+  const SolverSummary s = solver->Solve(model, 0.0, y, yp, times, [&](double t, std::span<const double> yy, std::span<const double> yyp) {
+    recorder.Observe(t, yy, yyp);
+    return !recorder.Done();
+  });
+  ASSERT_TRUE(recorder.Results().shot_exited) << s.message;
+  const LaunchState& e = recorder.Results().at_exit;
+  const double k_muzzle = 2 * std::numbers::pi / (28.0 * 0.030);
+  // The coupling lags the grooves by τ ω̇ (τ = 1 µs, ω̇ ≈ k a + v² dk/dx ≈ 4e6 rad/s²: 4 rad/s
+  // of 7250, 0.06 %), and the exit values are interpolated between 5 µs outputs (≤ 0.05 %).
+  EXPECT_NEAR(e.spin_rate_rad_s, k_muzzle * e.axial_velocity_m_s, 2e-3 * k_muzzle * e.axial_velocity_m_s);
+  EXPECT_NEAR(e.travel_m, 2.2, 0.01);  // the CG travels as the base does, to the interpolation
+}
+
+}  // namespace
+}  // namespace shotdyn
