@@ -197,7 +197,7 @@ struct BandSpec {
   double seat_force_n = 0.0;     ///< `seat_force` [N] ≥ 0: uniform normal force all round (interference, engraving) for friction
   double tilt_y_rad = 0.0, tilt_z_rad = 0.0;      ///< `tilt` = [about y_L, about z_L] [rad]: band axis tilted from the part axis
   double offset_y_m = 0.0, offset_z_m = 0.0;      ///< `offset` = [y, z] [m]: band centre off the part's principal axis
-  double smoothing_m = 1e-6;     ///< `smoothing` [m] > 0: width ε of the smoothed contact onset
+  double smoothing_m = 1e-7;     ///< `smoothing` [m] > 0: width ε of the smoothed contact onset (docs/firing.md §3: 0.1 µm converged, no step-count cost)
   double slip_velocity_m_s = 0.1;///< `slip_velocity` [m/s] > 0: regularisation of Coulomb friction
 };
 

@@ -11,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include "models/shot/diagnostics.h"
 #include "models/shot/shot_model.h"
+#include "solvers/solver_factory.h"
 #include "support/jacobian_check.h"
 
 namespace shotdyn {
@@ -354,6 +356,47 @@ TEST(PartInterface, AssembledJacobianWithInterfaceMatchesFiniteDifferences) {
   // largest (axial element) entry; the interface entries (k l ~ 5e6) are 1e-3 of it, so an
   // interface block missing from the pattern would exceed the tolerance by 1e4.
   EXPECT_TRUE(shotdyn::testing::CheckJacobian(res, Eigen::Map<const Eigen::VectorXd>(y.data(), m.Size()), dfdy, 1e-7, 1e-7));
+}
+
+
+TEST(PartInterface, FreeTwoPieceShotConservesMomentum) {
+  // A free spinning two-piece shot (no pins or drives) whose core starts with a transverse
+  // velocity relative to the tube: the interface (and the elements) exchange momentum
+  // between the parts, and nothing else acts.
+  CaseSpec c = TwoPieceCase(1.0, 1e-4, 1e-3);
+  c.initial.spin_rate_rad_s = 300.0;
+  const ShotModel m(c);
+  std::vector<double> y(static_cast<size_t>(m.Size())), yp(y.size()), d(y.size()), r(y.size());
+  m.InitialState(0.0, y, yp);
+  for (int n = m.GlobalNode(1, 0); n < m.NodeCount(); ++n) y[static_cast<size_t>(13 * n + 4)] += 0.2;  // core v_y
+  ASSERT_TRUE(m.RateDiagonal(d));
+  std::vector<double> zero(y.size(), 0.0);
+  ASSERT_EQ(m.Residual(0.0, y, zero, r), EvalStatus::kOk);
+  for (size_t i = 0; i < y.size(); ++i) yp[i] = -r[i] / d[i];  // consistent y' (no multipliers)
+  const ShotInvariants inv0 = ComputeInvariants(m, y);
+  SolverOptions opt;
+  opt.rtol = 1e-8;
+  auto solver = CreateSolver("ida-klu", opt);
+  ShotInvariants inv1;
+  double max_core_offset = 0.0;
+  const std::vector<double> times = {0.005, 0.01, 0.02};
+  const SolverSummary s = solver->Solve(m, 0.0, y, yp, times, [&](double, std::span<const double> yt, std::span<const double>) {
+    inv1 = ComputeInvariants(m, yt);
+    max_core_offset = std::max(max_core_offset, std::abs(NodePosition(yt, m.GlobalNode(1, 2))(1) - m.Node(m.GlobalNode(1, 2)).p0_GN_G(1)));
+    return true;
+  });
+  ASSERT_TRUE(s.Succeeded()) << s.message;
+  ASSERT_GT(max_core_offset, 1e-4);  // the core did move (0.2 m/s for a few ms)
+  const double p_scale = m.TotalMass_kg() * 0.2;
+  // Σ m v is a linear invariant: Σ F = 0 identically (interface by construction, elements by
+  // translation invariance), and BDF with a direct linear solve keeps linear invariants to
+  // rounding whatever the step; 1e-10 of the momentum exchanged leaves room for ~1e4 steps of
+  // 1e-16 rounding on ~1e3 N forces.
+  EXPECT_LT((inv1.linear_momentum_G - inv0.linear_momentum_G).norm(), 1e-10 * p_scale);
+  // H is quadratic, so BDF keeps it only to its local error (∝ rtol); the interface's moments
+  // balance exactly (ActionEqualsReaction), so H drifts only at the integrator's level:
+  // 1e-6 of the spin's angular momentum at rtol 1e-8.
+  EXPECT_LT((inv1.angular_momentum_G - inv0.angular_momentum_G).norm(), 1e-6 * inv0.angular_momentum_G.norm());
 }
 
 }  // namespace
