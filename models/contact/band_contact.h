@@ -1,6 +1,6 @@
 #pragma once
 // BandContact: one band (driving band, front band / bourrelet, obturator) of a part
-// against the bore (docs/theory.md §12).
+// against the bore (docs/firing.md §3).
 //
 // The band centre c is a material point of its node (offset along and off the
 // principal axis). Its radial offset from the bore centreline e = |c⊥ − b(x)| gives the

@@ -4,7 +4,7 @@
 // assembler gathers the states of the load's nodes, asks the load for the forces
 // (global axes G) and moments (each node's local axes L) it puts on them and the exact
 // derivatives of those with respect to the node states, and scatters both into the
-// residual and the Jacobian on the pattern built once (docs/theory.md §11).
+// residual and the Jacobian on the pattern built once (docs/firing.md §1).
 //
 // A load is immutable once built and never allocates while evaluating. Most loads derive
 // from AutoDiffLoad (models/loads/autodiff_load.h), which writes one templated Compute()

@@ -75,7 +75,7 @@ PartMesh CollapseToRigid(std::span<const PartMesh> meshes, const std::string& na
     }
   // The body axes are taken as principal: a bow or an off-axis part couples them only at
   // second order in its small offsets, and the products of inertia that would carry it
-  // are dropped (documented in docs/theory.md §13).
+  // are dropped (docs/firing.md §6).
   body.inertia_L_kg_m2 = inertia.diagonal();
   rigid.nodes.push_back(body);
   return rigid;
