@@ -260,3 +260,28 @@ TEST(FiringLoads, ExactJacobiansAtRandomStates) {
 
 }  // namespace
 }  // namespace shotdyn
+
+namespace shotdyn {
+namespace {
+
+TEST(BandContact, SlippingBandTorqueActsAgainstTheGrooveRate) {
+  BandContactParams p = FrontBand();
+  p.clearance_m = -1e-4;  // seated: N = 2 k |c| = 2e4 N
+  p.friction_circumferential = 0.1;
+  p.slip_velocity_m_s = 1e-3;
+  p.grooves_turn = true;
+  p.twist.k_origin_rad_m = p.twist.k_muzzle_rad_m = 2.0;
+  p.twist.muzzle_x_m = 5.0;
+  const BandContact band(p, StraightBore());
+  // Grooves at k v = 2 · 300 = 600 rad/s; the shot spinning at 500 lags, so the band drives
+  // it forward with µ N r; spinning at 700 it is braked by the same torque.
+  for (double w : {500.0, 700.0}) {
+    const NodeWrench<double> f =
+        Eval(band, At(Vec3<double>(1, 0, 0), Vec3<double>(300, 0, 0), Quat<double>(1, 0, 0, 0), Vec3<double>(w, 0, 0)));
+    const double expected = 0.1 * 2.0 * p.stiffness * 1e-4 * p.radius_m * (w < 600 ? 1.0 : -1.0);
+    EXPECT_NEAR(f.m_L(0), expected, 1e-9 * std::abs(expected)) << w;
+  }
+}
+
+}  // namespace
+}  // namespace shotdyn

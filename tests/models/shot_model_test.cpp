@@ -194,3 +194,36 @@ TEST(ShotModel, RejectsADriveInconsistentWithTheInitialSpin) {
 
 }  // namespace
 }  // namespace shotdyn
+
+namespace shotdyn {
+namespace {
+
+// Gravity and a distributed axial force through the assembled model: the residual's
+// velocity rows of a rod at rest in its stress-free state hold −(the external forces), so
+// their sums are −M g and −f' L exactly (tributary lengths add up to the part's length).
+TEST(ShotModelLoads, GravityAndDistributedForceSumToTheirTotals) {
+  CaseSpec c = testing::RodCase(7, 0.7, 0.02);
+  c.gravity = {0.0, -9.81, 0.5};
+  DistributedForceSpec d;
+  d.part = "rod";
+  d.force_per_length_n_m = 1e4;
+  d.table_t_s = {0.0, 1.0};
+  d.table_scale = {0.0, 2.0};
+  c.distributed_forces.push_back(d);
+  const ShotModel model(c);
+  std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size()), r(y.size());
+  model.InitialState(0.0, y, yp);
+  std::fill(yp.begin(), yp.end(), 0.0);
+  ASSERT_EQ(model.Residual(0.5, y, yp, r), EvalStatus::kOk);
+  Vec3<double> sum = Vec3<double>::Zero();
+  for (int n = 0; n < model.NodeCount(); ++n)
+    for (int k = 0; k < 3; ++k) sum(k) -= r[static_cast<size_t>(kNodeStateSize * n + node_offset::kVelocity + k)];
+  const double m = model.TotalMass_kg();
+  // At t = 0.5 the table scales the force by 1: f' L = 1e4 · 0.7 = 7000 N along x_G.
+  EXPECT_NEAR(sum(0), 7000.0, 1e-9 * 7000.0);
+  EXPECT_NEAR(sum(1), -9.81 * m, 1e-12 * 9.81 * m);
+  EXPECT_NEAR(sum(2), 0.5 * m, 1e-12 * m);
+}
+
+}  // namespace
+}  // namespace shotdyn
