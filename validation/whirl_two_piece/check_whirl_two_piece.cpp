@@ -136,12 +136,12 @@ int main(int argc, char** argv) {
     report.Check("composite polar inertia = rod's", i2, i1, 1e-12, "kg m^2");
   }
 
-  // Speeds: the resonance resolved to 0.5 Hz (2.5 %) around f1; the flanks at full size only
+  // Speeds: the resonance resolved to 0.5 Hz (2.5 %) within ±1.3 Hz of f1; the flanks at full size only
   // (a two-piece run costs ~8 one-piece runs: the links' nested-AD Jacobians dominate).
   std::vector<double> speeds;
-  for (double f = 18.5; f <= 22.01; f += 0.5) speeds.push_back(f);
+  for (double f = 19.0; f <= 21.51; f += 0.5) speeds.push_back(f);
   if (!args.quick)
-    for (double f : {10.0, 12.0, 15.0, 17.0, 18.0, 22.5, 23.0, 25.0, 30.0, 35.0, 40.0}) speeds.push_back(f);
+    for (double f : {10.0, 12.0, 15.0, 17.0, 18.0, 18.5, 22.0, 22.5, 23.0, 25.0, 30.0, 35.0, 40.0}) speeds.push_back(f);
   std::sort(speeds.begin(), speeds.end());
   speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
 
