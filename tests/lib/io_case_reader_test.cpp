@@ -332,7 +332,7 @@ TEST(CaseReader, BandDefaults) {
   EXPECT_EQ(band.seat_force_n, 0.0);
   EXPECT_EQ(band.tilt_y_rad, 0.0);
   EXPECT_EQ(band.offset_z_m, 0.0);
-  EXPECT_EQ(band.smoothing_m, 1e-6);
+  EXPECT_EQ(band.smoothing_m, 1e-7);
   EXPECT_EQ(band.slip_velocity_m_s, 0.1);
   EXPECT_EQ(spec.bore.origin_x_m, 0.0);
 }
@@ -523,7 +523,7 @@ TEST(CaseReader, TransposedLettersCountAsOneEdit) {
 TEST(CaseReader, UnknownKeyFarFromAnyKnownKeyListsTheKnownKeys) {
   const InputError error = ErrorOf([] { (void)ReadMinimalWith("[initial]\ntemperature = 300\n"); });
   EXPECT_EQ(error.key(), "initial.temperature");
-  EXPECT_EQ(error.expectation(), "unknown key; expected one of 'spin_rate', 'velocity', 'angular_velocity'");
+  EXPECT_EQ(error.expectation(), "unknown key; expected one of 'spin_rate', 'velocity', 'angular_velocity', 'seated'");
 }
 
 TEST(CaseReader, UnknownPartNameSuggestsTheClosestPart) {
