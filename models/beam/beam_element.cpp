@@ -148,18 +148,21 @@ void ElementLoadsEval(const BeamElementData& e, const ElementState& y, const Ele
     LoadsFromGeneralised(y, ExpandGradient(adjoint::GeneralisedElasticForce<double>(e, z, nullptr)), loads);
     return;
   }
-  Eigen::Matrix<Ad1, kZ, 1> z_ad;
-  for (int j = 0; j < kZ; ++j) z_ad(j) = Ad1(z(j), kZ, j);
-  const Eigen::Matrix<Ad1, kD, 1> d_ad = ElementDeformationReduced<Ad1>(e, z_ad);
-  Eigen::Matrix<double, kD, 1> d;
-  Jacobian7 b;
-  for (int k = 0; k < kD; ++k) {
-    d(k) = d_ad(k).value();
-    b.row(k) = ExpandRow(d_ad(k).derivatives().transpose());
+  // Damped: the deformation rate ḋ = B ż is one directional derivative of d(z) along the
+  // reduced rate ż (a dual number, not the full 11-column B), then the reverse sweep carries
+  // the stress K d + β K ḋ back to the generalised forces: g = Bᵀ K (d + β ḋ).
+  const Grad ydot = StateRate(y, rates);
+  using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+  Eigen::Matrix<Dual, kZ, 1> z_dual;
+  for (int j = 0; j < kZ; ++j) {
+    const double zdot = j < 3 ? ydot(3 + j) - ydot(j) : ydot(3 + j);  // chord rate v_B − v_A, then q̇_A, q̇_B
+    z_dual(j) = Dual(z(j), Eigen::Matrix<double, 1, 1>(zdot));
   }
-  Eigen::Matrix<double, kD, 1> s = e.k_local * d;
-  if (e.stiffness_damping_s > 0.0) s += e.stiffness_damping_s * (e.k_local * (b * StateRate(y, rates)));
-  LoadsFromGeneralised(y, b.transpose() * s, loads);
+  const Eigen::Matrix<Dual, kD, 1> d_dual = ElementDeformationReduced<Dual>(e, z_dual);
+  Eigen::Matrix<double, kD, 1> d_rate;
+  for (int k = 0; k < kD; ++k) d_rate(k) = d_dual(k).derivatives()(0);
+  const Eigen::Matrix<double, kD, 1> s_damp = e.stiffness_damping_s * (e.k_local * d_rate);
+  LoadsFromGeneralised(y, ExpandGradient(adjoint::GeneralisedElasticForce<double>(e, z, nullptr, &s_damp)), loads);
 }
 
 static void ElementLoadsAndJacobianForwardOverReverse(const BeamElementData& e, const ElementState& y, ElementLoads& loads,

@@ -44,11 +44,14 @@ Eigen::Matrix<S, N, 1> NormalizeAdjoint(const Eigen::Matrix<S, N, 1>& u, const S
   return (u_bar - u * u.dot(u_bar)) * inv_norm;
 }
 
-/// Returns g_z = ∂(½ dᵀ K d)/∂z (11 values) for z = [chord, q_A, q_B]; also d.
+/// Returns g_z = Bᵀ (K d + s_extra) with B = ∂d/∂z, i.e. ∂(½ dᵀ K d)/∂z plus the work of an
+/// extra local stress s_extra (the damping stress β K ḋ; null = none), for z = [chord, q_A, q_B]
+/// (11 values); also d.
 template <class S>
-Eigen::Matrix<S, kReducedStateSize, 1> GeneralisedElasticForce(const BeamElementData& e,
-                                                               const Eigen::Matrix<S, kReducedStateSize, 1>& z,
-                                                               Eigen::Matrix<S, kElementDeformationSize, 1>* d_out) {
+Eigen::Matrix<S, kReducedStateSize, 1> GeneralisedElasticForce(
+    const BeamElementData& e, const Eigen::Matrix<S, kReducedStateSize, 1>& z,
+    Eigen::Matrix<S, kElementDeformationSize, 1>* d_out,
+    const Eigen::Matrix<S, kElementDeformationSize, 1>* s_extra = nullptr) {
   using std::sqrt;
   using Q = Quat<S>;
   using V = Vec3<S>;
@@ -82,7 +85,8 @@ Eigen::Matrix<S, kReducedStateSize, 1> GeneralisedElasticForce(const BeamElement
   d.template segment<3>(1) = ra.template tail<3>() * sa;
   d.template segment<3>(4) = rb.template tail<3>() * sb;
   if (d_out) *d_out = d;
-  const Eigen::Matrix<S, kElementDeformationSize, 1> s = e.k_local.cast<S>() * d;
+  Eigen::Matrix<S, kElementDeformationSize, 1> s = e.k_local.cast<S>() * d;
+  if (s_extra) s += *s_extra;
 
   // Backward sweep of φ = sᵀ d (s held): ∂φ/∂z = Bᵀ s = ∂U/∂z.
   const S length_bar = s(0);

@@ -207,6 +207,26 @@ TEST(BeamElement, ForwardOverReverseMatchesNestedAd) {
   }
 }
 
+// Damped residual: the dual-number deformation rate and the reverse sweep of K (d + β ḋ)
+// give the loads that the nested-AD reference computes from the full B, at random rates.
+TEST(BeamElement, DampedLoadsMatchNestedAd) {
+  const Fixture f = MakeFixture(1e-4);
+  std::mt19937 rng(23);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int trial = 0; trial < 5; ++trial) {
+    const ElementState y = Perturbed(f.y0, rng, 5e-4, 3e-2);
+    ElementRates rates;
+    for (int k = 0; k < 12; ++k) rates(k) = (k < 6 ? 0.5 : 20.0) * n(rng);
+    ElementLoads l1, l2;
+    ElementLoadJacobian j2;
+    ElementLoadRateJacobian r2;
+    ElementLoadsEval(f.e, y, rates, l1);
+    ElementLoadsAndJacobianNested(f.e, y, rates, l2, j2, r2);
+    // Same quantities by reordered arithmetic: agreement to ~1e-12 of the largest load.
+    EXPECT_LT((l1 - l2).cwiseAbs().maxCoeff(), 1e-12 * l2.cwiseAbs().maxCoeff() + 1e-9);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Damping, BeamElementJacobian, ::testing::Values(0.0, 1e-4));
 
 }  // namespace
