@@ -17,4 +17,6 @@ std::string ToString(TerminationReason reason) {
   return "unknown";
 }
 
+std::string Solver::Refusal(const DaeSystem& /*system*/) const { return {}; }
+
 }  // namespace shotdyn

@@ -36,6 +36,14 @@ struct SolverOptions {
   /// When set, a solver polls it at least once per internal step and stops with
   /// TerminationReason::kInterrupted once it reads true (set from a signal handler).
   const std::atomic<bool>* interrupt = nullptr;
+  /// Generalised-α only: spectral radius at infinite frequency ρ∞ in [0, 1]. 1 keeps every
+  /// mode undamped (trapezoidal-like), 0 annihilates the highest ones in one step. 0.8 damps
+  /// the unresolved FE modes (rotary inertia, ~1e5 rad/s and above) by 20 % per step while
+  /// the resolved bending modes (hω ≪ 1) lose only O((hω)³) per step: the method stays second order.
+  double rho_infinity = 0.8;
+  /// Generalised-α only: fixed step [s]; 0 = adaptive steps from a local error estimate
+  /// held at rtol / atol.
+  double fixed_step_s = 0.0;
 };
 
 enum class TerminationReason { kSuccess, kTooMuchWork, kErrorTestFailures, kConvergenceFailures,
@@ -73,6 +81,11 @@ class Solver {
   [[nodiscard]] virtual SolverSummary Solve(const DaeSystem& system, double t0, std::span<const double> y0,
                                             std::span<const double> yp0, std::span<const double> output_times,
                                             const OutputObserver& observer) = 0;
+
+  /// Why this solver cannot integrate `system` (e.g. an ODE integrator given algebraic
+  /// components), as a sentence fragment naming what to use instead; empty when it can.
+  /// Callers ask before Solve so a case is refused before any work is done.
+  [[nodiscard]] virtual std::string Refusal(const DaeSystem& system) const;
 };
 
 }  // namespace shotdyn
