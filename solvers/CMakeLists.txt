@@ -3,9 +3,11 @@
 add_library(shotdyn_solvers
   solver_factory.cpp
   ida/ida_solver.cpp
+  common/solver_support.cpp
+  cvode/cvode_solver.cpp
 )
 add_library(shotdyn::solvers ALIAS shotdyn_solvers)
 target_link_libraries(shotdyn_solvers
   PUBLIC shotdyn::core
-  PRIVATE SUNDIALS::ida SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::sunmatrixdense
+  PRIVATE SUNDIALS::ida SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::nvecserial SUNDIALS::KLU shotdyn_warnings)

@@ -2,15 +2,17 @@
 
 #include <stdexcept>
 
+#include "solvers/cvode/cvode_solver.h"
 #include "solvers/ida/ida_solver.h"
 
 namespace shotdyn {
 
-std::vector<std::string> SolverNames() { return {"ida-klu", "ida-dense"}; }
+std::vector<std::string> SolverNames() { return {"ida-klu", "ida-dense", "cvode-klu"}; }
 
 std::unique_ptr<Solver> CreateSolver(const std::string& name, const SolverOptions& options) {
   if (name == "ida-klu") return std::make_unique<IdaSolver>(IdaLinearSolverKind::kKlu, options);
   if (name == "ida-dense") return std::make_unique<IdaSolver>(IdaLinearSolverKind::kDense, options);
+  if (name == CvodeSolver::Name()) return std::make_unique<CvodeSolver>(options);
   std::string accepted;
   for (const auto& known : SolverNames()) accepted += (accepted.empty() ? "" : ", ") + ("'" + known + "'");
   throw std::invalid_argument("unknown solver '" + name + "': expected one of " + accepted);

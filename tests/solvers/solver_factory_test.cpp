@@ -14,8 +14,9 @@
 namespace shotdyn::test {
 namespace {
 
-TEST(SolverFactory, NamesTheIdaVariants) {
-  EXPECT_EQ(SolverNames(), (std::vector<std::string>{"ida-klu", "ida-dense"}));
+TEST(SolverFactory, NamesEverySolver) {
+  EXPECT_EQ(SolverNames(),
+            (std::vector<std::string>{"ida-klu", "ida-dense", "cvode-klu"}));
   for (const auto& name : SolverNames()) EXPECT_NE(CreateSolver(name, SolverOptions{}), nullptr) << name;
 }
 

@@ -1,0 +1,82 @@
+#pragma once
+// Pieces every integrator in solvers/ shares: option and input validation, per-kind
+// absolute tolerances, the wall-clock / interrupt check, and the ODE form
+//
+//   y' = f(t, y) = −F(t, y, 0) / D,   ∂f/∂y = −D⁻¹ ∂F/∂y,
+//
+// of a DaeSystem with a constant rate diagonal D = ∂F/∂y' and no algebraic components.
+// Private to solvers/ (no SUNDIALS types here, so it could be public, but nothing outside needs it).
+
+#include <chrono>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "lib/dae/dae_system.h"
+#include "lib/solve/solver.h"
+
+namespace shotdyn::solver_support {
+
+[[nodiscard]] std::string FormatDouble(double value);
+
+/// Throws std::invalid_argument naming SolverOptions::`name` unless value is finite and > 0 (≥ 0).
+void RequirePositive(double value, const char* name);
+void RequireNonNegative(double value, const char* name);
+
+/// Checks the options every solver reads: tolerances, max_order in 1..5, max_steps, steps,
+/// the wall-clock budget. Throws std::invalid_argument.
+void ValidateCommonOptions(const SolverOptions& options);
+
+/// Throws std::invalid_argument on inconsistent sizes or output times that are empty,
+/// not strictly increasing or not after t0.
+void ValidateProblem(const DaeSystem& system, double t0, std::span<const double> y0, std::span<const double> yp0,
+                     std::span<const double> output_times);
+
+/// atol of every component from its kind; `multiplier_atol` for the algebraic ones.
+[[nodiscard]] std::vector<double> AbsoluteTolerances(const DaeSystem& system, const SolverOptions& options,
+                                                     double multiplier_atol);
+
+/// The wall-clock budget and interrupt flag of SolverOptions, polled once per internal step.
+class RunLimits {
+ public:
+  explicit RunLimits(const SolverOptions& options);
+  /// kWallClockLimit or kInterrupted once one applies, nothing otherwise.
+  [[nodiscard]] std::optional<TerminationReason> Exceeded() const;
+  [[nodiscard]] double ElapsedSeconds() const;
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+  double max_wall_time_s_;
+  const std::atomic<bool>* interrupt_;
+};
+
+/// Message of a stop for `reason` (wall clock, interrupt) at time t.
+[[nodiscard]] std::string LimitMessage(TerminationReason reason, const SolverOptions& options, double t);
+
+/// Why an ODE-form integrator named `solver` cannot take `system`; empty when it can.
+[[nodiscard]] std::string OdeFormRefusal(const DaeSystem& system, const std::string& solver);
+
+/// The ODE form of a DaeSystem for which OdeFormRefusal is empty. Holds scratch space,
+/// so the evaluations do not allocate; one instance per run.
+class OdeForm {
+ public:
+  /// Throws std::invalid_argument if OdeFormRefusal(system, solver) is not empty.
+  OdeForm(const DaeSystem& system, const std::string& solver);
+
+  [[nodiscard]] int Size() const { return static_cast<int>(inverse_rate_.size()); }
+  [[nodiscard]] const CscPattern& Pattern() const { return system_->JacobianPattern(); }
+
+  /// ydot = −F(t, y, 0) / D.
+  [[nodiscard]] EvalStatus Rhs(double t, std::span<const double> y, std::span<double> ydot) const;
+  /// values = −D⁻¹ (∂F/∂y)(t, y, 0) on the system's pattern (J with cj = 0, rows scaled).
+  [[nodiscard]] EvalStatus Jacobian(double t, std::span<const double> y, std::span<double> values) const;
+
+ private:
+  const DaeSystem* system_;
+  std::vector<double> inverse_rate_;  // 1 / D_ii
+  std::vector<double> zeros_;         // y' = 0
+  std::vector<CscPattern::Index> rows_;  // row index of every non-zero
+};
+
+}  // namespace shotdyn::solver_support
