@@ -5,6 +5,7 @@ add_library(shotdyn_solvers
   ida/ida_solver.cpp
   common/solver_support.cpp
   cvode/cvode_solver.cpp
+  arkode/arkode_solver.cpp
 )
 add_library(shotdyn::solvers ALIAS shotdyn_solvers)
 target_link_libraries(shotdyn_solvers
