@@ -6,6 +6,7 @@ add_library(shotdyn_solvers
   common/solver_support.cpp
   cvode/cvode_solver.cpp
   arkode/arkode_solver.cpp
+  genalpha/genalpha_solver.cpp
 )
 add_library(shotdyn::solvers ALIAS shotdyn_solvers)
 target_link_libraries(shotdyn_solvers

@@ -16,7 +16,7 @@ namespace {
 
 TEST(SolverFactory, NamesEverySolver) {
   EXPECT_EQ(SolverNames(),
-            (std::vector<std::string>{"ida-klu", "ida-dense", "cvode-klu", "arkode-dopri5"}));
+            (std::vector<std::string>{"ida-klu", "ida-dense", "cvode-klu", "arkode-dopri5", "genalpha"}));
   for (const auto& name : SolverNames()) EXPECT_NE(CreateSolver(name, SolverOptions{}), nullptr) << name;
 }
 
