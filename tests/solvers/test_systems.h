@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -54,6 +55,12 @@ class OscillatorBank : public DaeSystem {
   }
 
   [[nodiscard]] int M() const { return static_cast<int>(omega_.size()); }
+
+  /// ∂F/∂y' = I: the ODE form is y' = −F(t, y, 0).
+  bool RateDiagonal(std::span<double> d) const override {
+    std::fill(d.begin(), d.end(), 1.0);
+    return true;
+  }
 
   /// Closed form of oscillator i (underdamped, ζ < 1):
   ///   x = e^{−ζωt} (x₀ cos ω_d t + (v₀ + ζω x₀)/ω_d sin ω_d t),  ω_d = ω√(1−ζ²).
@@ -131,6 +138,13 @@ class GglPendulum : public DaeSystem {
     const double rates[6] = {0.0, 0.0, -2.0 * x * lambda / m_, -g_ - 2.0 * y * lambda / m_, 0.0, 0.0};
     std::copy(std::begin(values), std::end(values), y0.begin());
     std::copy(std::begin(rates), std::end(rates), yp0.begin());
+  }
+
+  /// ∂F/∂y' = diag(1, 1, m, m, 0, 0): constant, zero on the multipliers.
+  bool RateDiagonal(std::span<double> d) const override {
+    const double values[6] = {1.0, 1.0, m_, m_, 0.0, 0.0};
+    std::copy(std::begin(values), std::end(values), d.begin());
+    return true;
   }
 
   [[nodiscard]] double Energy(std::span<const double> y) const {
