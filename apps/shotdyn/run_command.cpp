@@ -166,6 +166,18 @@ int RunCommand(const RunCommandOptions& options) {
   std::unique_ptr<ShotModel> model;
   try {
     model = std::make_unique<ShotModel>(spec);
+    // A solver that cannot take the case (an ODE-form solver given constraint multipliers)
+    // refuses it here, before anything is written.
+    if (const std::string why = CreateSolver(spec.run.solver, spec.solver)->Refusal(*model); !why.empty()) {
+      std::cerr << "shotdyn: error: " << spec.source << ": solver '" << spec.run.solver << "' cannot take this case: "
+                << why
+                << (why.find("algebraic") != std::string::npos
+                        ? " (multipliers come from pins with method = \"constraint\" and from spin drives;"
+                          " pins with method = \"penalty\" add none)"
+                        : "")
+                << "\n";
+      return kExitBadInput;
+    }
   } catch (const std::invalid_argument& e) {
     std::cerr << "shotdyn: error: " << spec.source << ": " << e.what() << "\n";
     return kExitBadInput;

@@ -142,7 +142,7 @@ GenAlphaSolver::GenAlphaSolver(const SolverOptions& options) : options_(options)
 
 std::string GenAlphaSolver::Refusal(const DaeSystem& /*system*/) const {
   if (options_.fixed_step_s > 0.0) return {};
-  return "genalpha runs with a fixed step and has no adaptive step control yet; set [solver] fixed_step "
+  return "it runs with a fixed step and has no adaptive step control yet; set [solver] fixed_step "
          "(a step in seconds, e.g. a tenth of the shortest period to resolve)";
 }
 
