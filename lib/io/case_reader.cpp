@@ -531,6 +531,10 @@ SolverOptions ReadSolverOptions(const Table& t) {
   o.initial_step_s =
       t.NumberOr("initial_step", o.initial_step_s, "a non-negative number [s] (0 = the solver's choice)", kNonNegative);
   o.max_step_s = t.NumberOr("max_step", o.max_step_s, "a non-negative number [s] (0 = unlimited)", kNonNegative);
+  o.rho_infinity = t.NumberOr("rho_infinity", o.rho_infinity, "a number in [0, 1] (generalised-alpha spectral radius)",
+                              [](double v) { return v >= 0.0 && v <= 1.0; });
+  o.fixed_step_s =
+      t.NumberOr("fixed_step", o.fixed_step_s, "a non-negative number [s] (generalised-alpha step; 0 = none)", kNonNegative);
   return o;
 }
 
@@ -685,7 +689,7 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const st
 
   spec.solver = ReadSolverOptions(root.TableOrEmpty(
       "solver", {"rtol", "atol_position", "atol_velocity", "atol_orientation", "atol_angular_velocity", "max_order",
-                 "max_steps", "initial_step", "max_step"}));
+                 "max_steps", "initial_step", "max_step", "rho_infinity", "fixed_step"}));
 
   const std::vector<Table> part_tables =
       root.Tables("part", {"name", "elements", "base_x", "material", "section", "bow", "damping"});

@@ -70,6 +70,8 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
   EXPECT_EQ(spec.solver.max_steps, 200000);
   EXPECT_EQ(spec.solver.initial_step_s, 1e-8);
   EXPECT_EQ(spec.solver.max_step_s, 1e-5);
+  EXPECT_EQ(spec.solver.rho_infinity, 0.7);
+  EXPECT_EQ(spec.solver.fixed_step_s, 2e-6);
 
   ASSERT_EQ(spec.parts.size(), 2U);
   const PartSpec& body = spec.parts[0];
