@@ -65,6 +65,12 @@ struct SolverSummary {
   long order_last = 0;
   double step_last_s = 0.0;
   double wall_time_s = 0.0;
+  /// Where the wall time went, where the solver measures it (0 otherwise): residual (or
+  /// right-hand side) and Jacobian evaluations, factorisations, linear solves.
+  double residual_time_s = 0.0;
+  double jacobian_time_s = 0.0;
+  double factorisation_time_s = 0.0;
+  double linear_solve_time_s = 0.0;
   [[nodiscard]] bool Succeeded() const { return reason == TerminationReason::kSuccess; }
 };
 

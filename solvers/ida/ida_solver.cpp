@@ -19,6 +19,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "solvers/common/timed_linear_solver.h"
 #include "solvers/ida/sundials_handles.h"
 
 namespace shotdyn {
@@ -46,6 +47,25 @@ struct CallbackData {
   std::string callback_error;      // exception text from the residual or Jacobian
   std::string sundials_error;      // last error message IDA sent to the error handler
   std::string nonfinite;           // where a NaN/Inf was last produced
+  double residual_s = 0.0;         // time in the residual callback
+  double jacobian_s = 0.0;         // time in the Jacobian callback (evaluation and copy into IDA's matrix)
+};
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// Adds the time from construction to destruction to `total`.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() { total_ += SecondsSince(start_); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
 };
 
 std::string FormatDouble(double value) {
@@ -97,6 +117,7 @@ void RecordNonFinite(CallbackData& data, const char* where, double t, std::ptrdi
 
 int ResidualCallback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* user_data) noexcept {
   auto& data = *static_cast<CallbackData*>(user_data);
+  const ScopedTimer timer(data.residual_s);
   try {
     const std::span<double> residual = View(r, data.n);
     const EvalStatus status = data.system->Residual(t, ConstView(y, data.n), ConstView(yp, data.n), residual);
@@ -119,6 +140,7 @@ int ResidualCallback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* u
 int JacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector /*r*/, SUNMatrix jac,
                      void* user_data, N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/) noexcept {
   auto& data = *static_cast<CallbackData*>(user_data);
+  const ScopedTimer timer(data.jacobian_s);
   try {
     const CscPattern& pattern = *data.pattern;
     const auto nnz = static_cast<size_t>(pattern.NonZeros());
@@ -300,6 +322,8 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   sundials::Vector yp;
   sundials::Matrix matrix;
   sundials::LinearSolver linear_solver;
+  timed_linear_solver::Timings linear_timings;  // factorisation and solve times of linear_solver
+  sundials::LinearSolver timed_solver;  // wraps linear_solver; released before it
   sundials::IdaMemory ida;
 
   const auto finish = [&](TerminationReason reason, const std::string& what) {
@@ -310,6 +334,10 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     const std::string details = failed ? Diagnostics(data) : std::string();
     summary.message = name_ + ": " + what + (details.empty() ? "" : " (" + details + ")");
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    summary.residual_time_s = data.residual_s;
+    summary.jacobian_time_s = data.jacobian_s;
+    summary.factorisation_time_s = linear_timings.setup_s;
+    summary.linear_solve_time_s = linear_timings.solve_s;
     return summary;
   };
 
@@ -356,7 +384,9 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
       linear_solver = CheckCreated(sundials::LinearSolver(SUNLinSol_Dense(y.Get(), matrix.Get(), context.Get())),
                                    "SUNLinSol_Dense");
     }
-    Check(IDASetLinearSolver(ida.Get(), linear_solver.Get(), matrix.Get()), "IDASetLinearSolver");
+    linear_timings.inner = linear_solver.Get();
+    timed_solver = timed_linear_solver::MakeTimed(linear_timings, context.Get());
+    Check(IDASetLinearSolver(ida.Get(), timed_solver.Get(), matrix.Get()), "IDASetLinearSolver");
     Check(IDASetJacFn(ida.Get(), JacobianCallback), "IDASetJacFn");
 
     Check(IDASetMaxOrd(ida.Get(), options_.max_order), "IDASetMaxOrd");
