@@ -1,0 +1,134 @@
+#pragma once
+// Shared pieces of the solver benchmarks (work_precision, scaling): loading and adapting a
+// case, running one solver to t_end, the end-state quantities whose errors are compared,
+// and small command-line / CSV helpers. Plain executables, not Google Benchmark: each run
+// is a whole integration, timed by the solver's own SolverSummary::wall_time_s.
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lib/io/case_reader.h"
+#include "models/shot/shot_model.h"
+#include "solvers/solver_factory.h"
+
+namespace shotdyn::bench {
+
+/// A case as the benchmarks run it: the file's case with its first part refined to
+/// `elements` (0 = as in the file), pins turned into penalties if asked (so the ODE-form
+/// solvers can take it), and t_end overridden (0 = as in the file).
+inline CaseSpec LoadCase(const std::string& path, int elements, bool penalty_pins, double t_end_s) {
+  CaseSpec spec = ReadCaseFile(path, SolverNames());
+  if (elements > 0) spec.parts.front().elements = elements;
+  if (penalty_pins)
+    for (PinSpec& pin : spec.pins) pin.method = PinSpec::Method::kPenalty;
+  if (t_end_s > 0.0) spec.run.t_end_s = t_end_s;
+  return spec;
+}
+
+/// An end-state quantity compared against the reference: its value from the final state,
+/// and the scale its error is divided by (so errors of different quantities are comparable).
+/// The set is pluggable: the in-bore round adds launch pitch rate, yaw rate and bounce
+/// velocity here once it exists.
+struct EndQuantity {
+  std::string name;
+  std::function<double(const ShotModel&, std::span<const double> y)> value;
+};
+
+/// The whirl rod: the mid-span node's transverse velocity components and its orbit radius.
+inline std::vector<EndQuantity> WhirlRodQuantities() {
+  const auto mid = [](const ShotModel& m) {
+    return static_cast<size_t>(m.GlobalNode(0, m.Parts().front().NodeCount() / 2)) * kNodeStateSize;
+  };
+  return {
+      {"mid_vy_m_s", [mid](const ShotModel& m, std::span<const double> y) { return y[mid(m) + node_offset::kVelocity + 1]; }},
+      {"mid_vz_m_s", [mid](const ShotModel& m, std::span<const double> y) { return y[mid(m) + node_offset::kVelocity + 2]; }},
+      {"mid_orbit_radius_m",
+       [mid](const ShotModel& m, std::span<const double> y) {
+         return std::hypot(y[mid(m) + node_offset::kPosition + 1], y[mid(m) + node_offset::kPosition + 2]);
+       }},
+  };
+}
+
+struct RunResult {
+  SolverSummary summary;
+  std::vector<double> y_end;  // state at t_end (empty if the run failed before)
+};
+
+/// Integrates `model` from its initial state to t_end with one output at t_end.
+inline RunResult RunToEnd(const ShotModel& model, double t_end_s, const std::string& solver,
+                          const SolverOptions& options) {
+  std::vector<double> y0(static_cast<size_t>(model.Size())), yp0(y0.size());
+  model.InitialState(0.0, y0, yp0);
+  RunResult result;
+  const std::vector<double> times = {t_end_s};
+  auto integrator = CreateSolver(solver, options);
+  if (const std::string why = integrator->Refusal(model); !why.empty())
+    throw std::invalid_argument(solver + " refuses the case: " + why);
+  result.summary = integrator->Solve(model, 0.0, y0, yp0, times, [&](double t, std::span<const double> y, auto) {
+    if (t >= t_end_s) result.y_end.assign(y.begin(), y.end());
+    return true;
+  });
+  return result;
+}
+
+/// Scales every tolerance of `base` by rtol / base.rtol, so the absolute tolerances keep
+/// their ratio to the relative one.
+inline SolverOptions WithTolerance(const SolverOptions& base, double rtol) {
+  SolverOptions o = base;
+  const double f = rtol / base.rtol;
+  o.rtol = rtol;
+  o.atol_position_m *= f;
+  o.atol_velocity_m_s *= f;
+  o.atol_orientation *= f;
+  o.atol_angular_velocity_rad_s *= f;
+  return o;
+}
+
+/// Peak resident set size of this process [MB] (getrusage; Linux reports kB).
+inline double PeakRssMb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+/// "--name value" from argv, or `fallback`.
+inline std::string Arg(int argc, char** argv, const std::string& name, const std::string& fallback) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (argv[i] == name) return argv[i + 1];
+  return fallback;
+}
+inline bool Flag(int argc, char** argv, const std::string& name) {
+  for (int i = 1; i < argc; ++i)
+    if (argv[i] == name) return true;
+  return false;
+}
+inline std::vector<std::string> Split(const std::string& text) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!part.empty()) parts.push_back(part);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return parts;
+}
+
+/// Runs `script` with Debian's python3 (which has python3-matplotlib; NOTES.md) on `args`.
+inline void Plot(const std::string& script, const std::string& args) {
+  const std::string command = "/usr/bin/python3 " + script + " " + args;
+  if (std::system(command.c_str()) != 0) std::fprintf(stderr, "plot failed (is python3-matplotlib installed?): %s\n", command.c_str());
+}
+
+}  // namespace shotdyn::bench

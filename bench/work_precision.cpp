@@ -1,0 +1,138 @@
+// Work-precision benchmark: for one case, the error of end-state quantities against a
+// tight-tolerance IDA + KLU reference, against wall time, for every solver over a sweep of
+// tolerances (of fixed steps for genalpha). Writes work_precision.csv and, with Debian's
+// python3-matplotlib, work_precision.png.
+//
+//   build/bench/work_precision [--case FILE] [--elements N] [--t-end S] [--out DIR]
+//                              [--solvers a,b,...] [--constraint-pins] [--no-plot]
+//
+// Defaults: the whirl rod (cases/whirl_rod_free.toml) with its pins as penalties so the
+// ODE-form solvers can take it, 50 elements, t_end = 0.01 s, all solvers, out/bench/.
+// The reference is IDA + KLU at rtol 1e-10 (order ≤ 5); its own error is estimated by a
+// second reference at rtol 1e-11 and printed and written as the row "reference-check".
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "bench/bench_support.h"
+
+namespace shotdyn::bench {
+namespace {
+
+struct Sweep {
+  std::string solver;
+  std::vector<double> values;  // rtol, or the step for genalpha
+};
+
+std::vector<Sweep> Sweeps(const std::vector<std::string>& solvers) {
+  std::vector<Sweep> sweeps;
+  for (const auto& s : solvers) {
+    if (s == "genalpha") {
+      sweeps.push_back({s, {2e-4, 1e-4, 5e-5, 2.5e-5, 1.25e-5}});
+    } else if (s == "arkode-dopri5") {
+      // Stability-bound: the step hardly depends on rtol (measured ~2e-7 s at 50 elements).
+      sweeps.push_back({s, {1e-4, 1e-6, 1e-8}});
+    } else {
+      sweeps.push_back({s, {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9}});
+    }
+  }
+  return sweeps;
+}
+
+int Main(int argc, char** argv) {
+  const std::string source = SHOTDYN_SOURCE_DIR;
+  const std::string case_path = Arg(argc, argv, "--case", source + "/cases/whirl_rod_free.toml");
+  const int elements = std::stoi(Arg(argc, argv, "--elements", "50"));
+  const double t_end = std::stod(Arg(argc, argv, "--t-end", "0.01"));
+  const std::filesystem::path out = Arg(argc, argv, "--out", "out/bench");
+  const bool penalty = !Flag(argc, argv, "--constraint-pins");
+  std::vector<std::string> solvers = Split(Arg(argc, argv, "--solvers", ""));
+  if (solvers.empty()) solvers = SolverNames();
+  std::filesystem::create_directories(out);
+
+  const CaseSpec spec = LoadCase(case_path, elements, penalty, t_end);
+  const ShotModel model(spec);
+  const std::vector<EndQuantity> quantities = WhirlRodQuantities();
+  std::fprintf(stderr, "work_precision: %s, %d elements, %s pins, %d unknowns (%d multipliers), t_end %g s\n",
+               case_path.c_str(), spec.parts.front().elements, penalty ? "penalty" : "constraint", model.Size(),
+               model.MultiplierCount(), t_end);
+
+  SolverOptions reference_options = WithTolerance(spec.solver, 1e-10);
+  reference_options.max_order = 5;
+  const RunResult reference = RunToEnd(model, t_end, "ida-klu", reference_options);
+  const RunResult check = RunToEnd(model, t_end, "ida-klu", WithTolerance(reference_options, 1e-11));
+  if (!reference.summary.Succeeded() || !check.summary.Succeeded()) {
+    std::fprintf(stderr, "reference failed: %s / %s\n", reference.summary.message.c_str(), check.summary.message.c_str());
+    return 1;
+  }
+  std::vector<double> ref_values;
+  for (const auto& q : quantities) ref_values.push_back(q.value(model, reference.y_end));
+  // Each error is relative to the reference magnitude of its kind: the transverse speed for
+  // the velocity components, the orbit radius for the radius.
+  const double speed = std::hypot(ref_values[0], ref_values[1]);
+  const std::vector<double> scales = {speed, speed, std::abs(ref_values[2])};
+
+  std::ofstream csv(out / "work_precision.csv");
+  csv << "solver,parameter,wall_time_s,steps,residual_evaluations,jacobian_evaluations,linear_setups,status";
+  for (const auto& q : quantities) csv << ",error_" << q.name;
+  csv << ",max_error\n";
+  const auto write_row = [&](const std::string& solver, double parameter, const RunResult& run) {
+    std::vector<double> errors;
+    double worst = run.y_end.empty() ? NAN : 0.0;
+    for (size_t k = 0; k < quantities.size(); ++k) {
+      const double e = run.y_end.empty() ? NAN : std::abs(quantities[k].value(model, run.y_end) - ref_values[k]) / scales[k];
+      errors.push_back(e);
+      if (!run.y_end.empty()) worst = std::max(worst, e);
+    }
+    const SolverSummary& s = run.summary;
+    csv << solver << ',' << parameter << ',' << s.wall_time_s << ',' << s.steps << ',' << s.residual_evaluations << ','
+        << s.jacobian_evaluations << ',' << s.linear_setups << ',' << (s.Succeeded() ? "ok" : "failed");
+    for (double e : errors) csv << ',' << e;
+    csv << ',' << worst << '\n';
+    csv.flush();
+    std::fprintf(stderr, "  %-14s %-9.3g wall %8.3f s  steps %8ld  max rel error %.3e  %s\n", solver.c_str(), parameter,
+                 s.wall_time_s, s.steps, worst, s.Succeeded() ? "" : s.message.c_str());
+  };
+  write_row("reference-check", 1e-11, check);
+
+  for (const Sweep& sweep : Sweeps(solvers)) {
+    for (double value : sweep.values) {
+      SolverOptions options = spec.solver;
+      if (sweep.solver == "genalpha") {
+        options = WithTolerance(spec.solver, 1e-8);  // Newton only; accuracy is set by the step
+        options.fixed_step_s = value;
+      } else {
+        options = WithTolerance(spec.solver, value);
+      }
+      // No run is allowed more than 120 s: a stability-bound explicit run on a fine mesh is
+      // reported as stopped at the wall-clock limit, not waited for.
+      options.max_wall_time_s = 120.0;
+      write_row(sweep.solver, value, RunToEnd(model, t_end, sweep.solver, options));
+    }
+  }
+  csv.close();
+  std::fprintf(stderr, "work_precision: wrote %s\n", (out / "work_precision.csv").c_str());
+  if (!Flag(argc, argv, "--no-plot"))
+    Plot(source + "/bench/plot_work_precision.py", (out / "work_precision.csv").string() + " " +
+                                                       (out / "work_precision.png").string() + " \"" +
+                                                       std::to_string(spec.parts.front().elements) + " elements, t_end " +
+                                                       std::to_string(t_end) + " s\"");
+  return 0;
+}
+
+}  // namespace
+}  // namespace shotdyn::bench
+
+int main(int argc, char** argv) {
+  try {
+    return shotdyn::bench::Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "work_precision: %s\n", e.what());
+    return 1;
+  }
+}
