@@ -5,6 +5,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -75,6 +76,19 @@ double WrmsNorm(std::span<const double> v, std::span<const double> weights, doub
   }
   return std::sqrt(sum / static_cast<double>(v.size()));
 }
+
+/// Adds the time from construction to destruction to `total`.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
 
 bool AllFinite(std::span<const double> values) {
   return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
@@ -200,6 +214,7 @@ SolverSummary GenAlphaSolver::Solve(const DaeSystem& system, double t0, std::spa
   // Evaluates F into `residual`; a fatal status, an exception or a non-finite value is reported.
   const auto residual_at = [&](double t, std::span<const double> ya, std::span<const double> ypa) -> EvalStatus {
     ++summary.residual_evaluations;
+    const ScopedTimer timer(summary.residual_time_s);
     EvalStatus status = EvalStatus::kFatal;
     try {
       status = system.Residual(t, ya, ypa, residual);
@@ -220,6 +235,7 @@ SolverSummary GenAlphaSolver::Solve(const DaeSystem& system, double t0, std::spa
     ++summary.jacobian_evaluations;
     EvalStatus status = EvalStatus::kFatal;
     try {
+      const ScopedTimer timer(summary.jacobian_time_s);
       status = system.Jacobian(t, ya, ypa, cj, klu->Values());
     } catch (const std::exception& e) {
       failure_detail = "Jacobian threw at t = " + FormatDouble(t) + " s: " + e.what();
@@ -234,6 +250,7 @@ SolverSummary GenAlphaSolver::Solve(const DaeSystem& system, double t0, std::spa
       return EvalStatus::kRecoverable;
     }
     ++summary.linear_setups;
+    const ScopedTimer timer(summary.factorisation_time_s);
     if (!klu->Factor()) {
       failure_detail = "KLU could not factor the iteration matrix at t = " + FormatDouble(t) + " s";
       return EvalStatus::kRecoverable;
@@ -247,6 +264,7 @@ SolverSummary GenAlphaSolver::Solve(const DaeSystem& system, double t0, std::spa
   const auto solve_correction = [&]() {
     const std::span<double> rhs = klu->Rhs();
     for (size_t i = 0; i < n; ++i) rhs[i] = -residual[i];
+    const ScopedTimer timer(summary.linear_solve_time_s);
     return klu->Solve();
   };
 

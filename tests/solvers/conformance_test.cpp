@@ -241,6 +241,15 @@ TEST_P(Conformance, SummaryIsFilled) {
     EXPECT_GE(s.linear_setups, 1);
     EXPECT_LT(s.linear_setups, s.steps);
   }
+  if (solver == "ida-klu" || solver == "ida-dense" || solver == "genalpha") {
+    // These time their residual, Jacobian, factorisation and solve calls: each is positive
+    // and, being parts of the run, together they stay below its wall time.
+    EXPECT_GT(s.residual_time_s, 0.0);
+    EXPECT_GT(s.jacobian_time_s, 0.0);
+    EXPECT_GT(s.factorisation_time_s, 0.0);
+    EXPECT_GT(s.linear_solve_time_s, 0.0);
+    EXPECT_LE(s.residual_time_s + s.jacobian_time_s + s.factorisation_time_s + s.linear_solve_time_s, s.wall_time_s);
+  }
   if (IsFixedStep(solver)) {
     // 5 s in steps of 1e-2 s landing on outputs every 0.25 s: exactly 500 steps.
     EXPECT_EQ(s.steps, 500);
