@@ -4,7 +4,7 @@
 // python3-matplotlib, work_precision.png.
 //
 //   build/bench/work_precision [--case FILE] [--elements N] [--t-end S] [--out DIR]
-//                              [--solvers a,b,...] [--constraint-pins] [--no-plot]
+//                              [--solvers a,b,...] [--constraint-pins] [--genalpha-rtol R] [--no-plot]
 //
 // Defaults: the whirl rod (cases/whirl_rod_free.toml) with its pins as penalties so the
 // ODE-form solvers can take it, 50 elements, t_end = 0.01 s, all solvers, out/bench/.
@@ -52,6 +52,8 @@ int Main(int argc, char** argv) {
   const std::filesystem::path out = Arg(argc, argv, "--out", "out/bench");
   const bool penalty = !Flag(argc, argv, "--constraint-pins");
   std::vector<std::string> solvers = Split(Arg(argc, argv, "--solvers", ""));
+  // genalpha's Newton tolerance: its steps are fixed, so rtol only sets how far Newton goes.
+  const double genalpha_rtol = std::stod(Arg(argc, argv, "--genalpha-rtol", "1e-10"));
   if (solvers.empty()) solvers = SolverNames();
   std::filesystem::create_directories(out);
 
@@ -104,7 +106,7 @@ int Main(int argc, char** argv) {
     for (double value : sweep.values) {
       SolverOptions options = spec.solver;
       if (sweep.solver == "genalpha") {
-        options = WithTolerance(spec.solver, 1e-8);  // Newton only; accuracy is set by the step
+        options = WithTolerance(spec.solver, genalpha_rtol);  // Newton only; accuracy is set by the step
         options.fixed_step_s = value;
       } else {
         options = WithTolerance(spec.solver, value);
