@@ -137,7 +137,10 @@ class KluSystem {
   size_t nnz_ = 0;
 };
 
-enum class Attempt { kConverged, kNewtonFailed, kFatal };
+// How a step attempt ended: converged; Newton failed (diverged, too slow, singular matrix);
+// the residual failed recoverably (non-finite, kRecoverable: the step is cut); fatally in the
+// residual or the Jacobian (the run ends).
+enum class Attempt { kConverged, kNewtonFailed, kResidualRecoverable, kResidualFatal, kJacobianFatal };
 
 }  // namespace
 
@@ -327,11 +330,11 @@ SolverSummary GenAlphaSolver::Solve(const DaeSystem& system, double t0, std::spa
         yp_alpha[i] = yp[i] + c.alpha_m * (yp_new[i] - yp[i]);
       }
       const EvalStatus status = residual_at(t_alpha, y_alpha, yp_alpha);
-      if (status == EvalStatus::kFatal) return Attempt::kFatal;
-      if (status == EvalStatus::kRecoverable) return Attempt::kNewtonFailed;
+      if (status == EvalStatus::kFatal) return Attempt::kResidualFatal;
+      if (status == EvalStatus::kRecoverable) return Attempt::kResidualRecoverable;
       if (need_jacobian) {
         const EvalStatus factored = factor_at(t_alpha, y_alpha, yp_alpha, cj);
-        if (factored == EvalStatus::kFatal) return Attempt::kFatal;
+        if (factored == EvalStatus::kFatal) return Attempt::kJacobianFatal;
         if (factored == EvalStatus::kRecoverable) return Attempt::kNewtonFailed;
       }
       if (!solve_correction()) {
@@ -375,6 +378,9 @@ SolverSummary GenAlphaSolver::Solve(const DaeSystem& system, double t0, std::spa
   const double t_end = output_times.back();
   double t = t0;
   double h_try = h_nominal;
+  // t = t_grid + k h_nominal while the steps are uniform, so that t does not drift by rounding.
+  double t_grid = t0;
+  long k_grid = 0;
   int cuts_in_a_row = 0;
   size_t next_output = 0;
   std::vector<double> y_out(n), yp_out(n);
@@ -389,24 +395,39 @@ SolverSummary GenAlphaSolver::Solve(const DaeSystem& system, double t0, std::spa
     const double h = lands ? t_end - t : h_try;
     bool fresh = false;
     const Attempt result = attempt_step(t, h, fresh);
-    if (result == Attempt::kFatal)
-      return finish(TerminationReason::kResidualFailure, "the step from t = " + FormatDouble(t) + " s failed");
-    if (result == Attempt::kNewtonFailed) {
+    if (result == Attempt::kResidualFatal)
+      return finish(TerminationReason::kResidualFailure, "the residual failed in the step from t = " + FormatDouble(t) + " s");
+    if (result == Attempt::kJacobianFatal)
+      return finish(TerminationReason::kConvergenceFailures,
+                    "the iteration matrix could not be set up in the step from t = " + FormatDouble(t) + " s");
+    if (result == Attempt::kNewtonFailed || result == Attempt::kResidualRecoverable) {
       ++summary.convergence_failures;
       need_jacobian = true;
-      if (fresh) {
-        // Newton failed with a Jacobian of this very step: the step is too long.
-        if (++cuts_in_a_row > kMaxCutsInARow)
-          return finish(TerminationReason::kConvergenceFailures,
-                        "Newton failed " + std::to_string(kMaxCutsInARow + 1) + " times in a row at t = " +
-                            FormatDouble(t) + " s, last step " + FormatDouble(h) + " s");
+      // Newton failed with a Jacobian of this very step, or the residual itself failed: the
+      // step is too long (a stale Jacobian is refreshed first).
+      if (fresh || result == Attempt::kResidualRecoverable) {
+        if (++cuts_in_a_row > kMaxCutsInARow) {
+          const bool in_residual = result == Attempt::kResidualRecoverable;
+          return finish(in_residual ? TerminationReason::kResidualFailure : TerminationReason::kConvergenceFailures,
+                        std::string(in_residual ? "the residual" : "Newton") + " failed " +
+                            std::to_string(kMaxCutsInARow + 1) + " times in a row at t = " + FormatDouble(t) +
+                            " s, last step " + FormatDouble(h) + " s");
+        }
         h_try = kCutFactor * h;
       }
       continue;
     }
     cuts_in_a_row = 0;
     const double t_previous = t;
-    t = lands ? t_end : t + h;
+    if (lands) {
+      t = t_end;
+    } else if (h == h_nominal) {
+      t = t_grid + static_cast<double>(++k_grid) * h_nominal;
+    } else {
+      t += h;
+      t_grid = t;
+      k_grid = 0;
+    }
     y.swap(y_new);  // y_new, yp_new now hold the state at t_previous
     yp.swap(yp_new);
     ++summary.steps;

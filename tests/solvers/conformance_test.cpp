@@ -255,6 +255,10 @@ TEST_P(Conformance, SummaryIsFilled) {
     EXPECT_EQ(s.steps, 500);
     EXPECT_NEAR(s.step_last_s, 1e-2, 1e-12);
     EXPECT_EQ(s.order_last, 2);
+    // A linear system at a fixed step: cj never changes and Newton with the exact matrix
+    // converges in one correction, so the factorisation of the first step serves the whole run.
+    EXPECT_EQ(s.linear_setups, 1);
+    EXPECT_EQ(s.jacobian_evaluations, 1);
   }
 }
 

@@ -32,7 +32,9 @@ TEST_P(FaultTest, EndsWithTheRightReasonAndMessage) {
   const FaultCase& c = GetParam();
   constexpr double kTFail_s = 0.5;
   const FaultyOscillator system(c.fault, kTFail_s);
-  auto solver = CreateSolver(c.solver, SolverOptions{});
+  SolverOptions options;
+  options.fixed_step_s = 1e-2;  // genalpha's step (ignored by the others)
+  auto solver = CreateSolver(c.solver, options);
   Trajectory trajectory;
   const auto times = OutputTimes(0.0, 10.0, 10);
 
@@ -68,6 +70,21 @@ std::vector<FaultCase> FaultCases() {
     cases.push_back({solver, Fault::kResidualThrows, TerminationReason::kResidualFailure, "test residual exploded"});
     cases.push_back({solver, Fault::kJacobianThrows, TerminationReason::kConvergenceFailures, "test Jacobian exploded"});
     cases.push_back({solver, Fault::kJacobianFatal, TerminationReason::kConvergenceFailures, "IDA_LSETUP_FAIL"});
+  }
+  // The solvers of issue 4. Their messages carry the SUNDIALS flag (CVODE, ARKODE) or our own
+  // diagnostic (genalpha); the reasons follow IDA's: residual trouble is a residual failure,
+  // Jacobian trouble a convergence failure.
+  for (const std::string solver : {"cvode-klu", "arkode-dopri5", "genalpha"}) {
+    cases.push_back({solver, Fault::kFatal, TerminationReason::kResidualFailure, "failed"});
+    cases.push_back({solver, Fault::kRecoverableForever, TerminationReason::kResidualFailure, "at t = "});
+    cases.push_back({solver, Fault::kNaN, TerminationReason::kResidualFailure, "non-finite"});
+    cases.push_back({solver, Fault::kResidualThrows, TerminationReason::kResidualFailure, "test residual exploded"});
+    // arkode-dopri5 is explicit: no Jacobian to fail. genalpha with a fixed step on this linear
+    // system factors once at t0 and reuses it to the end (checked in the conformance suite),
+    // so a Jacobian fault after t0 is never reached.
+    if (solver != "cvode-klu") continue;
+    cases.push_back({solver, Fault::kJacobianThrows, TerminationReason::kConvergenceFailures, "test Jacobian exploded"});
+    cases.push_back({solver, Fault::kJacobianFatal, TerminationReason::kConvergenceFailures, "at t = "});
   }
   return cases;
 }
