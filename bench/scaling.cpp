@@ -6,7 +6,8 @@
 // Debian's python3-matplotlib, scaling.png (log-log).
 //
 //   build/bench/scaling [--case FILE] [--t-end S] [--out DIR] [--elements 50,100,...]
-//                       [--solvers a,b] [--budget S] [--constraint-pins] [--no-plot]
+//                       [--solvers a,b] [--budget S] [--max-order Q] [--genalpha-step H]
+//                       [--constraint-pins] [--no-plot]
 //
 // Every size runs in a child process (this program with --child), so its peak resident
 // memory (getrusage) is its own. Defaults: cases/whirl_rod_free.toml with its pins as
@@ -45,6 +46,7 @@ int Child(int argc, char** argv) {
   const ShotModel model(spec);
   SolverOptions options = spec.solver;
   options.max_wall_time_s = budget;
+  if (const std::string order = Arg(argc, argv, "--max-order", ""); !order.empty()) options.max_order = std::stoi(order);
   if (solver == "genalpha") options.fixed_step_s = std::stod(Arg(argc, argv, "--genalpha-step", "2.5e-5"));
   const RunResult run = RunToEnd(model, t_end, solver, options);
   const SolverSummary& s = run.summary;
@@ -90,7 +92,7 @@ int Driver(int argc, char** argv) {
 
   // The child gets every option of ours it understands.
   std::string passed;
-  for (const char* name : {"--case", "--t-end", "--budget", "--genalpha-step"})
+  for (const char* name : {"--case", "--t-end", "--budget", "--genalpha-step", "--max-order"})
     if (const std::string v = Arg(argc, argv, name, ""); !v.empty()) passed += std::string(" ") + name + " " + v;
   if (Flag(argc, argv, "--constraint-pins")) passed += " --constraint-pins";
 
