@@ -7,6 +7,7 @@
 //
 //   build/bench/scaling [--case FILE] [--t-end S] [--out DIR] [--elements 50,100,...]
 //                       [--solvers a,b] [--budget S] [--max-order Q] [--genalpha-step H]
+//                       [--delta-cj F] [--klu-ordering 0|1|2]
 //                       [--constraint-pins] [--no-plot]
 //
 // Every size runs in a child process (this program with --child), so its peak resident
@@ -47,6 +48,8 @@ int Child(int argc, char** argv) {
   SolverOptions options = spec.solver;
   options.max_wall_time_s = budget;
   if (const std::string order = Arg(argc, argv, "--max-order", ""); !order.empty()) options.max_order = std::stoi(order);
+  if (const std::string v = Arg(argc, argv, "--delta-cj", ""); !v.empty()) options.ida_delta_cj_lsetup = std::stod(v);
+  if (const std::string v = Arg(argc, argv, "--klu-ordering", ""); !v.empty()) options.klu_ordering = std::stoi(v);
   if (solver == "genalpha") options.fixed_step_s = std::stod(Arg(argc, argv, "--genalpha-step", "2.5e-5"));
   const RunResult run = RunToEnd(model, t_end, solver, options);
   const SolverSummary& s = run.summary;
@@ -92,7 +95,7 @@ int Driver(int argc, char** argv) {
 
   // The child gets every option of ours it understands.
   std::string passed;
-  for (const char* name : {"--case", "--t-end", "--budget", "--genalpha-step", "--max-order"})
+  for (const char* name : {"--case", "--t-end", "--budget", "--genalpha-step", "--max-order", "--delta-cj", "--klu-ordering"})
     if (const std::string v = Arg(argc, argv, name, ""); !v.empty()) passed += std::string(" ") + name + " " + v;
   if (Flag(argc, argv, "--constraint-pins")) passed += " --constraint-pins";
 

@@ -44,6 +44,13 @@ struct SolverOptions {
   /// Generalised-α only: fixed step [s]; 0 = adaptive steps from a local error estimate
   /// held at rtol / atol.
   double fixed_step_s = 0.0;
+  /// IDA only (tuning, no case key): re-evaluate the Jacobian when cj has changed by more than
+  /// this fraction since the last one (IDASetDeltaCjLSetup; SUNDIALS' default 0.25).
+  double ida_delta_cj_lsetup = 0.25;
+  /// KLU fill-reducing ordering (tuning, no case key): 0 AMD, 1 COLAMD (SUNDIALS' default),
+  /// 2 natural. Used by ida-klu. AMD: measured on the whirl rod, factorisations 4–6× faster than
+  /// COLAMD at 800–3200 elements (docs/solvers.md).
+  int klu_ordering = 0;
 };
 
 enum class TerminationReason { kSuccess, kTooMuchWork, kErrorTestFailures, kConvergenceFailures,

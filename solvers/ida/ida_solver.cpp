@@ -379,6 +379,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
       std::copy(pattern.RowIndices().begin(), pattern.RowIndices().end(), SUNSparseMatrix_IndexValues(matrix.Get()));
       linear_solver = CheckCreated(sundials::LinearSolver(SUNLinSol_KLU(y.Get(), matrix.Get(), context.Get())),
                                    "SUNLinSol_KLU");
+      Check(SUNLinSol_KLUSetOrdering(linear_solver.Get(), options_.klu_ordering), "SUNLinSol_KLUSetOrdering");
     } else {
       matrix = CheckCreated(sundials::Matrix(SUNDenseMatrix(n, n, context.Get())), "SUNDenseMatrix");
       linear_solver = CheckCreated(sundials::LinearSolver(SUNLinSol_Dense(y.Get(), matrix.Get(), context.Get())),
@@ -390,6 +391,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     Check(IDASetJacFn(ida.Get(), JacobianCallback), "IDASetJacFn");
 
     Check(IDASetMaxOrd(ida.Get(), options_.max_order), "IDASetMaxOrd");
+    Check(IDASetDeltaCjLSetup(ida.Get(), options_.ida_delta_cj_lsetup), "IDASetDeltaCjLSetup");
     if (options_.initial_step_s > 0.0) Check(IDASetInitStep(ida.Get(), options_.initial_step_s), "IDASetInitStep");
     if (options_.max_step_s > 0.0) Check(IDASetMaxStep(ida.Get(), options_.max_step_s), "IDASetMaxStep");
     // Never step past the last output: models need not be defined beyond it.
