@@ -48,7 +48,7 @@ struct SolverOptions {
   /// this fraction since the last one (IDASetDeltaCjLSetup; SUNDIALS' default 0.25).
   double ida_delta_cj_lsetup = 0.25;
   /// KLU fill-reducing ordering (tuning, no case key): 0 AMD, 1 COLAMD (SUNDIALS' default),
-  /// 2 natural. Used by ida-klu. AMD: measured on the whirl rod, factorisations 4–6× faster than
+  /// 2 natural. Used by ida-klu, cvode-klu and genalpha. AMD: measured on the whirl rod, factorisations 4–6× faster than
   /// COLAMD at 800–3200 elements (docs/solvers.md).
   int klu_ordering = 0;
 };

@@ -37,6 +37,9 @@ void ValidateCommonOptions(const SolverOptions& options) {
   if (options.max_order < 1 || options.max_order > 5)
     throw std::invalid_argument("SolverOptions::max_order = " + std::to_string(options.max_order) +
                                 ": expected 1..5 (the BDF orders SUNDIALS supports)");
+  if (options.klu_ordering < 0 || options.klu_ordering > 2)
+    throw std::invalid_argument("SolverOptions::klu_ordering = " + std::to_string(options.klu_ordering) +
+                                ": expected 0 (AMD), 1 (COLAMD) or 2 (natural)");
   if (options.max_steps <= 0)
     throw std::invalid_argument("SolverOptions::max_steps = " + std::to_string(options.max_steps) +
                                 ": expected > 0");

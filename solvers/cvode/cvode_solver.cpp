@@ -147,6 +147,7 @@ SolverSummary CvodeSolver::Solve(const DaeSystem& system, double t0, std::span<c
     std::copy(pattern.RowIndices().begin(), pattern.RowIndices().end(), SUNSparseMatrix_IndexValues(matrix.Get()));
     linear_solver = CheckCreated(sundials::LinearSolver(SUNLinSol_KLU(y.Get(), matrix.Get(), context.Get())),
                                  "SUNLinSol_KLU");
+    Check(SUNLinSol_KLUSetOrdering(linear_solver.Get(), options_.klu_ordering), "SUNLinSol_KLUSetOrdering");
     Check(CVodeSetLinearSolver(cvode.Get(), linear_solver.Get(), matrix.Get()), "CVodeSetLinearSolver");
     Check(CVodeSetJacFn(cvode.Get(), ode_callbacks::JacobianCallback), "CVodeSetJacFn");
 

@@ -97,7 +97,7 @@ bool AllFinite(std::span<const double> values) {
 /// The KLU factorisation of the iteration matrix on the system's fixed pattern.
 class KluSystem {
  public:
-  KluSystem(const CscPattern& pattern, const sundials::Context& context) {
+  KluSystem(const CscPattern& pattern, const sundials::Context& context, int ordering) {
     using sundials::CheckCreated;
     const sunindextype n = pattern.Rows();
     rhs_ = sundials::MakeSerialVector(n, context);
@@ -111,6 +111,7 @@ class KluSystem {
     std::copy(pattern.RowIndices().begin(), pattern.RowIndices().end(), SUNSparseMatrix_IndexValues(matrix_.Get()));
     solver_ = CheckCreated(sundials::LinearSolver(SUNLinSol_KLU(rhs_.Get(), matrix_.Get(), context.Get())),
                            "SUNLinSol_KLU");
+    sundials::Check(SUNLinSol_KLUSetOrdering(solver_.Get(), ordering), "SUNLinSol_KLUSetOrdering");
     sundials::Check(SUNLinSolInitialize(solver_.Get()), "SUNLinSolInitialize");
     size_ = static_cast<size_t>(n);
     nnz_ = static_cast<size_t>(pattern.NonZeros());
@@ -205,7 +206,7 @@ SolverSummary GenAlphaSolver::Solve(const DaeSystem& system, double t0, std::spa
   std::unique_ptr<KluSystem> klu;
   try {
     context = sundials::MakeContext();
-    klu = std::make_unique<KluSystem>(pattern, context);
+    klu = std::make_unique<KluSystem>(pattern, context, options_.klu_ordering);
   } catch (const sundials::SundialsError& e) {
     return finish(TerminationReason::kSetupFailure, std::string("set-up failed: ") + e.what());
   }
