@@ -4,9 +4,17 @@
 add_library(shotdyn_models
   beam/section.cpp
   beam/beam_element.cpp
+  loads/load.cpp
+  loads/build_loads.cpp
+  loads/part_interface.cpp
+  loads/base_pressure.cpp
+  loads/rifling_coupling.cpp
+  contact/bore.cpp
+  contact/band_contact.cpp
   shot/part_mesh.cpp
   shot/shot_model.cpp
   shot/diagnostics.cpp
+  output/launch_parameters.cpp
   output/recorder.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)

@@ -27,6 +27,7 @@ Eigen::Vector2d BowOffset(const BowSpec& bow, double length_m, double s) {
 }
 
 int PartMesh::NearestNode(double station_m) const {
+  if (rigid) return 0;
   int best = 0;
   for (int i = 1; i < NodeCount(); ++i)
     if (std::abs(nodes[static_cast<size_t>(i)].station_m - station_m) <
@@ -39,6 +40,45 @@ double PartMesh::TotalMass_kg() const {
   double m = 0.0;
   for (const auto& n : nodes) m += n.mass_kg;
   return m;
+}
+
+PartMesh CollapseToRigid(std::span<const PartMesh> meshes, const std::string& name) {
+  PartMesh rigid;
+  rigid.name = name;
+  rigid.damping = meshes.front().damping;
+  rigid.rigid = true;
+  MeshNode body;
+  Vec3<double> cg = Vec3<double>::Zero();
+  double base = meshes.front().nodes.front().p0_GN_G(0), front = base;
+  for (const PartMesh& mesh : meshes) {
+    base = std::min(base, mesh.nodes.front().p0_GN_G(0));
+    front = std::max(front, mesh.nodes.back().p0_GN_G(0));
+    for (const MeshNode& n : mesh.nodes) {
+      body.mass_kg += n.mass_kg;
+      cg += n.mass_kg * n.p0_GN_G;
+    }
+  }
+  cg /= body.mass_kg;
+  rigid.length_m = front - base;
+  body.station_m = cg(0) - base;
+  body.p0_GN_G = cg;
+  body.q0_GL = Quat<double>(1, 0, 0, 0);
+  // Inertia tensor about the CG: the nodes' own (rotated to G) plus their point masses.
+  Mat3<double> inertia = Mat3<double>::Zero();
+  for (const PartMesh& mesh : meshes)
+    for (const MeshNode& n : mesh.nodes) {
+      const Mat3<double> r = QuatToMatrix<double>(n.q0_GL);
+      const Vec3<double> d = n.p0_GN_G - cg;
+      inertia += r * n.inertia_L_kg_m2.asDiagonal() * r.transpose() +
+                 n.mass_kg * (d.squaredNorm() * Mat3<double>::Identity() - d * d.transpose());
+      rigid.shape_points_L.push_back(d);
+    }
+  // The body axes are taken as principal: a bow or an off-axis part couples them only at
+  // second order in its small offsets, and the products of inertia that would carry it
+  // are dropped (docs/firing.md §6).
+  body.inertia_L_kg_m2 = inertia.diagonal();
+  rigid.nodes.push_back(body);
+  return rigid;
 }
 
 PartMesh BuildPartMesh(const PartSpec& spec) {

@@ -3,6 +3,7 @@
 // principal inertias, and beam elements, all on the stress-free reference
 // geometry (which may be bowed). Built once from a PartSpec; immutable.
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,11 @@ struct PartMesh {
   std::vector<BeamElementData> elements;  ///< N; element e joins nodes e and e + 1
   std::vector<TubeSection> element_sections;
   DampingSpec damping;
+  /// A rigid part has one node at its centre of gravity carrying the whole part's mass
+  /// and inertias; `shape_points_L` are the stations of the equivalent flexible mesh
+  /// relative to that node, in its axes (for the launch parameters' line fit).
+  bool rigid = false;
+  std::vector<Vec3<double>> shape_points_L;
 
   [[nodiscard]] int NodeCount() const { return static_cast<int>(nodes.size()); }
   [[nodiscard]] int ElementCount() const { return static_cast<int>(elements.size()); }
@@ -38,6 +44,11 @@ struct PartMesh {
 /// Elements are shared among the sections in proportion to their length (at
 /// least one each) and are uniform within a section, so section changes fall on nodes.
 [[nodiscard]] PartMesh BuildPartMesh(const PartSpec& spec);
+
+/// The rigid body with the mass, centre of gravity and inertias of one or more flexible
+/// meshes (parallel-axis sums over their lumped nodes), its axes those of the bore
+/// (x_L = x_G). Its node's station is the CG's distance from the rearmost base.
+[[nodiscard]] PartMesh CollapseToRigid(std::span<const PartMesh> flexible, const std::string& name);
 
 /// Stress-free bow offset (y, z) at a station along a part of the given length.
 [[nodiscard]] Eigen::Vector2d BowOffset(const BowSpec& bow, double length_m, double station_m);

@@ -18,6 +18,8 @@
 #include "lib/dae/dae_system.h"
 #include "lib/io/case_spec.h"
 #include "lib/sparse/csc_pattern.h"
+#include "models/contact/bore.h"
+#include "models/loads/load.h"
 #include "models/shot/part_mesh.h"
 
 namespace shotdyn {
@@ -30,7 +32,8 @@ inline constexpr int kPosition = 0, kVelocity = 3, kOrientation = 6, kAngularVel
 class ShotModel final : public DaeSystem {
  public:
   /// Builds the model from a validated case. Node references are resolved here.
-  explicit ShotModel(const CaseSpec& spec);
+  /// `extra_loads` are added to those the case describes (user-defined loads built in C++).
+  explicit ShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loads = {});
   ~ShotModel() override;
   ShotModel(const ShotModel&) = delete;
   ShotModel& operator=(const ShotModel&) = delete;
@@ -62,6 +65,35 @@ class ShotModel final : public DaeSystem {
   [[nodiscard]] double DriveRate(size_t i, double t) const;
   [[nodiscard]] size_t DriveCount() const;
 
+  /// Index of the part named `name` ("" = the first part); throws std::invalid_argument.
+  [[nodiscard]] int PartIndex(const std::string& name) const;
+  /// A material point of a part: the node nearest `station_m` (from the part's rear end)
+  /// and the point's offset from that node in its local axes, (station − node station,
+  /// y_L, z_L). On a rigid part every point attaches to its one node.
+  struct Attachment {
+    int node = 0;
+    Vec3<double> offset_L = Vec3<double>::Zero();
+  };
+  /// `part` is a case-file part name ("" = the first); on a fused rigid shot
+  /// (run.shot_model = "rigid") the point attaches to the one body at its reference place.
+  [[nodiscard]] Attachment Attach(const std::string& part, double station_m, double y_L = 0.0, double z_L = 0.0) const;
+  /// True when the whole shot is one fused rigid body.
+  [[nodiscard]] bool FusedRigid() const { return !fused_part_names_.empty(); }
+  /// The bore, or null when the case has none.
+  [[nodiscard]] const std::shared_ptr<const Bore>& GetBore() const { return bore_; }
+  /// The y, z translation that centres the seated bands (clearance ≤ 0) in the bore on
+  /// average at t0 (zero without such bands); applied to the initial state when
+  /// initial.seated is set.
+  [[nodiscard]] Vec3<double> SeatingShift(double t0) const;
+  /// Sum of the nodes' polar moments of inertia [kg m²].
+  [[nodiscard]] double PolarInertia_kg_m2() const;
+
+  /// The loads acting on the shot (bands, pressure, gravity, interfaces, nodal forces…).
+  [[nodiscard]] size_t LoadCount() const;
+  [[nodiscard]] const Load& LoadAt(size_t i) const;
+  /// Gathers the states of a load's nodes from y (into x, one per load node).
+  void GatherLoadState(const Load& load, std::span<const double> y, std::span<NodeKinematics<double>> x) const;
+
   /// Strain energy of all elements plus penalty springs [J] (for diagnostics).
   [[nodiscard]] double PotentialEnergy(std::span<const double> y) const;
   /// Work potential of the constant nodal forces, −Σ F·p [J].
@@ -83,6 +115,10 @@ class ShotModel final : public DaeSystem {
   std::vector<ComponentKind> kinds_;
   CscPattern pattern_;
   std::unique_ptr<Impl> impl_;
+  std::shared_ptr<const Bore> bore_;
+  // Fused rigid shot: the case's part names and their rear ends' reference positions.
+  std::vector<std::string> fused_part_names_;
+  std::vector<Vec3<double>> fused_part_base_G_;
   InitialSpec initial_;
 };
 
