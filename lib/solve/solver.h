@@ -36,6 +36,21 @@ struct SolverOptions {
   /// When set, a solver polls it at least once per internal step and stops with
   /// TerminationReason::kInterrupted once it reads true (set from a signal handler).
   const std::atomic<bool>* interrupt = nullptr;
+  /// Generalised-α only: spectral radius at infinite frequency ρ∞ in [0, 1]. 1 keeps every
+  /// mode undamped (trapezoidal-like), 0 annihilates the highest ones in one step. 0.8 damps
+  /// the unresolved FE modes (rotary inertia, ~1e5 rad/s and above) by 20 % per step while
+  /// the resolved bending modes (hω ≪ 1) lose only O((hω)³) per step: the method stays second order.
+  double rho_infinity = 0.8;
+  /// Generalised-α only: fixed step [s]; 0 = adaptive steps from a local error estimate
+  /// held at rtol / atol.
+  double fixed_step_s = 0.0;
+  /// IDA only (tuning, no case key): re-evaluate the Jacobian when cj has changed by more than
+  /// this fraction since the last one (IDASetDeltaCjLSetup; SUNDIALS' default 0.25).
+  double ida_delta_cj_lsetup = 0.25;
+  /// KLU fill-reducing ordering (tuning, no case key): 0 AMD, 1 COLAMD (SUNDIALS' default),
+  /// 2 natural. Used by ida-klu, cvode-klu and genalpha. AMD: measured on the whirl rod, factorisations 4–6× faster than
+  /// COLAMD at 800–3200 elements (docs/solvers.md).
+  int klu_ordering = 0;
 };
 
 enum class TerminationReason { kSuccess, kTooMuchWork, kErrorTestFailures, kConvergenceFailures,
@@ -57,6 +72,12 @@ struct SolverSummary {
   long order_last = 0;
   double step_last_s = 0.0;
   double wall_time_s = 0.0;
+  /// Where the wall time went, where the solver measures it (0 otherwise): residual (or
+  /// right-hand side) and Jacobian evaluations, factorisations, linear solves.
+  double residual_time_s = 0.0;
+  double jacobian_time_s = 0.0;
+  double factorisation_time_s = 0.0;
+  double linear_solve_time_s = 0.0;
   [[nodiscard]] bool Succeeded() const { return reason == TerminationReason::kSuccess; }
 };
 
@@ -73,6 +94,11 @@ class Solver {
   [[nodiscard]] virtual SolverSummary Solve(const DaeSystem& system, double t0, std::span<const double> y0,
                                             std::span<const double> yp0, std::span<const double> output_times,
                                             const OutputObserver& observer) = 0;
+
+  /// Why this solver cannot integrate `system` (e.g. an ODE integrator given algebraic
+  /// components), as a sentence fragment naming what to use instead; empty when it can.
+  /// Callers ask before Solve so a case is refused before any work is done.
+  [[nodiscard]] virtual std::string Refusal(const DaeSystem& system) const;
 };
 
 }  // namespace shotdyn
