@@ -5,6 +5,7 @@ add_library(shotdyn_core
   sparse/csc_pattern.cpp
   solve/solver.cpp
   io/case_reader.cpp
+  io/csv_table.cpp
   io/csv_writer.cpp
   io/input_error.cpp
   io/number_text.cpp
