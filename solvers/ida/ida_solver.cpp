@@ -46,7 +46,25 @@ struct CallbackData {
   std::string callback_error;      // exception text from the residual or Jacobian
   std::string sundials_error;      // last error message IDA sent to the error handler
   std::string nonfinite;           // where a NaN/Inf was last produced
+  // Stopping on request (SolverOptions::interrupt, max_wall_time_s): polled at every
+  // residual evaluation, i.e. several times per internal step and during IDACalcIC.
+  // A stop makes the residual fail unrecoverably, so IDA returns at once with the
+  // last completed step; `stop` tells that apart from a real residual failure.
+  const std::atomic<bool>* interrupt = nullptr;
+  bool has_deadline = false;
+  std::chrono::steady_clock::time_point deadline;
+  TerminationReason stop = TerminationReason::kSuccess;
 };
+
+/// True (and `data.stop` set) once an interrupt is flagged or the wall-clock budget is spent.
+bool StopRequested(CallbackData& data) noexcept {
+  if (data.stop != TerminationReason::kSuccess) return true;
+  if (data.interrupt != nullptr && data.interrupt->load(std::memory_order_relaxed))
+    data.stop = TerminationReason::kInterrupted;
+  else if (data.has_deadline && std::chrono::steady_clock::now() >= data.deadline)
+    data.stop = TerminationReason::kWallClockLimit;
+  return data.stop != TerminationReason::kSuccess;
+}
 
 std::string FormatDouble(double value) {
   char buffer[32];
@@ -87,23 +105,39 @@ void RecordException(std::string& out, const char* where, double t, const char* 
   }
 }
 
-void RecordNonFinite(CallbackData& data, const char* where, double t, std::ptrdiff_t index) noexcept {
+// `what` names the entry in model terms (DaeSystem::ComponentName), e.g. "row of rod.node[5].vy".
+void RecordNonFinite(CallbackData& data, const char* where, double t, const std::string& what) noexcept {
   try {
-    data.nonfinite = std::string(where) + " produced a non-finite value at t = " + FormatDouble(t) + " s (entry " +
-                     std::to_string(index) + ")";
+    data.nonfinite = std::string(where) + " produced a non-finite value at t = " + FormatDouble(t) + " s (" + what +
+                     ")";
   } catch (...) {
   }
 }
 
+std::string ComponentLabel(const DaeSystem& system, std::ptrdiff_t i) {
+  const std::string name = system.ComponentName(static_cast<int>(i));
+  return name.empty() ? "component " + std::to_string(i) : name;
+}
+
+/// The Jacobian entry k of `pattern` as "∂F[row name]/∂y[column name]".
+std::string JacobianEntryLabel(const DaeSystem& system, const CscPattern& pattern, std::ptrdiff_t k) {
+  const auto col_ptrs = pattern.ColumnPointers();
+  const auto column = std::upper_bound(col_ptrs.begin(), col_ptrs.end(), k) - col_ptrs.begin() - 1;
+  const auto row = pattern.RowIndices()[static_cast<size_t>(k)];
+  return "entry " + std::to_string(k) + ": row of " + ComponentLabel(system, row) + ", column " +
+         ComponentLabel(system, column);
+}
+
 int ResidualCallback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* user_data) noexcept {
   auto& data = *static_cast<CallbackData*>(user_data);
+  if (StopRequested(data)) return -1;
   try {
     const std::span<double> residual = View(r, data.n);
     const EvalStatus status = data.system->Residual(t, ConstView(y, data.n), ConstView(yp, data.n), residual);
     if (status != EvalStatus::kOk) return ToSundials(status);
     // A NaN residual would otherwise poison the Newton iteration; let IDA cut the step.
     if (const auto bad = FirstNonFinite(residual); bad >= 0) {
-      RecordNonFinite(data, "residual", t, bad);
+      RecordNonFinite(data, "residual", t, "entry " + std::to_string(bad) + ": row of " + ComponentLabel(*data.system, bad));
       return 1;
     }
     return 0;
@@ -136,7 +170,7 @@ int JacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_V
     const EvalStatus status = data.system->Jacobian(t, ConstView(y, data.n), ConstView(yp, data.n), cj, values);
     if (status != EvalStatus::kOk) return ToSundials(status);
     if (const auto bad = FirstNonFinite(values); bad >= 0) {
-      RecordNonFinite(data, "Jacobian", t, bad);
+      RecordNonFinite(data, "Jacobian", t, JacobianEntryLabel(*data.system, pattern, bad));
       return 1;
     }
     if (data.kind == IdaLinearSolverKind::kDense) {
@@ -207,6 +241,41 @@ void CollectStatistics(void* ida, SolverSummary& summary) {
   IDAGetLastStep(ida, &summary.step_last_s);
 }
 
+/// Where a failed run's trouble most likely is, in model terms. After error-test failures or
+/// a spent step budget: the differential component with the largest weighted local error
+/// estimate (the one forcing the steps down; IDA's guide suggests IDAGetErrWeights and
+/// IDAGetEstLocalErrors for this). After a failed factorisation with constraints: that
+/// the constraints are probably redundant or contradictory. Empty when it cannot tell.
+std::string LikelyCause(int flag, void* ida, const DaeSystem& system, const sundials::Context& context) {
+  if ((flag == IDA_LSETUP_FAIL || flag == IDA_LSOLVE_FAIL) && system.HasAlgebraic())
+    return "the Newton matrix could not be factored; with constraint pins or spin drives this usually means "
+           "constraints that cannot all be met (redundant or contradictory ones on the same node)";
+  if (flag != IDA_ERR_FAIL && flag != IDA_TOO_MUCH_WORK && flag != IDA_CONV_FAIL) return {};
+  try {
+    const auto n = static_cast<sunindextype>(system.Size());
+    const sundials::Vector weights = sundials::MakeSerialVector(n, context);
+    const sundials::Vector errors = sundials::MakeSerialVector(n, context);
+    if (IDAGetErrWeights(ida, weights.Get()) < 0 || IDAGetEstLocalErrors(ida, errors.Get()) < 0) return {};
+    const auto w = ConstView(weights.Get(), static_cast<size_t>(n));
+    const auto e = ConstView(errors.Get(), static_cast<size_t>(n));
+    std::ptrdiff_t worst = -1;
+    double worst_value = 0.0;
+    for (size_t i = 0; i < w.size(); ++i) {
+      if (system.IsAlgebraic(static_cast<int>(i))) continue;  // kept out of the error test
+      const double value = std::abs(e[i] * w[i]);
+      if (std::isfinite(value) && value > worst_value) {
+        worst_value = value;
+        worst = static_cast<std::ptrdiff_t>(i);
+      }
+    }
+    if (worst < 0) return {};
+    return "largest weighted local error estimate in " + ComponentLabel(system, worst) + " (" +
+           FormatDouble(worst_value) + " of its tolerance)";
+  } catch (...) {
+    return {};  // a diagnostic must not turn a reported failure into a crash
+  }
+}
+
 std::string Diagnostics(const CallbackData& data) {
   std::string text;
   for (const std::string* part : {&data.sundials_error, &data.callback_error, &data.nonfinite})
@@ -265,6 +334,7 @@ IdaSolver::IdaSolver(IdaLinearSolverKind kind, const SolverOptions& options)
   RequirePositive(options.atol_angular_velocity_rad_s, "atol_angular_velocity_rad_s");
   RequireNonNegative(options.initial_step_s, "initial_step_s");
   RequireNonNegative(options.max_step_s, "max_step_s");
+  RequireNonNegative(options.max_wall_time_s, "max_wall_time_s");
   if (options.max_order < 1 || options.max_order > 5)
     throw std::invalid_argument("SolverOptions::max_order = " + std::to_string(options.max_order) +
                                 ": expected 1..5 (BDF orders IDA supports)");
@@ -292,6 +362,12 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   data.pattern = &pattern;
   data.n = size;
   data.kind = kind_;
+  data.interrupt = options_.interrupt;
+  if (options_.max_wall_time_s > 0.0) {
+    data.has_deadline = true;
+    data.deadline = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                     std::chrono::duration<double>(options_.max_wall_time_s));
+  }
   if (kind_ == IdaLinearSolverKind::kDense) data.jacobian_values.assign(static_cast<size_t>(pattern.NonZeros()), 0.0);
 
   // Declaration order is release order reversed: IDA memory first, the context last.
@@ -302,11 +378,19 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   sundials::LinearSolver linear_solver;
   sundials::IdaMemory ida;
 
+  const auto StopMessage = [&](TerminationReason reason, double t) {
+    return (reason == TerminationReason::kWallClockLimit
+                ? "stopped: the wall-clock limit of " + FormatDouble(options_.max_wall_time_s) + " s was reached"
+                : std::string("stopped: interrupted")) +
+           " at t = " + FormatDouble(t) + " s";
+  };
   const auto finish = [&](TerminationReason reason, const std::string& what) {
     summary.reason = reason;
     if (ida) CollectStatistics(ida.Get(), summary);
-    // Diagnostics of recovered trouble (a cut step after a NaN) would only confuse a success.
-    const bool failed = reason != TerminationReason::kSuccess && reason != TerminationReason::kStoppedByObserver;
+    // Diagnostics of recovered trouble (a cut step after a NaN) would only confuse a success,
+    // and a requested stop is not trouble (IDA reports it as a failed residual).
+    const bool failed = reason != TerminationReason::kSuccess && reason != TerminationReason::kStoppedByObserver &&
+                        reason != TerminationReason::kWallClockLimit && reason != TerminationReason::kInterrupted;
     const std::string details = failed ? Diagnostics(data) : std::string();
     summary.message = name_ + ": " + what + (details.empty() ? "" : " (" + details + ")");
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -380,6 +464,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   if (system.HasAlgebraic() && options_.compute_initial_conditions) {
     // Algebraic y and differential y' from the differential y, so that F(t0, y0, y'0) = 0.
     const int flag = IDACalcIC(ida.Get(), IDA_YA_YDP_INIT, output_times.front());
+    if (flag < 0 && data.stop != TerminationReason::kSuccess) return finish(data.stop, StopMessage(data.stop, t0));
     if (flag < 0)
       return finish(TerminationReason::kSetupFailure,
                     "IDACalcIC returned " + FlagName(flag) + " at t = " + FormatDouble(t0) + " s");
@@ -391,6 +476,8 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     return finish(TerminationReason::kStoppedByObserver, "stopped by the observer at t = " + FormatDouble(t0) + " s");
 
   for (const double t_out : output_times) {
+    // Also between outputs: IDA may reach t_out by interpolation, with no residual call.
+    if (StopRequested(data)) return finish(data.stop, StopMessage(data.stop, summary.t_reached_s));
     // max_steps is a budget for the whole run, IDA's limit is per IDASolve call.
     long steps_taken = 0;
     IDAGetNumSteps(ida.Get(), &steps_taken);
@@ -404,9 +491,12 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     sunrealtype t_returned = summary.t_reached_s;
     const int flag = IDASolve(ida.Get(), t_out, &t_returned, y.Get(), yp.Get(), IDA_NORMAL);
     summary.t_reached_s = t_returned;
+    if (flag < 0 && data.stop != TerminationReason::kSuccess) return finish(data.stop, StopMessage(data.stop, t_returned));
     if (flag < 0) {
       std::string what = "IDASolve returned " + FlagName(flag) + " at t = " + FormatDouble(t_returned) + " s";
       if (flag == IDA_TOO_MUCH_WORK) what += " after using the budget of " + std::to_string(options_.max_steps) + " steps";
+      if (const std::string cause = LikelyCause(flag, ida.Get(), system, context); !cause.empty())
+        what += "; likely cause: " + cause;
       return finish(ReasonFor(flag), what);
     }
     if (!observer(t_returned, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
