@@ -1,7 +1,9 @@
 #include "apps/shotdyn/run_command.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -63,8 +65,17 @@ json SummaryJson(const SolverSummary& s) {
           {"error_test_failures", s.error_test_failures},
           {"convergence_failures", s.convergence_failures},
           {"order_last", s.order_last},
-          {"step_last_s", s.step_last_s},
-          {"wall_time_s", s.wall_time_s}};
+          {"step_last_s", s.step_last_s}};
+}
+
+/// The outcome in one word for scripts; `complete` is true only for "complete".
+const char* RunStatus(TerminationReason reason) {
+  switch (reason) {
+    case TerminationReason::kSuccess: return "complete";
+    case TerminationReason::kWallClockLimit: return "wall_clock_limit";
+    case TerminationReason::kInterrupted: return "interrupted";
+    default: return "solver_failure";
+  }
 }
 
 json InputsJson(const CaseSpec& spec, const ShotModel& model) {
@@ -92,7 +103,8 @@ json InputsJson(const CaseSpec& spec, const ShotModel& model) {
             {"atol_orientation", o.atol_orientation},
             {"atol_angular_velocity_rad_s", o.atol_angular_velocity_rad_s},
             {"max_order", o.max_order},
-            {"max_steps", o.max_steps}}},
+            {"max_steps", o.max_steps},
+            {"max_wall_time_s", o.max_wall_time_s}}},
           {"initial_spin_rate_rad_s", spec.initial.spin_rate_rad_s},
           {"parts", parts},
           {"pins", spec.pins.size()},
@@ -134,6 +146,7 @@ std::string DefaultOutputName(const RunCommandOptions& o) {
 }  // namespace
 
 int RunCommand(const RunCommandOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
   CaseSpec spec;
   std::string case_text;
   try {
@@ -158,6 +171,16 @@ int RunCommand(const RunCommandOptions& options) {
       }
       spec.run.solver = *options.solver;
     }
+    if (options.wall_clock_limit_s) {
+      const double limit = *options.wall_clock_limit_s;
+      if (!(limit > 0.0 && limit <= 1e9)) {  // the range run.wall_clock_limit accepts
+        std::cerr << "shotdyn: error: option '--wall-clock-limit': expected a number in (0, 1e9] [s], got " << limit
+                  << "\n";
+        return kExitBadInput;
+      }
+      spec.solver.max_wall_time_s = limit;
+    }
+    spec.solver.interrupt = options.interrupt;
   } catch (const InputError& e) {
     std::cerr << "shotdyn: error: " << e.what() << "\n";
     return kExitBadInput;
@@ -200,9 +223,17 @@ int RunCommand(const RunCommandOptions& options) {
     json doc;
     doc["shotdyn_version"] = "0.1.0";
     doc["complete"] = summary.Succeeded();
+    doc["status"] = RunStatus(summary.reason);
+    doc["reason"] = summary.Succeeded() ? std::string() : summary.message;
+    doc["t_reached_s"] = summary.t_reached_s;
+    doc["t_end_s"] = spec.run.t_end_s;
     doc["inputs"] = InputsJson(spec, *model);
     doc["solver_summary"] = SummaryJson(summary);
     doc["results"] = ResultsJson(recorder.Results());
+    // Everything that differs between two runs of the same case is here and only here.
+    doc["timing"] = {{"solver_wall_time_s", summary.wall_time_s},
+                     {"total_wall_time_s",
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}};
     {
       std::ofstream f(out.Path("summary.json"));
       f << doc.dump(2) << "\n";
@@ -215,8 +246,12 @@ int RunCommand(const RunCommandOptions& options) {
     out.Commit();
 
     const RunResults& r = recorder.Results();
-    std::printf("shotdyn: %s after %.6g s simulated (%ld steps, %.3g s wall)\n",
-                summary.Succeeded() ? "finished" : "FAILED", summary.t_reached_s, summary.steps, summary.wall_time_s);
+    const char* outcome = summary.Succeeded()                                          ? "finished"
+                          : summary.reason == TerminationReason::kWallClockLimit ? "STOPPED at the wall-clock limit"
+                          : summary.reason == TerminationReason::kInterrupted    ? "INTERRUPTED"
+                                                                                 : "FAILED";
+    std::printf("shotdyn: %s after %.6g s simulated (%ld steps, %.3g s wall)\n", outcome, summary.t_reached_s,
+                summary.steps, summary.wall_time_s);
     for (const NodeResult& n : r.nodes)
       std::printf("  %-22s max radial offset %.6g mm\n", n.label.c_str(), 1e3 * n.max_radial_offset_m);
     std::printf("  spin rate (reference node): initial %.6g, final %.6g, min %.6g rad/s\n", r.spin_rate_initial_rad_s,
@@ -227,12 +262,28 @@ int RunCommand(const RunCommandOptions& options) {
     const bool work_done = !spec.drives.empty() || !spec.forces.empty() || damped;
     std::printf("  energy change max %.3g (relative%s), quaternion drift max %.3g\n", r.max_energy_error_rel,
                 work_done ? "; drives, loads or damping do work" : "; conserved by the model", r.max_quaternion_drift);
-    std::printf("shotdyn: outputs written to %s (summary.json, history.csv, snapshots/)\n", out_path.string().c_str());
-    if (!summary.Succeeded()) {
-      std::cerr << "shotdyn: error: integration failed at t = " << summary.t_reached_s << " s: " << summary.message << "\n";
-      return kExitSolverFailure;
+    std::printf("shotdyn: outputs written to %s (summary.json, history.csv, snapshots/)%s\n", out_path.string().c_str(),
+                summary.Succeeded() ? "" : "; incomplete: they end at the time reached");
+    std::fflush(stdout);  // before the stderr line, so the two read in order when merged
+    switch (summary.reason) {
+      case TerminationReason::kSuccess: return kExitOk;
+      case TerminationReason::kWallClockLimit:
+        std::cerr << "shotdyn: " << summary.message << " (of t_end = " << spec.run.t_end_s << " s)\n";
+        return kExitWallClockLimit;
+      case TerminationReason::kInterrupted: {
+        const int signal_number = options.interrupt_signal != nullptr ? options.interrupt_signal() : 0;
+        std::cerr << "shotdyn: " << summary.message << " (of t_end = " << spec.run.t_end_s << " s)"
+                  << (signal_number == SIGINT    ? " by SIGINT"
+                      : signal_number == SIGTERM ? " by SIGTERM"
+                                                 : "")
+                  << "\n";
+        return kExitSignalBase + (signal_number != 0 ? signal_number : SIGINT);
+      }
+      default:
+        std::cerr << "shotdyn: error: integration failed at t = " << summary.t_reached_s << " s of "
+                  << spec.run.t_end_s << " s: " << summary.message << "\n";
+        return kExitSolverFailure;
     }
-    return kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "shotdyn: error: " << e.what() << "\n";
     return kExitInternalError;

@@ -1,21 +1,31 @@
 #pragma once
 // `shotdyn run`: read a case, build the model, integrate, record, write outputs.
 
+#include <atomic>
 #include <optional>
 #include <string>
 
 namespace shotdyn {
 
-/// Exit codes of the shotdyn program (also in README and docs/).
+/// Exit codes of the shotdyn program (also in README and docs/running.md). Every code
+/// but 1 and 2 leaves a complete output folder; all but 0 mark it `"complete": false`.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternalError = 1;
-inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitSolverFailure = 3;
+inline constexpr int kExitBadInput = 2;       ///< nothing written
+inline constexpr int kExitSolverFailure = 3;  ///< the integrator failed (including the step limit)
+inline constexpr int kExitWallClockLimit = 4; ///< stopped at run.wall_clock_limit / --wall-clock-limit
+/// Stopped by a signal: 128 + its number, as shells report it (130 SIGINT, 143 SIGTERM).
+inline constexpr int kExitSignalBase = 128;
 
 struct RunCommandOptions {
   std::optional<std::string> case_path;  ///< none = the built-in default case
   std::optional<std::string> output_dir; ///< none = out/<case name>
   std::optional<std::string> solver;     ///< overrides run.solver
+  std::optional<double> wall_clock_limit_s;  ///< overrides run.wall_clock_limit [s], > 0
+  /// Stop request polled by the solver (normally InterruptFlag()); null = none.
+  const std::atomic<bool>* interrupt = nullptr;
+  /// The signal that set `interrupt`, for the exit code; 0 = none (exit 130 then).
+  int (*interrupt_signal)() = nullptr;
   bool quiet = false;
 };
 

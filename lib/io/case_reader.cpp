@@ -666,7 +666,7 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const st
   spec.title = root.OptionalString("title", "a string").value_or("");
   spec.description = root.OptionalString("description", "a string").value_or("");
 
-  const Table run = root.TableOrEmpty("run", {"t_end", "solver", "spin_reference"});
+  const Table run = root.TableOrEmpty("run", {"t_end", "solver", "spin_reference", "wall_clock_limit"});
   spec.run.t_end_s = run.Number("t_end", "a positive number [s] (the end time)", kPositive);
   std::vector<std::string_view> solvers(solver_names.begin(), solver_names.end());
   const std::string solver_expectation =
@@ -686,6 +686,10 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const st
   spec.solver = ReadSolverOptions(root.TableOrEmpty(
       "solver", {"rtol", "atol_position", "atol_velocity", "atol_orientation", "atol_angular_velocity", "max_order",
                  "max_steps", "initial_step", "max_step"}));
+  // A budget for the run, kept with the solver options every solver receives.
+  spec.solver.max_wall_time_s = run.NumberOr("wall_clock_limit", 0.0,
+                                             "a number in (0, 1e9] [s] (the wall-clock budget of the run)",
+                                             [](double v) { return v > 0.0 && v <= 1e9; });
 
   const std::vector<Table> part_tables =
       root.Tables("part", {"name", "elements", "base_x", "material", "section", "bow", "damping"});

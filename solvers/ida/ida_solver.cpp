@@ -269,8 +269,8 @@ std::string LikelyCause(int flag, void* ida, const DaeSystem& system, const sund
       }
     }
     if (worst < 0) return {};
-    return "largest weighted local error estimate in " + ComponentLabel(system, worst) + " (" +
-           FormatDouble(worst_value) + " of its tolerance)";
+    return "the step size is limited most by " + ComponentLabel(system, worst) +
+           " (weighted local error estimate " + FormatDouble(worst_value) + "; 1 = at its tolerance)";
   } catch (...) {
     return {};  // a diagnostic must not turn a reported failure into a crash
   }
@@ -363,7 +363,8 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   data.n = size;
   data.kind = kind_;
   data.interrupt = options_.interrupt;
-  if (options_.max_wall_time_s > 0.0) {
+  // Beyond 1e9 s (31 years) there is no deadline to keep, and time_point arithmetic would overflow.
+  if (options_.max_wall_time_s > 0.0 && options_.max_wall_time_s < 1e9) {
     data.has_deadline = true;
     data.deadline = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                      std::chrono::duration<double>(options_.max_wall_time_s));

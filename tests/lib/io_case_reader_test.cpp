@@ -68,6 +68,7 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
   EXPECT_EQ(spec.solver.atol_angular_velocity_rad_s, 1e-4);
   EXPECT_EQ(spec.solver.max_order, 4);
   EXPECT_EQ(spec.solver.max_steps, 200000);
+  EXPECT_EQ(spec.solver.max_wall_time_s, 3600.0);  // from run.wall_clock_limit
   EXPECT_EQ(spec.solver.initial_step_s, 1e-8);
   EXPECT_EQ(spec.solver.max_step_s, 1e-5);
 
@@ -160,6 +161,7 @@ TEST(CaseReader, OmittedKeysGetTheirDefaults) {
   EXPECT_EQ(spec.solver.rtol, defaults.rtol);
   EXPECT_EQ(spec.solver.atol_position_m, defaults.atol_position_m);
   EXPECT_EQ(spec.solver.max_order, defaults.max_order);
+  EXPECT_EQ(spec.solver.max_wall_time_s, 0.0);  // no wall-clock limit unless asked
   EXPECT_EQ(spec.solver.max_steps, defaults.max_steps);
   EXPECT_EQ(spec.solver.max_step_s, defaults.max_step_s);
   const PartSpec& rod = spec.parts.at(0);
