@@ -20,7 +20,10 @@
 namespace shotdyn {
 namespace {
 
-constexpr long long kMaxElements = 100'000;
+constexpr long long kMaxElements = 100'000;  // per part, and over all parts
+// history.csv gets one row per output: more than a million (~1 GB) is a typo, not a plan,
+// and t_end / interval output times must fit in memory.
+constexpr double kMaxOutputs = 1e6;
 // Stations are compared with a part length that is a sum of section lengths,
 // and 0.7 + 0.1 < 0.8 in binary floating point; a relative slack of 1e-9 (far
 // below any meaningful station spacing) keeps such inputs valid.
@@ -606,6 +609,10 @@ OutputSpec ReadOutput(const Table& t, const std::vector<PartSpec>& parts, double
   output.interval_s = t.NumberOr("interval", t_end_s / 1000.0,
                                  "a number in " + Range(0.0, t_end_s, '(', ']') + " [s] (0 < interval <= t_end)",
                                  [&](double v) { return v > 0.0 && v <= t_end_s; });
+  if (output.interval_s < t_end_s / kMaxOutputs)
+    t.Fail("interval", "expected at most " + FormatDouble(kMaxOutputs) + " outputs, i.e. an interval >= t_end / " +
+                           FormatDouble(kMaxOutputs) + " = " + FormatDouble(t_end_s / kMaxOutputs) + " s, got " +
+                           FormatDouble(output.interval_s));
   if (auto times = t.OptionalNumbers("snapshot_times", "times in " + Range(0.0, t_end_s, '[', ']') + " s (0 to t_end)",
                                      [&](double v) { return v >= 0.0 && v <= t_end_s; })) {
     std::sort(times->begin(), times->end());
@@ -656,6 +663,14 @@ void RequireUniquePartNames(const std::vector<Table>& tables, const std::vector<
   }
 }
 
+void RequireTotalElements(const std::vector<Table>& tables, const std::vector<PartSpec>& parts) {
+  long long total = 0;
+  for (const PartSpec& part : parts) total += part.elements;
+  if (total > kMaxElements)
+    tables.back().Fail("elements", "expected at most " + std::to_string(kMaxElements) +
+                                       " elements over all parts, got " + std::to_string(total));
+}
+
 CaseSpec ReadCase(const toml::table& document, const std::string& file, const std::vector<std::string>& solver_names) {
   const Table root(file, document, "",
                    {"title", "description", "run", "solver", "part", "pin", "spin_drive", "nodal_force", "initial",
@@ -699,6 +714,7 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const st
   }
   for (const Table& table : part_tables) spec.parts.push_back(ReadPart(table));
   RequireUniquePartNames(part_tables, spec.parts);
+  RequireTotalElements(part_tables, spec.parts);
 
   for (const Table& t : root.Tables("pin", NodeRefKeysPlus({"mode", "method", "stiffness", "damping"}))) {
     spec.pins.push_back(ReadPin(t, spec.parts));
