@@ -23,6 +23,17 @@ if(SHOTDYN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer targets for the input readers (tests/fuzz); everything is then built with
+# coverage instrumentation, ASan and UBSan. Use a build folder of its own (tools/dev.sh fuzz).
+option(SHOTDYN_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(SHOTDYN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SHOTDYN_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida sunlinsolklu sunmatrixsparse sunmatrixdense sunlinsoldense nvecserial)
 find_package(tomlplusplus REQUIRED)

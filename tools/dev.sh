@@ -5,6 +5,7 @@
 #   tools/dev.sh test            install missing packages, build with warnings as errors, run ctest
 #   tools/dev.sh sanitize        Debug build with ASan + UBSan, unit tests (not the validation runs)
 #   tools/dev.sh validate        full-size validation checks and their plots (minutes)
+#   tools/dev.sh fuzz [SECONDS]  clang + libFuzzer build; each fuzz target for SECONDS (default 60)
 #
 # Packages come from Debian 12 only (apt-get); nothing is downloaded at build time.
 set -euo pipefail
@@ -56,6 +57,44 @@ case "$cmd" in
     cmake --build "$BUILD" -j "$JOBS" >&2
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" "$@"
+    ;;
+  fuzz)
+    # Separate clang build (coverage + ASan + UBSan); only the fuzz targets are built.
+    PACKAGES+=(clang-14 libclang-rt-14-dev)
+    install_missing
+    SECONDS_PER_TARGET="${1:-60}"
+    BUILD="${SHOTDYN_BUILD_DIR:-$ROOT/build/fuzz}"
+    cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSHOTDYN_FUZZ=ON \
+          -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+          -DSHOTDYN_BUILD_BENCHMARKS=OFF -DSHOTDYN_BUILD_VALIDATION=OFF >&2
+    cmake --build "$BUILD" -j "$JOBS" --target fuzz_case_reader fuzz_csv_table >&2
+    FUZZ="$ROOT/tests/fuzz"
+    for target in case_reader csv_table; do
+      # The working corpus grows in the build folder, seeded from the repository; a crash,
+      # leak or hang writes its input to artifacts/ and fails this step. To keep a finding,
+      # copy it to tests/fuzz/regression/<target>/ (replayed by ctest in every build).
+      corpus="$BUILD/corpus/$target"
+      artifacts="$BUILD/artifacts/$target/"
+      mkdir -p "$corpus" "$artifacts"
+      case "$target" in
+        case_reader) seeds=("$ROOT/tests/data/cases/good" "$ROOT/tests/data/cases/bad" "$ROOT/cases") ;;
+        csv_table) seeds=("$FUZZ/seeds/csv_table") ;;
+      esac
+      echo "dev.sh: fuzzing $target for ${SECONDS_PER_TARGET} s" >&2
+      log="$BUILD/fuzz-$target.log"
+      rc=0
+      ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+        "$BUILD/tests/fuzz/fuzz_$target" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 -max_len=16384 \
+          -dict="$FUZZ/$target.dict" -artifact_prefix="$artifacts" -print_final_stats=1 \
+          "$corpus" "${seeds[@]}" "$FUZZ/regression/$target" >"$log" 2>&1 || rc=$?
+      grep -E "^(#[0-9]+[[:space:]]+(INITED|DONE)|Done|stat::number_of_executed_units|stat::peak_rss_mb|SUMMARY)" "$log" >&2 || true
+      echo "dev.sh: fuzz_$target corpus: $(ls "$corpus" | wc -l) inputs; log: $log" >&2
+      if [ "$rc" -ne 0 ] || [ -n "$(ls -A "$artifacts")" ]; then
+        tail -n 60 "$log" >&2
+        echo "dev.sh: fuzz_$target failed (exit $rc); failing inputs in $artifacts" >&2
+        exit 1
+      fi
+    done
     ;;
   validate)
     install_missing
