@@ -466,9 +466,12 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     // Algebraic y and differential y' from the differential y, so that F(t0, y0, y'0) = 0.
     const int flag = IDACalcIC(ida.Get(), IDA_YA_YDP_INIT, output_times.front());
     if (flag < 0 && data.stop != TerminationReason::kSuccess) return finish(data.stop, StopMessage(data.stop, t0));
-    if (flag < 0)
-      return finish(TerminationReason::kSetupFailure,
-                    "IDACalcIC returned " + FlagName(flag) + " at t = " + FormatDouble(t0) + " s");
+    if (flag < 0) {
+      std::string what = "IDACalcIC returned " + FlagName(flag) + " at t = " + FormatDouble(t0) + " s";
+      if (const std::string cause = LikelyCause(flag, ida.Get(), system, context); !cause.empty())
+        what += "; likely cause: " + cause;
+      return finish(TerminationReason::kSetupFailure, what);
+    }
     if (const int get = IDAGetConsistentIC(ida.Get(), y.Get(), yp.Get()); get < 0)
       return finish(TerminationReason::kSetupFailure, "IDAGetConsistentIC returned " + FlagName(get));
   }

@@ -72,6 +72,25 @@ TEST(ShotdynStopping, StepLimitIsASolverFailureWithOutputsUpToTheFailure) {
   EXPECT_EQ(summary["solver_summary"]["steps"], 150);
 }
 
+TEST(ShotdynStopping, ContradictoryConstraintsAreNamedAsTheLikelyCause) {
+  const fs::path dir = FreshDir("redundant-pins");
+  const fs::path case_file = WriteRodCase(dir, "pinned_twice", 0.02);
+  std::ofstream(case_file, std::ios::app) << "\n[[pin]]\nnode = 0\n";  // node 0 is pinned already
+  const fs::path out = dir / "out";
+  const ProgramResult r = RunProgram("run " + case_file.string() + " -o " + out.string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("IDA_LSETUP_FAIL"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("likely cause: the Newton matrix could not be factored; with constraint pins or spin "
+                          "drives this usually means constraints that cannot all be met"),
+            std::string::npos)
+      << r.output;
+  // Failed before the first step: still a complete folder saying so.
+  const auto summary = ReadJson(out / "summary.json");
+  EXPECT_EQ(summary["complete"], false);
+  EXPECT_EQ(summary["status"], "solver_failure");
+  EXPECT_EQ(summary["t_reached_s"], 0.0);
+}
+
 TEST(ShotdynStopping, WallClockLimitFromTheCommandLine) {
   const fs::path dir = FreshDir("wall-cli");
   const fs::path case_file = WriteRodCase(dir, "long", 100.0);  // minutes of work without the limit
