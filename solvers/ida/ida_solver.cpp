@@ -250,7 +250,7 @@ std::string LikelyCause(int flag, void* ida, const DaeSystem& system, const sund
   if ((flag == IDA_LSETUP_FAIL || flag == IDA_LSOLVE_FAIL) && system.HasAlgebraic())
     return "the Newton matrix could not be factored; with constraint pins or spin drives this usually means "
            "constraints that cannot all be met (redundant or contradictory ones on the same node)";
-  if (flag != IDA_ERR_FAIL && flag != IDA_TOO_MUCH_WORK && flag != IDA_CONV_FAIL) return {};
+  if (flag != IDA_ERR_FAIL && flag != IDA_TOO_MUCH_WORK) return {};  // estimates are stale after a Newton failure
   try {
     const auto n = static_cast<sunindextype>(system.Size());
     const sundials::Vector weights = sundials::MakeSerialVector(n, context);
