@@ -140,10 +140,11 @@ TEST_P(ShotdynSignal, StopsCleanlyWithTheFinishedPartWritten) {
   const fs::path case_file = WriteRodCase(dir, "long", 100.0, "wall_clock_limit = 60");
   const fs::path out = dir / "out";
   BackgroundProgram program({"run", case_file.string(), "-o", out.string()}, dir / "log.txt");
-  // Running once the staging folder exists; 0.5 s more puts the signal well into the integration.
+  // Mid-run once the snapshot at t = 5 ms is in the staging folder (a fixed delay is not
+  // enough: under AddressSanitizer on a loaded machine set-up alone took over 0.5 s).
   const fs::path staging = fs::path(out.string() + ".partial-" + std::to_string(program.pid()));
-  ASSERT_TRUE(WaitFor([&] { return fs::exists(staging); }, 20s)) << ReadText(dir / "log.txt");
-  std::this_thread::sleep_for(500ms);
+  ASSERT_TRUE(WaitFor([&] { return fs::exists(staging / "snapshots" / "snapshot_000.csv"); }, 60s))
+      << ReadText(dir / "log.txt");
   ASSERT_FALSE(fs::exists(out)) << "finished before the signal";
   program.Signal(signal_number);
   const int code = program.Wait();
@@ -153,6 +154,7 @@ TEST_P(ShotdynSignal, StopsCleanlyWithTheFinishedPartWritten) {
   EXPECT_NE(log.find(signal_number == SIGINT ? "by SIGINT" : "by SIGTERM"), std::string::npos) << log;
   ExpectIncompleteOutputs(out, "interrupted", 100.0);
   EXPECT_TRUE(fs::exists(out / "snapshots" / "snapshot_000.csv"));  // t = 5 ms was passed
+  EXPECT_GE(ReadJson(out / "summary.json")["t_reached_s"].get<double>(), 0.005);
 }
 
 INSTANTIATE_TEST_SUITE_P(IntAndTerm, ShotdynSignal, ::testing::Values(SIGINT, SIGTERM),
