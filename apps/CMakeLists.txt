@@ -7,6 +7,7 @@ configure_file(shotdyn/default_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_c
 add_executable(shotdyn
   shotdyn/main.cpp
   shotdyn/run_command.cpp
+  shotdyn/interrupt.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp
   shotdyn/launch_report.cpp
 )

@@ -265,8 +265,6 @@ TEST_P(Conformance, SummaryIsFilled) {
 // The step budget, the wall clock and the interrupt flag. IdaSolver's stopping logic is being
 // extended on another branch (wall clock, interrupt): until then only the step budget is
 // checked for it.
-bool PollsLimits(const std::string& solver) { return solver != "ida-klu" && solver != "ida-dense"; }
-
 TEST_P(Conformance, StopsAtTheStepBudget) {
   SolverOptions options = Options(1e-8, 1e-3);
   options.max_steps = 25;
@@ -279,7 +277,6 @@ TEST_P(Conformance, StopsAtTheStepBudget) {
 }
 
 TEST_P(Conformance, StopsWhenInterruptedDuringTheRun) {
-  if (!PollsLimits(GetParam())) GTEST_SKIP() << "IdaSolver's interrupt lands on another branch";
   std::atomic<bool> interrupt{false};
   SolverOptions options = Options(1e-8, 1e-3);
   options.interrupt = &interrupt;
@@ -301,7 +298,6 @@ TEST_P(Conformance, StopsWhenInterruptedDuringTheRun) {
 }
 
 TEST_P(Conformance, StopsAtTheWallClockLimit) {
-  if (!PollsLimits(GetParam())) GTEST_SKIP() << "IdaSolver's wall-clock limit lands on another branch";
   SolverOptions options = Options(1e-10, 1e-5);
   options.max_wall_time_s = 1e-4;  // far less than the ≥ 0.05 s this run needs at these settings
   const OscillatorBank bank = MakeBank();
