@@ -76,7 +76,12 @@ int main(int argc, char** argv) {
     c.solver.atol_angular_velocity_rad_s *= scale;
     limit = 1e-4;  // a bound on the measured BDF2 drift at rtol 1e-8, not the 1e-6 goal
   }
-  // Experiment knobs (not used by ctest): CONS_REVS, CONS_ORDER, CONS_RTOL.
+  // Experiment knobs (not used by ctest): CONS_REVS, CONS_ORDER, CONS_RTOL, and CONS_SOLVER,
+  // CONS_STEP, CONS_RHO (e.g. genalpha with a fixed step and its spectral radius), CONS_MAX_STEPS.
+  if (const char* s = std::getenv("CONS_SOLVER")) c.run.solver = s;
+  if (const char* s = std::getenv("CONS_MAX_STEPS")) c.solver.max_steps = std::atol(s);
+  if (const char* s = std::getenv("CONS_STEP")) c.solver.fixed_step_s = std::atof(s);
+  if (const char* s = std::getenv("CONS_RHO")) c.solver.rho_infinity = std::atof(s);
   if (const char* s = std::getenv("CONS_REVS")) c.run.t_end_s = std::atof(s) * rev_s;
   if (const char* s = std::getenv("CONS_ORDER")) c.solver.max_order = std::atoi(s);
   if (const char* s = std::getenv("CONS_RTOL")) {
