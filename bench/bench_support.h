@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "lib/io/case_reader.h"
+#include "models/output/launch_parameters.h"
 #include "models/shot/shot_model.h"
 #include "solvers/solver_factory.h"
 
@@ -57,6 +58,27 @@ inline std::vector<EndQuantity> WhirlRodQuantities() {
          return std::hypot(y[mid(m) + node_offset::kPosition + 1], y[mid(m) + node_offset::kPosition + 2]);
        }},
   };
+}
+
+/// A fired round (a case with a bore), run past shot exit: the launch parameters of the
+/// paper's section 4 from the end state (in free flight once every band has left the bore,
+/// so they are the launch values): pitch rate, yaw rate and the two bounce velocities.
+inline std::vector<EndQuantity> LaunchQuantities() {
+  const auto launch = [](const ShotModel& m, std::span<const double> y) { return LaunchParameters(m).Compute(0.0, y, {}); };
+  return {
+      {"pitch_rate_rad_s", [launch](const ShotModel& m, std::span<const double> y) { return launch(m, y).pitch_rate_rad_s; }},
+      {"yaw_rate_rad_s", [launch](const ShotModel& m, std::span<const double> y) { return launch(m, y).yaw_rate_rad_s; }},
+      {"bounce_velocity_y_m_s",
+       [launch](const ShotModel& m, std::span<const double> y) { return launch(m, y).bounce_velocity_y_m_s; }},
+      {"bounce_velocity_z_m_s",
+       [launch](const ShotModel& m, std::span<const double> y) { return launch(m, y).bounce_velocity_z_m_s; }},
+  };
+}
+
+/// The quantities a case's benchmark compares: launch parameters for a fired round, the
+/// mid-span motion for anything else (the whirl rod).
+inline std::vector<EndQuantity> QuantitiesFor(const CaseSpec& spec) {
+  return spec.bore.present ? LaunchQuantities() : WhirlRodQuantities();
 }
 
 struct RunResult {

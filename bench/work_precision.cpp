@@ -8,6 +8,8 @@
 //
 // Defaults: the whirl rod (cases/whirl_rod_free.toml) with its pins as penalties so the
 // ODE-form solvers can take it, 50 elements, t_end = 0.01 s, all solvers, out/bench/.
+// For a fired round (a case with a bore, e.g. --case cases/apfsds_120mm.toml --t-end 5.6e-3,
+// past shot exit) the quantities are the launch pitch rate, yaw rate and bounce velocities.
 // The reference is IDA + KLU at rtol 1e-10 (order ≤ 5); its own error is estimated by a
 // second reference at rtol 1e-11 and printed and written as the row "reference-check".
 
@@ -59,7 +61,7 @@ int Main(int argc, char** argv) {
 
   const CaseSpec spec = LoadCase(case_path, elements, penalty, t_end);
   const ShotModel model(spec);
-  const std::vector<EndQuantity> quantities = WhirlRodQuantities();
+  const std::vector<EndQuantity> quantities = QuantitiesFor(spec);
   std::fprintf(stderr, "work_precision: %s, %d elements, %s pins, %d unknowns (%d multipliers), t_end %g s\n",
                case_path.c_str(), spec.parts.front().elements, penalty ? "penalty" : "constraint", model.Size(),
                model.MultiplierCount(), t_end);
