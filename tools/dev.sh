@@ -38,6 +38,12 @@ configure_and_build() {
 
 cmd="${1:-}"
 [ $# -gt 0 ] && shift
+configure_sanitizer_build() {
+  cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+        -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DSHOTDYN_FUZZ=ON \
+        -DSHOTDYN_BUILD_BENCHMARKS=OFF -DSHOTDYN_BUILD_VALIDATION=OFF >&2
+}
+
 case "$cmd" in
   run)
     install_missing
@@ -50,25 +56,25 @@ case "$cmd" in
     ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" "$@"
     ;;
   sanitize)
+    # One clang build serves both the sanitizer run of the test suite and the fuzz step
+    # (tools/dev.sh fuzz reuses it): ASan + UBSan everywhere, libFuzzer coverage hooks, Debug
+    # (assertions kept) at -O1, not -O0, which keeps Eigen's expression templates and the AD
+    # kernels ~30x faster, so the program-level tests (a full firing) finish in seconds.
+    PACKAGES+=(clang-14 libclang-rt-14-dev)
     install_missing
     BUILD="${SHOTDYN_BUILD_DIR:-$ROOT/build/sanitize}"
-    # Debug keeps the assertions; -O1 (not -O0) keeps Eigen's expression templates and the
-    # AD kernels ~30x faster, so the program-level tests (a full firing) finish in seconds.
-    cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DSHOTDYN_SANITIZE=ON \
-          -DSHOTDYN_WARNINGS_AS_ERRORS=ON -DSHOTDYN_BUILD_BENCHMARKS=OFF -DSHOTDYN_BUILD_VALIDATION=OFF >&2
+    configure_sanitizer_build
     cmake --build "$BUILD" -j "$JOBS" >&2
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" "$@"
     ;;
   fuzz)
-    # Separate clang build (coverage + ASan + UBSan); only the fuzz targets are built.
+    # The sanitizer step's clang build (coverage hooks + ASan + UBSan); builds the fuzz targets.
     PACKAGES+=(clang-14 libclang-rt-14-dev)
     install_missing
     SECONDS_PER_TARGET="${1:-60}"
-    BUILD="${SHOTDYN_BUILD_DIR:-$ROOT/build/fuzz}"
-    cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSHOTDYN_FUZZ=ON \
-          -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-          -DSHOTDYN_BUILD_BENCHMARKS=OFF -DSHOTDYN_BUILD_VALIDATION=OFF >&2
+    BUILD="${SHOTDYN_BUILD_DIR:-$ROOT/build/sanitize}"   # the sanitizer step's build, reused
+    configure_sanitizer_build
     cmake --build "$BUILD" -j "$JOBS" --target fuzz_case_reader fuzz_csv_table >&2
     FUZZ="$ROOT/tests/fuzz"
     for target in case_reader csv_table; do

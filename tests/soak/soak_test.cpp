@@ -76,8 +76,18 @@ SolverSummary OneRun(const std::string& solver_name) {
   return summary;
 }
 
-TEST(Soak, FiveHundredRunsInOneProcessWithFlatMemory) {
+// GCC defines __SANITIZE_ADDRESS__ under -fsanitize=address; clang reports it through
+// __has_feature.
 #if defined(__SANITIZE_ADDRESS__)
+#define SHOTDYN_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SHOTDYN_UNDER_ASAN 1
+#endif
+#endif
+
+TEST(Soak, FiveHundredRunsInOneProcessWithFlatMemory) {
+#if defined(SHOTDYN_UNDER_ASAN)
   // ASan's quarantine holds freed memory back, so RSS grows by design; LeakSanitizer
   // checks the same runs for leaks in that build instead.
   GTEST_SKIP() << "resident-set comparison is meaningless under AddressSanitizer";
