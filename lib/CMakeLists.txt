@@ -4,6 +4,7 @@ add_library(shotdyn_core
   dae/dae_system.cpp
   sparse/csc_pattern.cpp
   solve/solver.cpp
+  io/case_overrides.cpp
   io/case_reader.cpp
   io/csv_table.cpp
   io/csv_writer.cpp

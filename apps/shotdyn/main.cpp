@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   cmd->add_option("-o,--output", output_dir, "Output folder (default: out/<case name>)");
   cmd->add_option("--solver", solver, "Integrator, overriding run.solver (e.g. ida-klu, ida-dense)");
   cmd->add_flag("-q,--quiet", run.quiet, "Print only the result lines");
+  cmd->add_option("--set", run.overrides, "Override a case key before validation: KEY=VALUE (repeatable), e.g. "
+                                           "--set part.penetrator.material.E=400e9 --set band.front.clearance=3e-4")
+      ->allow_extra_args(false);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

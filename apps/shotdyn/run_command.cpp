@@ -139,16 +139,19 @@ int RunCommand(const RunCommandOptions& options) {
   std::string case_text;
   try {
     const auto names = SolverNames();
+    std::vector<CaseOverride> overrides;
+    for (const std::string& o : options.overrides) overrides.push_back(ParseOverride(o));
     if (options.case_path) {
-      spec = ReadCaseFile(*options.case_path, names);
+      spec = ReadCaseFile(*options.case_path, names, overrides);
       std::ifstream in(*options.case_path);
       std::stringstream ss;
       ss << in.rdbuf();
       case_text = ss.str();
     } else {
       case_text = std::string(DefaultCaseToml());
-      spec = ReadCaseString(case_text, "<built-in default>", names);
+      spec = ReadCaseString(case_text, "<built-in default>", names, overrides);
     }
+    if (!overrides.empty()) case_text = ApplyOverridesToText(case_text, spec.source, overrides);
     if (options.solver) {
       if (std::find(names.begin(), names.end(), *options.solver) == names.end()) {
         std::string list;

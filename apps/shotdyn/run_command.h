@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace shotdyn {
 
@@ -16,6 +17,7 @@ struct RunCommandOptions {
   std::optional<std::string> case_path;  ///< none = the built-in default case
   std::optional<std::string> output_dir; ///< none = out/<case name>
   std::optional<std::string> solver;     ///< overrides run.solver
+  std::vector<std::string> overrides;    ///< --set key=value, applied before validation (lib/io/case_overrides.h)
   bool quiet = false;
 };
 

@@ -19,6 +19,7 @@
 
 #include "lib/io/csv_table.h"
 #include "lib/io/number_text.h"
+#include "lib/io/toml_overrides.h"
 
 namespace shotdyn {
 namespace {
@@ -1113,24 +1114,31 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
 }
 
 CaseSpec ReadCaseText(std::string_view toml_text, const std::string& source_name, const fs::path& case_dir,
-                      const std::vector<std::string>& solver_names) {
+                      const std::vector<std::string>& solver_names, const std::vector<CaseOverride>& overrides) {
   toml::table document;
   try {
     document = toml::parse(toml_text, std::string_view(source_name));
   } catch (const toml::parse_error& error) {
     throw InputError(source_name, "", LineOf(error.source()), "invalid TOML: " + std::string(error.description()));
   }
-  return ReadCase(document, source_name, case_dir, solver_names);
+  if (overrides.empty()) return ReadCase(document, source_name, case_dir, solver_names);
+  const auto applied = detail::ApplyOverrides(document, source_name, overrides);
+  try {
+    return ReadCase(document, source_name, case_dir, solver_names);
+  } catch (const InputError& error) {
+    detail::RethrowNamingOverride(error, applied);
+  }
 }
 
 }  // namespace
 
 CaseSpec ReadCaseString(std::string_view toml_text, const std::string& source_name,
-                        const std::vector<std::string>& solver_names) {
-  return ReadCaseText(toml_text, source_name, fs::path(), solver_names);
+                        const std::vector<std::string>& solver_names, const std::vector<CaseOverride>& overrides) {
+  return ReadCaseText(toml_text, source_name, fs::path(), solver_names, overrides);
 }
 
-CaseSpec ReadCaseFile(const std::string& path, const std::vector<std::string>& solver_names) {
+CaseSpec ReadCaseFile(const std::string& path, const std::vector<std::string>& solver_names,
+                      const std::vector<CaseOverride>& overrides) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", 0, "cannot read the case file: it is a directory");
   std::ifstream in(path, std::ios::binary);
@@ -1138,7 +1146,7 @@ CaseSpec ReadCaseFile(const std::string& path, const std::vector<std::string>& s
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path, "", 0, "cannot read the case file: " + std::string(std::strerror(errno)));
-  return ReadCaseText(text.str(), path, fs::path(path).parent_path(), solver_names);
+  return ReadCaseText(text.str(), path, fs::path(path).parent_path(), solver_names, overrides);
 }
 
 }  // namespace shotdyn

@@ -33,6 +33,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lib/io/case_overrides.h"
 #include "lib/io/case_spec.h"
 #include "lib/io/input_error.h"
 
@@ -40,12 +41,16 @@ namespace shotdyn {
 
 /// Reads and validates the case file at `path`. `solver_names` are the accepted
 /// values of `run.solver` (normally SolverNames()). CaseSpec::source = `path`.
+/// `overrides` (lib/io/case_overrides.h) are applied to the parsed document before
+/// it is validated; an error at an overridden key names the override.
 /// Throws InputError for any bad input, including a file that cannot be read.
-[[nodiscard]] CaseSpec ReadCaseFile(const std::string& path, const std::vector<std::string>& solver_names);
+[[nodiscard]] CaseSpec ReadCaseFile(const std::string& path, const std::vector<std::string>& solver_names,
+                                    const std::vector<CaseOverride>& overrides = {});
 
 /// As ReadCaseFile, for TOML text already in memory; `source_name` is used in
 /// messages and stored in CaseSpec::source.
 [[nodiscard]] CaseSpec ReadCaseString(std::string_view toml_text, const std::string& source_name,
-                                      const std::vector<std::string>& solver_names);
+                                      const std::vector<std::string>& solver_names,
+                                      const std::vector<CaseOverride>& overrides = {});
 
 }  // namespace shotdyn
