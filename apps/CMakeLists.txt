@@ -9,6 +9,9 @@ add_executable(shotdyn
   shotdyn/run_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp
   shotdyn/launch_report.cpp
+  shotdyn/progress.cpp
+  shotdyn/sweep_command.cpp
+  shotdyn/sweep_comm.cpp
 )
 target_link_libraries(shotdyn PRIVATE shotdyn::models shotdyn::solvers CLI11::CLI11 nlohmann_json::nlohmann_json shotdyn_warnings)
 install(TARGETS shotdyn RUNTIME DESTINATION bin)

@@ -11,6 +11,7 @@ add_library(shotdyn_core
   io/input_error.cpp
   io/number_text.cpp
   io/output_dir.cpp
+  io/sweep_reader.cpp
 )
 add_library(shotdyn::core ALIAS shotdyn_core)
 target_include_directories(shotdyn_core PUBLIC

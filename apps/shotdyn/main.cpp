@@ -1,15 +1,19 @@
 // shotdyn — in-bore dynamics of spinning, flexible projectiles.
 //
-//   shotdyn run [CASE.toml] [-o DIR] [--solver NAME] [--quiet]
+//   shotdyn run [CASE.toml] [-o DIR] [--solver NAME] [--set KEY=VALUE]... [--quiet]
+//   shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--quiet]
 //
 // With no case file, `run` fires the built-in default case. Exit codes:
 // 0 success, 1 internal error, 2 bad input (nothing written), 3 integration failed.
 
+#include <filesystem>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "apps/shotdyn/run_command.h"
+#include "apps/shotdyn/sweep_comm.h"
+#include "apps/shotdyn/sweep_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"shotdyn: in-bore dynamics of spinning, flexible projectiles"};
@@ -24,11 +28,29 @@ int main(int argc, char** argv) {
   cmd->add_option("--set", run.overrides, "Override a case key before validation: KEY=VALUE (repeatable), e.g. "
                                            "--set part.penetrator.material.E=400e9 --set band.front.clearance=3e-4")
       ->allow_extra_args(false);
+  shotdyn::SweepCommandOptions sweep;
+  std::string sweep_output;
+  auto* sweep_cmd = app.add_subcommand("sweep", "Run every variant of a base case listed in a sweep file (docs/workflows.md)");
+  sweep_cmd->add_option("sweep", sweep.sweep_path, "Sweep file (TOML)")->required();
+  sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Runs at a time (default: the machine's cores)")->check(CLI::Range(1, 4096));
+  sweep_cmd->add_option("-o,--output", sweep_output, "Sweep folder (default: out/<sweep name>)");
+  sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "No progress line");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : shotdyn::kExitBadInput;
+  }
+  if (sweep_cmd->parsed()) {
+    shotdyn::SweepComm comm(&argc, &argv);  // MPI only under mpirun, in a build with SHOTDYN_MPI
+    shotdyn::SweepComm::SetCurrent(&comm);
+    if (!sweep_output.empty()) sweep.output_dir = sweep_output;
+    std::error_code ec;
+    sweep.program = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    if (ec) sweep.program = argv[0];
+    const int code = shotdyn::SweepCommand(sweep);
+    shotdyn::SweepComm::SetCurrent(nullptr);
+    return code;
   }
   if (!case_path.empty()) run.case_path = case_path;
   if (!output_dir.empty()) run.output_dir = output_dir;

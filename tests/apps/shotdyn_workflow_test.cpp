@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -77,6 +79,93 @@ TEST(RunSet, BadOverrideIsBadInputNamingItAndWritesNothing) {
     EXPECT_EQ(r.exit_code, 2) << o << ": " << r.output;
     EXPECT_NE(r.output.find("'" + o + "'"), std::string::npos) << "message names the override: " << r.output;
     EXPECT_FALSE(fs::exists(out)) << o;
+  }
+}
+
+// sweep.csv without the wall_time_s column (the one value that depends on the machine's load).
+std::string CsvWithoutWallTime(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line, out;
+  int wall = -1;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::string f;
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      if (c == ',' && !quoted) {
+        fields.push_back(f);
+        f.clear();
+      } else {
+        f += c;
+      }
+    }
+    fields.push_back(f);
+    if (wall < 0)
+      for (size_t i = 0; i < fields.size(); ++i)
+        if (fields[i] == "wall_time_s") wall = static_cast<int>(i);
+    for (size_t i = 0; i < fields.size(); ++i)
+      if (static_cast<int>(i) != wall) out += fields[i] + "|";
+    out += "\n";
+  }
+  return out;
+}
+
+const std::string kTinySweep = std::string(SHOTDYN_TEST_DATA_DIR) + "/sweeps/tiny.toml";
+
+TEST(Sweep, SameResultsWhateverTheJobsFailuresRecordedAndResumable) {
+  const fs::path j1 = TempDir("sweep-j1"), j2 = TempDir("sweep-j2");
+  const Result r1 = Shotdyn("sweep " + kTinySweep + " -j 1 -o " + j1.string());
+  // Exit 3: two runs are meant to fail (20 solver steps); the others still run.
+  ASSERT_EQ(r1.exit_code, 3) << r1.output;
+  const Result r2 = Shotdyn("sweep " + kTinySweep + " -j 2 -q -o " + j2.string());
+  ASSERT_EQ(r2.exit_code, 3) << r2.output;
+  const std::string a = CsvWithoutWallTime(j1 / "sweep.csv");
+  EXPECT_EQ(a, CsvWithoutWallTime(j2 / "sweep.csv")) << "every value but the wall time is the same at -j 1 and -j 2";
+
+  // Rows in run order; grid with the first key slowest; failures carry the solver's message.
+  std::ifstream in(j1 / "sweep.csv");
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("run,status,solver.max_steps,part.projectile.material.E,shot_exited,", 0), 0u) << header;
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 4u);
+  // Factors 0.8 and 1.2 of the base E = 205e9 (cases/rifled_30mm.toml).
+  EXPECT_EQ(rows[0].rfind("0,failed,20,1.64e+11,", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[1].rfind("1,failed,20,2.46e+11,", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[2].rfind("2,ok,100000,1.64e+11,true,", 0), 0u) << rows[2];
+  EXPECT_EQ(rows[3].rfind("3,ok,100000,2.46e+11,true,", 0), 0u) << rows[3];
+  EXPECT_NE(rows[0].find("step"), std::string::npos) << "the failure's message: " << rows[0];
+  EXPECT_TRUE(fs::exists(j1 / "run_0003" / "summary.json"));
+  EXPECT_TRUE(fs::exists(j1 / "logs" / "run_0000.log"));
+
+  // Resume: complete runs are not rerun (their summary.json is left untouched), failed ones are.
+  const auto stamp = fs::last_write_time(j1 / "run_0002" / "summary.json");
+  fs::remove_all(j1 / "run_0003");  // as if interrupted before run 3 finished
+  const Result r3 = Shotdyn("sweep " + kTinySweep + " -j 2 -o " + j1.string());
+  ASSERT_EQ(r3.exit_code, 3) << r3.output;
+  EXPECT_NE(r3.output.find("1 resumed"), std::string::npos) << r3.output;
+  EXPECT_EQ(fs::last_write_time(j1 / "run_0002" / "summary.json"), stamp);
+  EXPECT_EQ(CsvWithoutWallTime(j1 / "sweep.csv"), a);
+}
+
+TEST(Sweep, BadSweepIsBadInputNamingTheKeyAndWritesNothing) {
+  const fs::path dir = TempDir("sweep-bad");
+  fs::create_directories(dir);
+  const std::string base = std::string(SHOTDYN_SOURCE_DIR) + "/cases/rifled_30mm.toml";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"[[vary]]\nkey = \"part.shell.material.E\"\nvalues = [1e9]\n", "vary[0].key"},
+      {"[[vary]]\nkey = \"part.projectile.material.E\"\nfactors = [-1]\n", "part[0].material.E"},
+  };
+  for (const auto& [body, expect] : cases) {
+    std::ofstream(dir / "s.toml") << "base = \"" << base << "\"\n" << body;
+    const fs::path out = dir / "out";
+    const Result r = Shotdyn("sweep " + (dir / "s.toml").string() + " -o " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("s.toml"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(expect), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
   }
 }
 

@@ -1,0 +1,25 @@
+#pragma once
+// `shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--quiet]`: runs every variant of a base
+// case (docs/workflows.md), each as its own `shotdyn run` process writing
+// DIR/run_NNNN/, in parallel on N workers (and across MPI ranks when started by
+// mpirun in a build with SHOTDYN_MPI), then writes DIR/sweep.csv: one row per run,
+// the swept values and the summary results.
+
+#include <optional>
+#include <string>
+
+namespace shotdyn {
+
+struct SweepCommandOptions {
+  std::string sweep_path;
+  std::optional<std::string> output_dir;  ///< none = out/<sweep file stem>
+  int jobs = 0;                           ///< workers per process; 0 = the machine's cores
+  bool quiet = false;
+  std::string program;                    ///< the shotdyn executable to run each case with
+};
+
+/// Returns the exit code: 0 all runs complete, 3 some run failed (recorded in
+/// sweep.csv), 2 bad sweep file or a run's case invalid (nothing run or written).
+[[nodiscard]] int SweepCommand(const SweepCommandOptions& options);
+
+}  // namespace shotdyn
