@@ -10,6 +10,7 @@ add_executable(shotdyn
   ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp
   shotdyn/launch_report.cpp
   shotdyn/progress.cpp
+  shotdyn/info_command.cpp
   shotdyn/sweep_command.cpp
   shotdyn/sweep_comm.cpp
 )

@@ -16,6 +16,7 @@ add_library(shotdyn_models
   shot/diagnostics.cpp
   output/launch_parameters.cpp
   output/recorder.cpp
+  analysis/modal.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)
 target_link_libraries(shotdyn_models

@@ -1,6 +1,7 @@
 // shotdyn — in-bore dynamics of spinning, flexible projectiles.
 //
 //   shotdyn run [CASE.toml] [-o DIR] [--solver NAME] [--set KEY=VALUE]... [--quiet]
+//   shotdyn info [CASE.toml] [--set KEY=VALUE]... [--json] [--modes N]
 //   shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--quiet]
 //
 // With no case file, `run` fires the built-in default case. Exit codes:
@@ -11,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/shotdyn/info_command.h"
 #include "apps/shotdyn/run_command.h"
 #include "apps/shotdyn/sweep_comm.h"
 #include "apps/shotdyn/sweep_command.h"
@@ -35,11 +37,22 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Runs at a time (default: the machine's cores)")->check(CLI::Range(1, 4096));
   sweep_cmd->add_option("-o,--output", sweep_output, "Sweep folder (default: out/<sweep name>)");
   sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "No progress line");
+  shotdyn::InfoCommandOptions info;
+  std::string info_case;
+  auto* info_cmd = app.add_subcommand("info", "Describe the model as built: parts, mass, bands, modes, DAE size");
+  info_cmd->add_option("case", info_case, "Case file (default: the built-in default case)");
+  info_cmd->add_option("--set", info.overrides, "Override a case key: KEY=VALUE (repeatable)")->allow_extra_args(false);
+  info_cmd->add_flag("--json", info.json, "Machine-readable output (JSON on stdout)");
+  info_cmd->add_option("--modes", info.modes, "Distinct natural frequencies to list")->check(CLI::Range(1, 1000));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : shotdyn::kExitBadInput;
+  }
+  if (info_cmd->parsed()) {
+    if (!info_case.empty()) info.case_path = info_case;
+    return shotdyn::InfoCommand(info);
   }
   if (sweep_cmd->parsed()) {
     shotdyn::SweepComm comm(&argc, &argv);  // MPI only under mpirun, in a build with SHOTDYN_MPI

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -167,6 +168,45 @@ TEST(Sweep, BadSweepIsBadInputNamingTheKeyAndWritesNothing) {
     EXPECT_NE(r.output.find(expect), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out));
   }
+}
+
+TEST(Info, FreeFreeRodMatchesEulerBernoulliAndMassProperties) {
+  const fs::path dir = TempDir("info");
+  fs::create_directories(dir);
+  // A slender (L/D = 100) steel rod: 1 m, 10 mm, pinned at its rear node so that `info`
+  // must drop the pin to report free–free modes.
+  std::ofstream(dir / "rod.toml") << "[run]\nt_end = 0.01\n[[part]]\nname = \"rod\"\nelements = 40\nbase_x = 0.2\n"
+                                     "[part.material]\nE = 2e11\nnu = 0.3\nrho = 7800.0\n"
+                                     "[[part.section]]\nlength = 1.0\nouter_diameter = 0.01\n"
+                                     "[[pin]]\nnode = 0\nmode = \"axis\"\n";
+  const Result r = Shotdyn("info " + (dir / "rod.toml").string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto doc = nlohmann::json::parse(r.output);
+  const double pi = 3.141592653589793, d = 0.01, area = pi * d * d / 4, mass = 7800.0 * area * 1.0;
+  // Lumped masses add up to ρAL exactly (to rounding); the CG of a uniform rod is its middle.
+  EXPECT_NEAR(doc["shot"]["mass_kg"].get<double>(), mass, 1e-12 * mass);
+  EXPECT_NEAR(doc["shot"]["cg_x_m"].get<double>(), 0.7, 1e-12);
+  EXPECT_EQ(doc["parts"][0]["nodes"].get<int>(), 41);
+  EXPECT_EQ(doc["dae"]["size"].get<int>(), 41 * 13 + doc["dae"]["multipliers"].get<int>());
+  EXPECT_GT(doc["dae"]["jacobian_nonzeros"].get<long>(), 41 * 13);
+  // Free–free Euler–Bernoulli: ω₁ = (4.73004)² √(EI/(ρA L⁴)), √(EI/ρA) = (D/4)√(E/ρ). The
+  // Timoshenko beam with rotary inertia is lower by ~(1 + c r²k²) ≈ 1e-4 at L/D = 100, and 40
+  // lumped-mass elements add ≈ 0.3 % (validation/modal measured ≤ 0.44 % at 50 elements):
+  // 1 % holds both with margin.
+  const double f1 = 4.73004 * 4.73004 * (d / 4) * std::sqrt(2e11 / 7800.0) / (2 * pi);
+  const auto f = doc["free_free"]["frequencies_hz"];
+  ASSERT_GE(f.size(), 2u) << r.output;
+  EXPECT_NEAR(f[0].get<double>(), f1, 0.01 * f1) << r.output;
+  EXPECT_NEAR(doc["free_free"]["critical_whirl_rev_s"].get<double>(), f[0].get<double>(), 1e-12);
+  // Second free–free bending mode, βL = 7.85320 (the y/z pairs are merged, so it comes next
+  // unless an axial or torsion mode is lower: those are at > 1 kHz here).
+  const double f2 = f1 * (7.85320 * 7.85320) / (4.73004 * 4.73004);
+  EXPECT_NEAR(f[1].get<double>(), f2, 0.01 * f2) << r.output;
+
+  const Result text = Shotdyn("info " + (dir / "rod.toml").string());
+  ASSERT_EQ(text.exit_code, 0);
+  EXPECT_NE(text.output.find("critical whirl speed"), std::string::npos) << text.output;
+  EXPECT_EQ(Shotdyn("info " + (dir / "rod.toml").string() + " --set part.rod.elements=0").exit_code, 2);
 }
 
 }  // namespace
