@@ -10,9 +10,15 @@ add_executable(shotdyn
   ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp
   shotdyn/launch_report.cpp
   shotdyn/progress.cpp
+  shotdyn/plot_command.cpp
   shotdyn/info_command.cpp
   shotdyn/sweep_command.cpp
   shotdyn/sweep_comm.cpp
 )
 target_link_libraries(shotdyn PRIVATE shotdyn::models shotdyn::solvers CLI11::CLI11 nlohmann_json::nlohmann_json shotdyn_warnings)
+# `shotdyn plot` runs tools/plot_run.py with Debian's interpreter (it sees python3-matplotlib).
+set(SHOTDYN_PLOT_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with matplotlib, for shotdyn plot")
+set_source_files_properties(shotdyn/plot_command.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SHOTDYN_PLOT_PYTHON=\"${SHOTDYN_PLOT_PYTHON}\";SHOTDYN_SOURCE_SCRIPT=\"${PROJECT_SOURCE_DIR}/tools/plot_run.py\"")
 install(TARGETS shotdyn RUNTIME DESTINATION bin)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py DESTINATION share/shotdyn)

@@ -2,6 +2,7 @@
 //
 //   shotdyn run [CASE.toml] [-o DIR] [--solver NAME] [--set KEY=VALUE]... [--quiet]
 //   shotdyn info [CASE.toml] [--set KEY=VALUE]... [--json] [--modes N]
+//   shotdyn plot DIR [-o OUT]
 //   shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--quiet]
 //
 // With no case file, `run` fires the built-in default case. Exit codes:
@@ -13,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/shotdyn/info_command.h"
+#include "apps/shotdyn/plot_command.h"
 #include "apps/shotdyn/run_command.h"
 #include "apps/shotdyn/sweep_comm.h"
 #include "apps/shotdyn/sweep_command.h"
@@ -44,11 +46,22 @@ int main(int argc, char** argv) {
   info_cmd->add_option("--set", info.overrides, "Override a case key: KEY=VALUE (repeatable)")->allow_extra_args(false);
   info_cmd->add_flag("--json", info.json, "Machine-readable output (JSON on stdout)");
   info_cmd->add_option("--modes", info.modes, "Distinct natural frequencies to list")->check(CLI::Range(1, 1000));
+  shotdyn::PlotCommandOptions plot;
+  std::string plot_output;
+  auto* plot_cmd = app.add_subcommand("plot", "Draw PNG figures of a run folder or a sweep folder (python3-matplotlib)");
+  plot_cmd->add_option("dir", plot.dir, "Run folder (history.csv) or sweep folder (sweep.csv)")->required();
+  plot_cmd->add_option("-o,--output", plot_output, "Figure folder (default: DIR/plots)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : shotdyn::kExitBadInput;
+  }
+  if (plot_cmd->parsed()) {
+    if (!plot_output.empty()) plot.output_dir = plot_output;
+    std::error_code ec;
+    plot.program = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    return shotdyn::PlotCommand(plot);
   }
   if (info_cmd->parsed()) {
     if (!info_case.empty()) info.case_path = info_case;

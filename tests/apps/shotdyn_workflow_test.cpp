@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -51,6 +52,8 @@ std::string ReadText(const fs::path& p) {
   ss << in.rdbuf();
   return ss.str();
 }
+
+bool HaveMatplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0; }
 
 const std::string kRifled = std::string(SHOTDYN_SOURCE_DIR) + "/cases/rifled_30mm.toml";
 
@@ -149,6 +152,11 @@ TEST(Sweep, SameResultsWhateverTheJobsFailuresRecordedAndResumable) {
   EXPECT_NE(r3.output.find("1 resumed"), std::string::npos) << r3.output;
   EXPECT_EQ(fs::last_write_time(j1 / "run_0002" / "summary.json"), stamp);
   EXPECT_EQ(CsvWithoutWallTime(j1 / "sweep.csv"), a);
+
+  if (!HaveMatplotlib()) return;
+  const Result p = Shotdyn("plot " + j1.string());
+  ASSERT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_TRUE(fs::exists(j1 / "plots" / "sensitivity_part.projectile.material.E.png")) << p.output;
 }
 
 TEST(Sweep, BadSweepIsBadInputNamingTheKeyAndWritesNothing) {
@@ -168,6 +176,18 @@ TEST(Sweep, BadSweepIsBadInputNamingTheKeyAndWritesNothing) {
     EXPECT_NE(r.output.find(expect), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out));
   }
+}
+
+TEST(Plot, RunFiguresAppear) {
+  if (!HaveMatplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib (python3-matplotlib)";
+  const fs::path out = TempDir("plot-run");
+  ASSERT_EQ(Shotdyn("run " + kRifled + " -q -o " + out.string() + " --set 'output.snapshot_times=[1e-3, 2e-3]'").exit_code, 0);
+  const Result r = Shotdyn("plot " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* png : {"pitch_yaw.png", "bounce.png", "bounce_velocity.png", "angular_rates.png", "band_forces.png",
+                          "spin.png", "orbit.png", "deformed_shape.png"})
+    EXPECT_GT(fs::file_size(out / "plots" / png), 1000u) << png << "\n" << r.output;
+  EXPECT_EQ(Shotdyn("plot " + TempDir("plot-empty").string()).exit_code, 2);
 }
 
 TEST(Info, FreeFreeRodMatchesEulerBernoulliAndMassProperties) {

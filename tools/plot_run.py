@@ -1,0 +1,197 @@
+#!/usr/bin/python3
+"""Paper-style figures (PNG) from shotdyn outputs.
+
+Usage:
+    tools/plot_run.py RUN_DIR [-o OUT_DIR]     # a run folder: history.csv, launch.csv, snapshots/
+    tools/plot_run.py SWEEP_DIR [-o OUT_DIR]   # a sweep folder: sweep.csv
+(or `shotdyn plot DIR`). Figures go to OUT_DIR (default DIR/plots/).
+
+Run figures: pitch_yaw.png, bounce.png, bounce_velocity.png, angular_rates.png,
+band_forces.png, spin.png (launch quantities against time; from launch.csv, so only for
+a firing), orbit.png (the mid-span node's transverse path, from history.csv),
+deformed_shape.png (transverse deflection along the shot at each snapshot time, the
+rigid line of each part removed, magnified by the axis scale). Sweep figures:
+sensitivity_<key>.png, each summary result against that swept key (ok runs only).
+Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib).
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+except ImportError as e:  # the C++ front end checks first; this is for direct use
+    sys.exit(f"plot_run.py: needs numpy and matplotlib (apt-get install python3-matplotlib): {e}")
+
+STYLE = {"font.family": "serif", "font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
+         "figure.dpi": 150, "savefig.bbox": "tight", "lines.linewidth": 1.0}
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    cols = {}
+    for i, name in enumerate(header):
+        vals = []
+        for r in body:
+            try:
+                vals.append(float(r[i]) if i < len(r) and r[i] != "" else math.nan)
+            except ValueError:
+                vals.append(math.nan)
+        cols[name] = np.array(vals)
+    return header, cols, body
+
+
+def save(fig, out, name, written):
+    path = os.path.join(out, name)
+    fig.savefig(path)
+    plt.close(fig)
+    written.append(path)
+
+
+def pair_plot(t_ms, series, ylabel, title, out, name, written):
+    fig, ax = plt.subplots(figsize=(5, 3))
+    for label, y in series:
+        ax.plot(t_ms, y, label=label)
+    ax.set_xlabel("time [ms]")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    if len(series) > 1:
+        ax.legend()
+    save(fig, out, name, written)
+
+
+def plot_run(run, out):
+    written = []
+    launch_path = os.path.join(run, "launch.csv")
+    if os.path.exists(launch_path):
+        header, c, _ = read_csv(launch_path)
+        t = 1e3 * c["t"]
+        pair_plot(t, [("pitch", 1e3 * c["pitch_rad"]), ("yaw", 1e3 * c["yaw_rad"])], "angle [mrad]",
+                  "Pitch and yaw", out, "pitch_yaw.png", written)
+        pair_plot(t, [("y", 1e3 * c["bounce_y_m"]), ("z", 1e3 * c["bounce_z_m"])], "bounce [mm]",
+                  "Bounce (CG offset from the bore axis)", out, "bounce.png", written)
+        pair_plot(t, [("y", c["bounce_velocity_y_m_s"]), ("z", c["bounce_velocity_z_m_s"])], "velocity [m/s]",
+                  "Bounce velocity", out, "bounce_velocity.png", written)
+        pair_plot(t, [("pitch rate", c["pitch_rate_rad_s"]), ("yaw rate", c["yaw_rate_rad_s"])], "rate [rad/s]",
+                  "Pitch and yaw rates", out, "angular_rates.png", written)
+        bands = [h for h in header if h.startswith("band.") and h.endswith(".normal_force_N")]
+        if bands:
+            pair_plot(t, [(h[5:-len(".normal_force_N")], 1e-3 * c[h]) for h in bands], "normal force [kN]",
+                      "Band forces", out, "band_forces.png", written)
+        pair_plot(t, [("spin", c["spin_rate_rad_s"] / (2 * math.pi))], "spin rate [rev/s]", "Spin", out, "spin.png",
+                  written)
+    history_path = os.path.join(run, "history.csv")
+    if os.path.exists(history_path):
+        header, c, _ = read_csv(history_path)
+        if not os.path.exists(launch_path):
+            pair_plot(1e3 * c["t"], [("spin", c["spin_rate_rad_s"] / (2 * math.pi))], "spin rate [rev/s]",
+                      "Spin (reference node)", out, "spin.png", written)
+        ys = [h for h in header if h.endswith(".y_m") and ".node[" in h]
+        if ys:
+            # The middle history node of the first part: mid-span by the default history nodes.
+            part = ys[0].split(".node[")[0]
+            ys = [h for h in ys if h.startswith(part + ".node[")]
+            mid = ys[len(ys) // 2]
+            z = mid[:-len(".y_m")] + ".z_m"
+            fig, ax = plt.subplots(figsize=(4, 4))
+            ax.plot(1e3 * c[z], 1e3 * c[mid])
+            ax.set_xlabel("z [mm]")
+            ax.set_ylabel("y [mm]")
+            ax.set_title(f"Orbit of {mid[:-len('.y_m')]}")
+            ax.set_aspect("equal", adjustable="datalim")
+            save(fig, out, "orbit.png", written)
+    snap_dir = os.path.join(run, "snapshots")
+    snaps = sorted(f for f in os.listdir(snap_dir) if f.endswith(".csv")) if os.path.isdir(snap_dir) else []
+    if snaps:
+        fig, (ay, az) = plt.subplots(2, 1, figsize=(5, 4.5), sharex=True)
+        colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        for n, f in enumerate(snaps):
+            colour = colours[n % len(colours)]
+            header, c, _ = read_csv(os.path.join(snap_dir, f))
+            if len(c["t"]) == 0:
+                continue
+            label = f"t = {1e3 * c['t'][0]:.3g} ms"
+            for k, p in enumerate(np.unique(c["part"])):
+                sel = c["part"] == p
+                s, y, zz = c["station_m"][sel], c["y_m"][sel], c["z_m"][sel]
+                if len(s) < 3:
+                    continue  # a rigid part: no deformation to show
+                # Deflection from the straight line through the part's end nodes (rigid motion removed).
+                ly = y[0] + (y[-1] - y[0]) * (s - s[0]) / (s[-1] - s[0])
+                lz = zz[0] + (zz[-1] - zz[0]) * (s - s[0]) / (s[-1] - s[0])
+                x = c["x_m"][sel] - c["x_m"][sel][0] + s[0]
+                style = "-" if k == 0 else "--"
+                ay.plot(x, 1e3 * (y - ly), style, color=colour, label=label if k == 0 else None)
+                az.plot(x, 1e3 * (zz - lz), style, color=colour)
+        ay.set_ylabel("y deflection [mm]")
+        az.set_ylabel("z deflection [mm]")
+        az.set_xlabel("station along the part [m] (first part solid, others dashed)")
+        ay.set_title("Deformed shape (rigid line removed; transverse scale magnified)")
+        ay.legend(fontsize=7)
+        save(fig, out, "deformed_shape.png", written)
+    return written
+
+
+def plot_sweep(sweep, out):
+    written = []
+    header, c, body = read_csv(os.path.join(sweep, "sweep.csv"))
+    first_result = header.index("shot_exited") if "shot_exited" in header else len(header)
+    keys = header[2:first_result]
+    ok = np.array([r[1] == "ok" for r in body]) if body else np.array([], dtype=bool)
+    results = [h for h in header[first_result:] if h not in ("error", "shot_exited")]
+    results = [h for h in results if np.any(np.isfinite(c[h][ok])) and np.nanstd(c[h][ok]) > 0]
+    for key in keys:
+        x = c[key][ok]
+        if not np.any(np.isfinite(x)):
+            continue  # a non-numeric key (e.g. a solver name)
+        n = len(results)
+        if n == 0:
+            break
+        cols = min(4, n)
+        rows = (n + cols - 1) // cols
+        fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.4 * rows), squeeze=False)
+        order = np.argsort(x)
+        for i, r in enumerate(results):
+            ax = axes[i // cols][i % cols]
+            ax.plot(x[order], c[r][ok][order], "o-", markersize=3)
+            ax.set_xlabel(key, fontsize=7)
+            ax.set_title(r, fontsize=8)
+            if np.all(x > 0) and np.nanmax(x) / np.nanmin(x) > 50:
+                ax.set_xscale("log")
+        for j in range(n, rows * cols):
+            axes[j // cols][j % cols].axis("off")
+        fig.suptitle(f"Sensitivity to {key} ({int(ok.sum())} complete runs)")
+        fig.tight_layout()
+        safe = "".join(ch if ch.isalnum() or ch in "._-" else "_" for ch in key)
+        save(fig, out, f"sensitivity_{safe}.png", written)
+    return written
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("dir")
+    ap.add_argument("-o", "--output")
+    a = ap.parse_args()
+    out = a.output or os.path.join(a.dir, "plots")
+    is_sweep = os.path.exists(os.path.join(a.dir, "sweep.csv"))
+    if not is_sweep and not os.path.exists(os.path.join(a.dir, "history.csv")):
+        print(f"plot_run.py: error: {a.dir}: neither a run folder (history.csv) nor a sweep folder (sweep.csv)",
+              file=sys.stderr)
+        return 2
+    os.makedirs(out, exist_ok=True)
+    plt.rcParams.update(STYLE)
+    written = plot_sweep(a.dir, out) if is_sweep else plot_run(a.dir, out)
+    for w in written:
+        print(w)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
