@@ -12,6 +12,7 @@
 
 #include "apps/shotdyn/default_case.h"
 #include "apps/shotdyn/launch_report.h"
+#include "apps/shotdyn/progress.h"
 #include "lib/io/case_reader.h"
 #include "lib/io/output_dir.h"
 #include "models/output/recorder.h"
@@ -197,11 +198,14 @@ int RunCommand(const RunCommandOptions& options) {
       std::cerr << "shotdyn: running '" << (spec.title.empty() ? spec.source : spec.title) << "': "
                 << model->NodeCount() << " nodes, DAE size " << model->Size() << ", t_end " << spec.run.t_end_s
                 << " s, solver " << spec.run.solver << "\n";
+    RunProgress progress(!options.quiet, spec.run.t_end_s);  // stderr, only on a terminal
     SolverSummary summary =
         solver->Solve(*model, 0.0, y0, yp0, times, [&](double t, std::span<const double> y, std::span<const double> yp) {
           recorder.Observe(t, y, yp);
+          progress.Observe(t);
           return !recorder.Done();
         });
+    progress.Finish();
     if (summary.reason == TerminationReason::kStoppedByObserver && recorder.Done()) {
       summary.reason = TerminationReason::kSuccess;  // the shot has left the bore: the run is complete
       summary.message = "stopped after shot exit at t = " + std::to_string(recorder.Results().at_exit.t_s) + " s";

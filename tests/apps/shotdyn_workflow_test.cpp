@@ -76,6 +76,15 @@ TEST(RunSet, OverridesReachTheModelAndTheCaseCopy) {
   EXPECT_EQ(doc2["inputs"]["parts"], doc["inputs"]["parts"]);
 }
 
+TEST(Progress, SilentWhenStderrIsNotATerminal) {
+  // popen gives the program a pipe: no progress line, however long the run.
+  const fs::path out = TempDir("progress");
+  const Result r = Shotdyn("run " + kRifled + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("ETA"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find('\r'), std::string::npos) << r.output;
+}
+
 TEST(RunSet, BadOverrideIsBadInputNamingItAndWritesNothing) {
   for (const std::string o : {"band.rear.clearance=1", "part.projectile.material.E=-5", "part[0].material.E", "x..y=1"}) {
     const fs::path out = TempDir("set-bad");
