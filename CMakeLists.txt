@@ -28,6 +28,12 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida sunlinsolklu sunmatrixsparse s
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# MPI (Debian's libopenmpi-dev) distributes `shotdyn sweep` over ranks; optional.
+find_package(MPI COMPONENTS CXX QUIET)
+option(SHOTDYN_MPI "Build shotdyn sweep with MPI (needs libopenmpi-dev)" ${MPI_CXX_FOUND})
+if(SHOTDYN_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "SHOTDYN_MPI is ON but no MPI was found: apt-get install libopenmpi-dev openmpi-bin")
+endif()
 
 add_library(shotdyn_warnings INTERFACE)
 target_compile_options(shotdyn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)

@@ -16,6 +16,10 @@ add_executable(shotdyn
   shotdyn/sweep_comm.cpp
 )
 target_link_libraries(shotdyn PRIVATE shotdyn::models shotdyn::solvers CLI11::CLI11 nlohmann_json::nlohmann_json shotdyn_warnings)
+if(SHOTDYN_MPI)
+  target_link_libraries(shotdyn PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(shotdyn/sweep_comm.cpp PROPERTIES COMPILE_DEFINITIONS SHOTDYN_HAVE_MPI)
+endif()
 # `shotdyn plot` runs tools/plot_run.py with Debian's interpreter (it sees python3-matplotlib).
 set(SHOTDYN_PLOT_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with matplotlib, for shotdyn plot")
 set_source_files_properties(shotdyn/plot_command.cpp PROPERTIES COMPILE_DEFINITIONS

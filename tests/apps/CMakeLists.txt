@@ -4,3 +4,6 @@ target_link_libraries(apps_tests PRIVATE GTest::gtest_main shotdyn_test_support 
 target_compile_definitions(apps_tests PRIVATE SHOTDYN_PROGRAM="$<TARGET_FILE:shotdyn>")
 add_dependencies(apps_tests shotdyn)
 gtest_discover_tests(apps_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS apps)
+if(SHOTDYN_MPI)
+  target_compile_definitions(apps_tests PRIVATE SHOTDYN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

@@ -168,6 +168,22 @@ TEST(Sweep, SameResultsWhateverTheJobsFailuresRecordedAndResumable) {
   EXPECT_TRUE(fs::exists(j1 / "plots" / "sensitivity_part.projectile.material.E.png")) << p.output;
 }
 
+#ifdef SHOTDYN_MPIEXEC
+TEST(Sweep, UnderMpirunGivesTheSameCsv) {
+  const fs::path serial = TempDir("sweep-serial"), mpi = TempDir("sweep-mpi");
+  ASSERT_EQ(Shotdyn("sweep " + kTinySweep + " -j 1 -q -o " + serial.string()).exit_code, 3);
+  // As root OpenMPI needs --allow-run-as-root; --oversubscribe lets 2 ranks share fewer cores.
+  const std::string cmd = std::string(SHOTDYN_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " + SHOTDYN_PROGRAM +
+                          " sweep " + kTinySweep + " -j 1 -q -o " + mpi.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << cmd;
+  EXPECT_EQ(WEXITSTATUS(status), 3) << "rank 0's exit code: two runs fail by design";
+  EXPECT_EQ(CsvWithoutWallTime(mpi / "sweep.csv"), CsvWithoutWallTime(serial / "sweep.csv"));
+  // Round-robin over 2 ranks: both ranks ran runs (the run folders are there either way).
+  for (const char* run : {"run_0000", "run_0001", "run_0002", "run_0003"}) EXPECT_TRUE(fs::exists(mpi / run)) << run;
+}
+#endif
+
 TEST(Sweep, BadSweepIsBadInputNamingTheKeyAndWritesNothing) {
   const fs::path dir = TempDir("sweep-bad");
   fs::create_directories(dir);
