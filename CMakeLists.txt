@@ -45,6 +45,7 @@ add_subdirectory(lib)
 add_subdirectory(models)
 add_subdirectory(solvers)
 add_subdirectory(apps)
+add_subdirectory(examples)
 
 if(SHOTDYN_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -6,6 +6,7 @@ add_library(shotdyn_models
   beam/beam_element.cpp
   loads/load.cpp
   loads/build_loads.cpp
+  loads/load_registry.cpp
   loads/part_interface.cpp
   loads/base_pressure.cpp
   loads/rifling_coupling.cpp

@@ -1003,7 +1003,8 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
                   const std::vector<std::string>& solver_names) {
   const Table root(file, document, "",
                    {"title", "description", "run", "solver", "part", "pin", "spin_drive", "nodal_force", "initial",
-                    "output", "bore", "pressure", "distributed_force", "band", "interface", "gravity"},
+                    "output", "bore", "pressure", "distributed_force", "band", "interface", "gravity",
+                    "user_load"},
                    0);
   CaseSpec spec;
   spec.source = file;
@@ -1077,6 +1078,32 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
   for (const Table& t : root.Tables("interface", {"outer", "inner", "from_x", "to_x", "radial_stiffness", "exponent",
                                                   "axial_stiffness", "torsional_stiffness", "damping_time"})) {
     spec.interfaces.push_back(ReadInterface(t, spec.parts));
+  }
+  for (const Table& t : root.Tables("user_load", {"type", "parameters"})) {
+    UserLoadSpec u;
+    u.type = t.OptionalString("type", "the name a user load was registered under (RegisterLoad)").value_or("");
+    if (u.type.empty()) t.FailMissing("type", "the name a user load was registered under (RegisterLoad)");
+    if (const toml::node* params = t.Find("parameters")) {
+      const toml::table* table = params->as_table();
+      if (table == nullptr) t.Fail("parameters", "expected a table of named values, got " + Describe(*params));
+      for (auto&& [k, v] : *table) {
+        const std::string name(k.str());
+        const std::string key = t.KeyPath("parameters") + "." + name;
+        if (v.is_number()) {
+          u.numbers[name] = NumberAt(file, v, key, "a finite number", kAnyFinite);
+        } else if (const auto* text = v.as_string()) {
+          u.strings[name] = text->get();
+        } else if (const auto* array = v.as_array()) {
+          std::vector<double> values;
+          for (size_t i = 0; i < array->size(); ++i)
+            values.push_back(NumberAt(file, *array->get(i), key + "[" + std::to_string(i) + "]", "a finite number", kAnyFinite));
+          u.arrays[name] = std::move(values);
+        } else {
+          Fail(file, key, LineOf(v), "expected a number, a string or an array of numbers, got " + Describe(v));
+        }
+      }
+    }
+    spec.user_loads.push_back(std::move(u));
   }
   if (const auto gravity = root.OptionalTable("gravity", {"acceleration"})) {
     const std::vector<double> g = gravity->Numbers("acceleration", "[gx, gy, gz] in m/s^2", kAnyFinite, 3);

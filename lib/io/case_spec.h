@@ -7,6 +7,7 @@
 // The key of each field in the case file is given in its comment; docs/case-reference.md
 // is the complete reference (every key, unit, default and allowed range).
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -245,6 +246,16 @@ struct RunSpec {
   ShotModel shot_model = ShotModel::kFlexible;
 };
 
+/// `[[user_load]]`: a load implemented in C++ by the user and registered by name with
+/// RegisterLoad (models/loads/load_registry.h); `parameters` is passed to its factory
+/// as read (numbers, strings and arrays of numbers), unchecked by the reader.
+struct UserLoadSpec {
+  std::string type;                                   ///< `type`: the registered name
+  std::map<std::string, double> numbers;              ///< `parameters.NAME = number`
+  std::map<std::string, std::string> strings;         ///< `parameters.NAME = "text"`
+  std::map<std::string, std::vector<double>> arrays;  ///< `parameters.NAME = [numbers]`
+};
+
 struct CaseSpec {
   std::string source;        ///< file it was read from, or "<built-in default>"
   std::string title;         ///< `title`
@@ -265,6 +276,7 @@ struct CaseSpec {
   std::vector<InterfaceSpec> interfaces;///< `[[interface]]`
   GravitySpec gravity;                  ///< `[gravity]`
   OutputSpec output;                    ///< `[output]`
+  std::vector<UserLoadSpec> user_loads; ///< `[[user_load]]`
 };
 
 }  // namespace shotdyn

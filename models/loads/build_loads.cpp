@@ -1,4 +1,5 @@
 #include "models/loads/build_loads.h"
+#include "models/loads/load_registry.h"
 
 #include <cmath>
 #include <limits>
@@ -122,6 +123,7 @@ std::vector<std::unique_ptr<Load>> BuildLoads(const CaseSpec& spec, const ShotMo
   // A fused rigid shot has its interfaces inside the one body.
   for (size_t i = 0; i < spec.interfaces.size() && !model.FusedRigid(); ++i)
     for (auto& link : BuildPartInterface(spec.interfaces[i], i, model)) loads.push_back(std::move(link));
+  for (auto& user : BuildUserLoads(spec, model)) loads.push_back(std::move(user));
   return loads;
 }
 

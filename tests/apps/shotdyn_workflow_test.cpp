@@ -215,6 +215,28 @@ TEST(Plot, RunFiguresAppear) {
   EXPECT_EQ(Shotdyn("plot " + TempDir("plot-empty").string()).exit_code, 2);
 }
 
+TEST(UserLoad, UnregisteredTypeIsBadInputListingTheRegistered) {
+  const fs::path dir = TempDir("user-load");
+  fs::create_directories(dir);
+  std::ofstream(dir / "u.toml") << "[run]\nt_end = 0.001\n[[part]]\nname = \"rod\"\nelements = 4\n"
+                                   "[part.material]\nE = 2e11\nnu = 0.3\nrho = 7800.0\n"
+                                   "[[part.section]]\nlength = 0.5\nouter_diameter = 0.01\n"
+                                   "[[user_load]]\ntype = \"tip_spring\"\n[user_load.parameters]\nk = 1.0\nmode = \"y\"\n"
+                                   "table = [1, 2]\n";
+  const Result r = Shotdyn("run " + (dir / "u.toml").string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("user_load[0].type"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'tip_spring'"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  std::ofstream(dir / "bad.toml") << "[run]\nt_end = 0.001\n[[part]]\nname = \"rod\"\nelements = 4\n"
+                                     "[part.material]\nE = 2e11\nnu = 0.3\nrho = 7800.0\n"
+                                     "[[part.section]]\nlength = 0.5\nouter_diameter = 0.01\n"
+                                     "[[user_load]]\ntype = \"x\"\nparameters = {k = true}\n";
+  const Result b = Shotdyn("run " + (dir / "bad.toml").string());
+  EXPECT_EQ(b.exit_code, 2) << b.output;
+  EXPECT_NE(b.output.find("user_load[0].parameters.k"), std::string::npos) << b.output;
+}
+
 TEST(Info, FreeFreeRodMatchesEulerBernoulliAndMassProperties) {
   const fs::path dir = TempDir("info");
   fs::create_directories(dir);
