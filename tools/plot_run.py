@@ -160,7 +160,9 @@ def plot_sweep(sweep, out):
         order = np.argsort(x)
         for i, r in enumerate(results):
             ax = axes[i // cols][i % cols]
-            ax.plot(x[order], c[r][ok][order], "o-", markersize=3)
+            # Lines only when each value of the key is one run; with other keys varied too, points.
+            style = "o-" if len(np.unique(x)) == len(x) else "o"
+            ax.plot(x[order], c[r][ok][order], style, markersize=3, alpha=0.8 if style == "o" else 1.0)
             ax.set_xlabel(key, fontsize=7)
             ax.set_title(r, fontsize=8)
             if np.all(x > 0) and np.nanmax(x) / np.nanmin(x) > 50:
