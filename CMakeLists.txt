@@ -45,7 +45,6 @@ add_subdirectory(lib)
 add_subdirectory(models)
 add_subdirectory(solvers)
 add_subdirectory(apps)
-add_subdirectory(examples)
 
 if(SHOTDYN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
@@ -59,3 +58,6 @@ if(SHOTDYN_BUILD_TESTS)
     add_subdirectory(validation)
   endif()
 endif()
+
+# Examples of the library used from C++ (run by ctest when tests are built).
+add_subdirectory(examples)
