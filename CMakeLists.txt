@@ -61,3 +61,31 @@ endif()
 
 # Examples of the library used from C++ (run by ctest when tests are built).
 add_subdirectory(examples)
+
+# Installation and the exported CMake package: find_package(shotdyn) → shotdyn::shotdyn.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+add_library(shotdyn_library INTERFACE)
+target_link_libraries(shotdyn_library INTERFACE shotdyn_core shotdyn_models shotdyn_solvers)
+set_target_properties(shotdyn_library PROPERTIES EXPORT_NAME shotdyn)
+set_target_properties(shotdyn_core PROPERTIES EXPORT_NAME core)
+set_target_properties(shotdyn_models PROPERTIES EXPORT_NAME models)
+set_target_properties(shotdyn_solvers PROPERTIES EXPORT_NAME solvers)
+set_target_properties(shotdyn_warnings PROPERTIES EXPORT_NAME warnings)
+install(TARGETS shotdyn_core shotdyn_models shotdyn_solvers shotdyn_warnings shotdyn_library EXPORT shotdynTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY lib models solvers DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shotdyn FILES_MATCHING PATTERN "*.h")
+install(EXPORT shotdynTargets NAMESPACE shotdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shotdyn)
+configure_package_config_file(cmake/shotdynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/shotdynConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shotdyn)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/shotdynConfigVersion.cmake VERSION ${PROJECT_VERSION}
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/shotdynConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/shotdynConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shotdyn)
+if(SHOTDYN_BUILD_TESTS)
+  # Installs into a scratch prefix and builds tests/install/consumer against the package.
+  add_test(NAME install.consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test -P ${PROJECT_SOURCE_DIR}/tests/install/run_install_test.cmake)
+  set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 300)
+endif()
