@@ -1,12 +1,13 @@
 // shotdyn — in-bore dynamics of spinning, flexible projectiles.
 //
-//   shotdyn run [CASE.toml] [-o DIR] [--solver NAME] [--set KEY=VALUE]... [--quiet]
+//   shotdyn run [CASE.toml] [-o DIR] [--solver NAME] [--wall-clock-limit S] [--set KEY=VALUE]... [--quiet]
 //   shotdyn info [CASE.toml] [--set KEY=VALUE]... [--json] [--modes N]
 //   shotdyn plot DIR [-o OUT]
 //   shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--quiet]
 //
-// With no case file, `run` fires the built-in default case. Exit codes:
-// 0 success, 1 internal error, 2 bad input (nothing written), 3 integration failed.
+// With no case file, `run` fires the built-in default case. Exit codes (docs/running.md):
+// 0 success, 1 internal error, 2 bad input (nothing written), 3 integration failed,
+// 4 wall-clock limit reached, 128 + N stopped by signal N (130 SIGINT, 143 SIGTERM).
 
 #include <filesystem>
 #include <iostream>
@@ -15,6 +16,7 @@
 
 #include "apps/shotdyn/info_command.h"
 #include "apps/shotdyn/plot_command.h"
+#include "apps/shotdyn/interrupt.h"
 #include "apps/shotdyn/run_command.h"
 #include "apps/shotdyn/sweep_comm.h"
 #include "apps/shotdyn/sweep_command.h"
@@ -28,6 +30,9 @@ int main(int argc, char** argv) {
   cmd->add_option("case", case_path, "Case file (TOML, SI units; see docs/case-reference.md)");
   cmd->add_option("-o,--output", output_dir, "Output folder (default: out/<case name>)");
   cmd->add_option("--solver", solver, "Integrator, overriding run.solver (e.g. ida-klu, ida-dense)");
+  double wall_clock_limit_s = 0.0;
+  auto* limit = cmd->add_option("--wall-clock-limit", wall_clock_limit_s,
+                                "Wall-clock budget [s], overriding run.wall_clock_limit; the run stops there (exit 4)");
   cmd->add_flag("-q,--quiet", run.quiet, "Print only the result lines");
   cmd->add_option("--set", run.overrides, "Override a case key before validation: KEY=VALUE (repeatable), e.g. "
                                            "--set part.penetrator.material.E=400e9 --set band.front.clearance=3e-4")
@@ -81,5 +86,10 @@ int main(int argc, char** argv) {
   if (!case_path.empty()) run.case_path = case_path;
   if (!output_dir.empty()) run.output_dir = output_dir;
   if (!solver.empty()) run.solver = solver;
+  if (limit->count() > 0) run.wall_clock_limit_s = wall_clock_limit_s;  // range checked by RunCommand
+  // SIGINT / SIGTERM from here on stop the run cleanly instead of killing it.
+  const shotdyn::InterruptHandler interrupt_handler;
+  run.interrupt = &shotdyn::InterruptFlag();
+  run.interrupt_signal = &shotdyn::InterruptSignal;
   return shotdyn::RunCommand(run);
 }

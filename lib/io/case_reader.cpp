@@ -24,7 +24,10 @@
 namespace shotdyn {
 namespace {
 
-constexpr long long kMaxElements = 100'000;
+constexpr long long kMaxElements = 100'000;  // per part, and over all parts
+// history.csv gets one row per output: more than a million (~1 GB) is a typo, not a plan,
+// and t_end / interval output times must fit in memory.
+constexpr double kMaxOutputs = 1e6;
 // Stations are compared with a part length that is a sum of section lengths,
 // and 0.7 + 0.1 < 0.8 in binary floating point; a relative slack of 1e-9 (far
 // below any meaningful station spacing) keeps such inputs valid.
@@ -577,6 +580,10 @@ SolverOptions ReadSolverOptions(const Table& t) {
   o.initial_step_s =
       t.NumberOr("initial_step", o.initial_step_s, "a non-negative number [s] (0 = the solver's choice)", kNonNegative);
   o.max_step_s = t.NumberOr("max_step", o.max_step_s, "a non-negative number [s] (0 = unlimited)", kNonNegative);
+  o.rho_infinity = t.NumberOr("rho_infinity", o.rho_infinity, "a number in [0, 1] (generalised-alpha spectral radius)",
+                              [](double v) { return v >= 0.0 && v <= 1.0; });
+  o.fixed_step_s =
+      t.NumberOr("fixed_step", o.fixed_step_s, "a non-negative number [s] (generalised-alpha step; 0 = none)", kNonNegative);
   return o;
 }
 
@@ -653,6 +660,10 @@ OutputSpec ReadOutput(const Table& t, const std::vector<PartSpec>& parts, double
   output.interval_s = t.NumberOr("interval", t_end_s / 1000.0,
                                  "a number in " + Range(0.0, t_end_s, '(', ']') + " [s] (0 < interval <= t_end)",
                                  [&](double v) { return v > 0.0 && v <= t_end_s; });
+  if (output.interval_s < t_end_s / kMaxOutputs)
+    t.Fail("interval", "expected at most " + FormatDouble(kMaxOutputs) + " outputs, i.e. an interval >= t_end / " +
+                           FormatDouble(kMaxOutputs) + " = " + FormatDouble(t_end_s / kMaxOutputs) + " s, got " +
+                           FormatDouble(output.interval_s));
   if (auto times = t.OptionalNumbers("snapshot_times", "times in " + Range(0.0, t_end_s, '[', ']') + " s (0 to t_end)",
                                      [&](double v) { return v >= 0.0 && v <= t_end_s; })) {
     std::sort(times->begin(), times->end());
@@ -999,6 +1010,14 @@ void RequireUniquePartNames(const std::vector<Table>& tables, const std::vector<
   }
 }
 
+void RequireTotalElements(const std::vector<Table>& tables, const std::vector<PartSpec>& parts) {
+  long long total = 0;
+  for (const PartSpec& part : parts) total += part.elements;
+  if (total > kMaxElements)
+    tables.back().Fail("elements", "expected at most " + std::to_string(kMaxElements) +
+                                       " elements over all parts, got " + std::to_string(total));
+}
+
 CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs::path& case_dir,
                   const std::vector<std::string>& solver_names) {
   const Table root(file, document, "",
@@ -1011,8 +1030,8 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
   spec.title = root.OptionalString("title", "a string").value_or("");
   spec.description = root.OptionalString("description", "a string").value_or("");
 
-  const Table run =
-      root.TableOrEmpty("run", {"t_end", "solver", "spin_reference", "stop_at_shot_exit", "after_exit", "shot_model"});
+  const Table run = root.TableOrEmpty(
+      "run", {"t_end", "solver", "spin_reference", "stop_at_shot_exit", "after_exit", "shot_model", "wall_clock_limit"});
   spec.run.shot_model = run.Choice<RunSpec::ShotModel>(
       "shot_model", {{"flexible", RunSpec::ShotModel::kFlexible}, {"rigid", RunSpec::ShotModel::kRigid}},
       RunSpec::ShotModel::kFlexible);
@@ -1040,7 +1059,11 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
 
   spec.solver = ReadSolverOptions(root.TableOrEmpty(
       "solver", {"rtol", "atol_position", "atol_velocity", "atol_orientation", "atol_angular_velocity", "max_order",
-                 "max_steps", "initial_step", "max_step"}));
+                 "max_steps", "initial_step", "max_step", "rho_infinity", "fixed_step"}));
+  // A budget for the run, kept with the solver options every solver receives.
+  spec.solver.max_wall_time_s = run.NumberOr("wall_clock_limit", 0.0,
+                                             "a number in (0, 1e9] [s] (the wall-clock budget of the run)",
+                                             [](double v) { return v > 0.0 && v <= 1e9; });
 
   const std::vector<Table> part_tables =
       root.Tables("part", {"name", "model", "elements", "base_x", "material", "section", "bow", "damping"});
@@ -1050,6 +1073,7 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
   }
   for (const Table& table : part_tables) spec.parts.push_back(ReadPart(table));
   RequireUniquePartNames(part_tables, spec.parts);
+  RequireTotalElements(part_tables, spec.parts);
 
   const auto bore = root.OptionalTable("bore", {"radius", "origin_x", "muzzle_x", "profile", "motion", "rifling"});
   if (bore) spec.bore = ReadBore(*bore, case_dir);

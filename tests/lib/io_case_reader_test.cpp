@@ -74,8 +74,11 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
   EXPECT_EQ(spec.solver.atol_angular_velocity_rad_s, 1e-4);
   EXPECT_EQ(spec.solver.max_order, 4);
   EXPECT_EQ(spec.solver.max_steps, 200000);
+  EXPECT_EQ(spec.solver.max_wall_time_s, 3600.0);  // from run.wall_clock_limit
   EXPECT_EQ(spec.solver.initial_step_s, 1e-8);
   EXPECT_EQ(spec.solver.max_step_s, 1e-5);
+  EXPECT_EQ(spec.solver.rho_infinity, 0.7);
+  EXPECT_EQ(spec.solver.fixed_step_s, 2e-6);
 
   ASSERT_EQ(spec.parts.size(), 2U);
   const PartSpec& body = spec.parts[0];
@@ -269,6 +272,7 @@ TEST(CaseReader, OmittedKeysGetTheirDefaults) {
   EXPECT_EQ(spec.solver.rtol, defaults.rtol);
   EXPECT_EQ(spec.solver.atol_position_m, defaults.atol_position_m);
   EXPECT_EQ(spec.solver.max_order, defaults.max_order);
+  EXPECT_EQ(spec.solver.max_wall_time_s, 0.0);  // no wall-clock limit unless asked
   EXPECT_EQ(spec.solver.max_steps, defaults.max_steps);
   EXPECT_EQ(spec.solver.max_step_s, defaults.max_step_s);
   const PartSpec& rod = spec.parts.at(0);
@@ -332,7 +336,7 @@ TEST(CaseReader, BandDefaults) {
   EXPECT_EQ(band.seat_force_n, 0.0);
   EXPECT_EQ(band.tilt_y_rad, 0.0);
   EXPECT_EQ(band.offset_z_m, 0.0);
-  EXPECT_EQ(band.smoothing_m, 1e-6);
+  EXPECT_EQ(band.smoothing_m, 1e-7);
   EXPECT_EQ(band.slip_velocity_m_s, 0.1);
   EXPECT_EQ(spec.bore.origin_x_m, 0.0);
 }
@@ -523,7 +527,7 @@ TEST(CaseReader, TransposedLettersCountAsOneEdit) {
 TEST(CaseReader, UnknownKeyFarFromAnyKnownKeyListsTheKnownKeys) {
   const InputError error = ErrorOf([] { (void)ReadMinimalWith("[initial]\ntemperature = 300\n"); });
   EXPECT_EQ(error.key(), "initial.temperature");
-  EXPECT_EQ(error.expectation(), "unknown key; expected one of 'spin_rate', 'velocity', 'angular_velocity'");
+  EXPECT_EQ(error.expectation(), "unknown key; expected one of 'spin_rate', 'velocity', 'angular_velocity', 'seated'");
 }
 
 TEST(CaseReader, UnknownPartNameSuggestsTheClosestPart) {
