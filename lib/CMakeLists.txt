@@ -4,12 +4,14 @@ add_library(shotdyn_core
   dae/dae_system.cpp
   sparse/csc_pattern.cpp
   solve/solver.cpp
+  io/case_overrides.cpp
   io/case_reader.cpp
   io/csv_table.cpp
   io/csv_writer.cpp
   io/input_error.cpp
   io/number_text.cpp
   io/output_dir.cpp
+  io/sweep_reader.cpp
 )
 add_library(shotdyn::core ALIAS shotdyn_core)
 target_include_directories(shotdyn_core PUBLIC

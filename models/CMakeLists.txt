@@ -6,6 +6,7 @@ add_library(shotdyn_models
   beam/beam_element.cpp
   loads/load.cpp
   loads/build_loads.cpp
+  loads/load_registry.cpp
   loads/part_interface.cpp
   loads/base_pressure.cpp
   loads/rifling_coupling.cpp
@@ -16,6 +17,7 @@ add_library(shotdyn_models
   shot/diagnostics.cpp
   output/launch_parameters.cpp
   output/recorder.cpp
+  analysis/modal.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)
 target_link_libraries(shotdyn_models

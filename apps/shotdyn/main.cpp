@@ -1,17 +1,25 @@
 // shotdyn — in-bore dynamics of spinning, flexible projectiles.
 //
-//   shotdyn run [CASE.toml] [-o DIR] [--solver NAME] [--wall-clock-limit S] [--quiet]
+//   shotdyn run [CASE.toml] [-o DIR] [--solver NAME] [--wall-clock-limit S] [--set KEY=VALUE]... [--quiet]
+//   shotdyn info [CASE.toml] [--set KEY=VALUE]... [--json] [--modes N]
+//   shotdyn plot DIR [-o OUT]
+//   shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--quiet]
 //
 // With no case file, `run` fires the built-in default case. Exit codes (docs/running.md):
 // 0 success, 1 internal error, 2 bad input (nothing written), 3 integration failed,
 // 4 wall-clock limit reached, 128 + N stopped by signal N (130 SIGINT, 143 SIGTERM).
 
+#include <filesystem>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "apps/shotdyn/info_command.h"
+#include "apps/shotdyn/plot_command.h"
 #include "apps/shotdyn/interrupt.h"
 #include "apps/shotdyn/run_command.h"
+#include "apps/shotdyn/sweep_comm.h"
+#include "apps/shotdyn/sweep_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"shotdyn: in-bore dynamics of spinning, flexible projectiles"};
@@ -26,11 +34,54 @@ int main(int argc, char** argv) {
   auto* limit = cmd->add_option("--wall-clock-limit", wall_clock_limit_s,
                                 "Wall-clock budget [s], overriding run.wall_clock_limit; the run stops there (exit 4)");
   cmd->add_flag("-q,--quiet", run.quiet, "Print only the result lines");
+  cmd->add_option("--set", run.overrides, "Override a case key before validation: KEY=VALUE (repeatable), e.g. "
+                                           "--set part.penetrator.material.E=400e9 --set band.front.clearance=3e-4")
+      ->allow_extra_args(false);
+  shotdyn::SweepCommandOptions sweep;
+  std::string sweep_output;
+  auto* sweep_cmd = app.add_subcommand("sweep", "Run every variant of a base case listed in a sweep file (docs/workflows.md)");
+  sweep_cmd->add_option("sweep", sweep.sweep_path, "Sweep file (TOML)")->required();
+  sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Runs at a time (default: the machine's cores)")->check(CLI::Range(1, 4096));
+  sweep_cmd->add_option("-o,--output", sweep_output, "Sweep folder (default: out/<sweep name>)");
+  sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "No progress line");
+  shotdyn::InfoCommandOptions info;
+  std::string info_case;
+  auto* info_cmd = app.add_subcommand("info", "Describe the model as built: parts, mass, bands, modes, DAE size");
+  info_cmd->add_option("case", info_case, "Case file (default: the built-in default case)");
+  info_cmd->add_option("--set", info.overrides, "Override a case key: KEY=VALUE (repeatable)")->allow_extra_args(false);
+  info_cmd->add_flag("--json", info.json, "Machine-readable output (JSON on stdout)");
+  info_cmd->add_option("--modes", info.modes, "Distinct natural frequencies to list")->check(CLI::Range(1, 1000));
+  shotdyn::PlotCommandOptions plot;
+  std::string plot_output;
+  auto* plot_cmd = app.add_subcommand("plot", "Draw PNG figures of a run folder or a sweep folder (python3-matplotlib)");
+  plot_cmd->add_option("dir", plot.dir, "Run folder (history.csv) or sweep folder (sweep.csv)")->required();
+  plot_cmd->add_option("-o,--output", plot_output, "Figure folder (default: DIR/plots)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : shotdyn::kExitBadInput;
+  }
+  if (plot_cmd->parsed()) {
+    if (!plot_output.empty()) plot.output_dir = plot_output;
+    std::error_code ec;
+    plot.program = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    return shotdyn::PlotCommand(plot);
+  }
+  if (info_cmd->parsed()) {
+    if (!info_case.empty()) info.case_path = info_case;
+    return shotdyn::InfoCommand(info);
+  }
+  if (sweep_cmd->parsed()) {
+    shotdyn::SweepComm comm(&argc, &argv);  // MPI only under mpirun, in a build with SHOTDYN_MPI
+    shotdyn::SweepComm::SetCurrent(&comm);
+    if (!sweep_output.empty()) sweep.output_dir = sweep_output;
+    std::error_code ec;
+    sweep.program = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    if (ec) sweep.program = argv[0];
+    const int code = shotdyn::SweepCommand(sweep);
+    shotdyn::SweepComm::SetCurrent(nullptr);
+    return code;
   }
   if (!case_path.empty()) run.case_path = case_path;
   if (!output_dir.empty()) run.output_dir = output_dir;

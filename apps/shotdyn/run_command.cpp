@@ -14,6 +14,7 @@
 
 #include "apps/shotdyn/default_case.h"
 #include "apps/shotdyn/launch_report.h"
+#include "apps/shotdyn/progress.h"
 #include "lib/io/case_reader.h"
 #include "lib/io/output_dir.h"
 #include "models/output/recorder.h"
@@ -152,16 +153,19 @@ int RunCommand(const RunCommandOptions& options) {
   std::string case_text;
   try {
     const auto names = SolverNames();
+    std::vector<CaseOverride> overrides;
+    for (const std::string& o : options.overrides) overrides.push_back(ParseOverride(o));
     if (options.case_path) {
-      spec = ReadCaseFile(*options.case_path, names);
+      spec = ReadCaseFile(*options.case_path, names, overrides);
       std::ifstream in(*options.case_path);
       std::stringstream ss;
       ss << in.rdbuf();
       case_text = ss.str();
     } else {
       case_text = std::string(DefaultCaseToml());
-      spec = ReadCaseString(case_text, "<built-in default>", names);
+      spec = ReadCaseString(case_text, "<built-in default>", names, overrides);
     }
+    if (!overrides.empty()) case_text = ApplyOverridesToText(case_text, spec.source, overrides);
     if (options.solver) {
       if (std::find(names.begin(), names.end(), *options.solver) == names.end()) {
         std::string list;
@@ -229,11 +233,14 @@ int RunCommand(const RunCommandOptions& options) {
       std::cerr << "shotdyn: running '" << (spec.title.empty() ? spec.source : spec.title) << "': "
                 << model->NodeCount() << " nodes, DAE size " << model->Size() << ", t_end " << spec.run.t_end_s
                 << " s, solver " << spec.run.solver << "\n";
+    RunProgress progress(!options.quiet, spec.run.t_end_s);  // stderr, only on a terminal
     SolverSummary summary =
         solver->Solve(*model, 0.0, y0, yp0, times, [&](double t, std::span<const double> y, std::span<const double> yp) {
           recorder.Observe(t, y, yp);
+          progress.Observe(t);
           return !recorder.Done();
         });
+    progress.Finish();
     if (summary.reason == TerminationReason::kStoppedByObserver && recorder.Done()) {
       summary.reason = TerminationReason::kSuccess;  // the shot has left the bore: the run is complete
       summary.message = "stopped after shot exit at t = " + std::to_string(recorder.Results().at_exit.t_s) + " s";

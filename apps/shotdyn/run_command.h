@@ -4,6 +4,7 @@
 #include <atomic>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace shotdyn {
 
@@ -21,6 +22,7 @@ struct RunCommandOptions {
   std::optional<std::string> case_path;  ///< none = the built-in default case
   std::optional<std::string> output_dir; ///< none = out/<case name>
   std::optional<std::string> solver;     ///< overrides run.solver
+  std::vector<std::string> overrides;    ///< --set key=value, applied before validation (lib/io/case_overrides.h)
   std::optional<double> wall_clock_limit_s;  ///< overrides run.wall_clock_limit [s], > 0
   /// Stop request polled by the solver (normally InterruptFlag()); null = none.
   const std::atomic<bool>* interrupt = nullptr;

@@ -19,6 +19,7 @@
 
 #include "lib/io/csv_table.h"
 #include "lib/io/number_text.h"
+#include "lib/io/toml_overrides.h"
 
 namespace shotdyn {
 namespace {
@@ -1021,7 +1022,8 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
                   const std::vector<std::string>& solver_names) {
   const Table root(file, document, "",
                    {"title", "description", "run", "solver", "part", "pin", "spin_drive", "nodal_force", "initial",
-                    "output", "bore", "pressure", "distributed_force", "band", "interface", "gravity"},
+                    "output", "bore", "pressure", "distributed_force", "band", "interface", "gravity",
+                    "user_load"},
                    0);
   CaseSpec spec;
   spec.source = file;
@@ -1101,6 +1103,32 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
                                                   "axial_stiffness", "torsional_stiffness", "damping_time"})) {
     spec.interfaces.push_back(ReadInterface(t, spec.parts));
   }
+  for (const Table& t : root.Tables("user_load", {"type", "parameters"})) {
+    UserLoadSpec u;
+    u.type = t.OptionalString("type", "the name a user load was registered under (RegisterLoad)").value_or("");
+    if (u.type.empty()) t.FailMissing("type", "the name a user load was registered under (RegisterLoad)");
+    if (const toml::node* params = t.Find("parameters")) {
+      const toml::table* table = params->as_table();
+      if (table == nullptr) t.Fail("parameters", "expected a table of named values, got " + Describe(*params));
+      for (auto&& [k, v] : *table) {
+        const std::string name(k.str());
+        const std::string key = t.KeyPath("parameters") + "." + name;
+        if (v.is_number()) {
+          u.numbers[name] = NumberAt(file, v, key, "a finite number", kAnyFinite);
+        } else if (const auto* text = v.as_string()) {
+          u.strings[name] = text->get();
+        } else if (const auto* array = v.as_array()) {
+          std::vector<double> values;
+          for (size_t i = 0; i < array->size(); ++i)
+            values.push_back(NumberAt(file, *array->get(i), key + "[" + std::to_string(i) + "]", "a finite number", kAnyFinite));
+          u.arrays[name] = std::move(values);
+        } else {
+          Fail(file, key, LineOf(v), "expected a number, a string or an array of numbers, got " + Describe(v));
+        }
+      }
+    }
+    spec.user_loads.push_back(std::move(u));
+  }
   if (const auto gravity = root.OptionalTable("gravity", {"acceleration"})) {
     const std::vector<double> g = gravity->Numbers("acceleration", "[gx, gy, gz] in m/s^2", kAnyFinite, 3);
     spec.gravity.gx = g[0];
@@ -1137,24 +1165,31 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
 }
 
 CaseSpec ReadCaseText(std::string_view toml_text, const std::string& source_name, const fs::path& case_dir,
-                      const std::vector<std::string>& solver_names) {
+                      const std::vector<std::string>& solver_names, const std::vector<CaseOverride>& overrides) {
   toml::table document;
   try {
     document = toml::parse(toml_text, std::string_view(source_name));
   } catch (const toml::parse_error& error) {
     throw InputError(source_name, "", LineOf(error.source()), "invalid TOML: " + std::string(error.description()));
   }
-  return ReadCase(document, source_name, case_dir, solver_names);
+  if (overrides.empty()) return ReadCase(document, source_name, case_dir, solver_names);
+  const auto applied = detail::ApplyOverrides(document, source_name, overrides);
+  try {
+    return ReadCase(document, source_name, case_dir, solver_names);
+  } catch (const InputError& error) {
+    detail::RethrowNamingOverride(error, applied);
+  }
 }
 
 }  // namespace
 
 CaseSpec ReadCaseString(std::string_view toml_text, const std::string& source_name,
-                        const std::vector<std::string>& solver_names) {
-  return ReadCaseText(toml_text, source_name, fs::path(), solver_names);
+                        const std::vector<std::string>& solver_names, const std::vector<CaseOverride>& overrides) {
+  return ReadCaseText(toml_text, source_name, fs::path(), solver_names, overrides);
 }
 
-CaseSpec ReadCaseFile(const std::string& path, const std::vector<std::string>& solver_names) {
+CaseSpec ReadCaseFile(const std::string& path, const std::vector<std::string>& solver_names,
+                      const std::vector<CaseOverride>& overrides) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", 0, "cannot read the case file: it is a directory");
   std::ifstream in(path, std::ios::binary);
@@ -1162,7 +1197,7 @@ CaseSpec ReadCaseFile(const std::string& path, const std::vector<std::string>& s
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path, "", 0, "cannot read the case file: " + std::string(std::strerror(errno)));
-  return ReadCaseText(text.str(), path, fs::path(path).parent_path(), solver_names);
+  return ReadCaseText(text.str(), path, fs::path(path).parent_path(), solver_names, overrides);
 }
 
 }  // namespace shotdyn
