@@ -42,7 +42,8 @@ cmd="${1:-}"
 configure_sanitizer_build() {
   cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
         -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DSHOTDYN_FUZZ=ON \
-        -DSHOTDYN_BUILD_BENCHMARKS=OFF -DSHOTDYN_BUILD_VALIDATION=OFF >&2
+        -DSHOTDYN_BUILD_BENCHMARKS=OFF -DSHOTDYN_BUILD_VALIDATION=OFF -DSHOTDYN_MPI=OFF >&2
+  # (MPI sweeps are tested in the release build; OpenMPI's own allocations would trip LeakSanitizer.)
 }
 
 case "$cmd" in
