@@ -46,7 +46,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (rules.first_column_strictly_increasing)
       for (std::size_t i = 1; i < table.RowCount(); ++i) Require(table.columns[0][i] > table.columns[0][i - 1]);
-    for (const auto& name : rules.required_columns) Require(&table.Column(name) != nullptr);
+    // Every required column is there (Column throws for a missing one) with one value per row.
+    for (const auto& name : rules.required_columns) Require(table.Column(name).size() == table.RowCount());
   } catch (const shotdyn::InputError&) {
     // the expected answer to bad input
   }
