@@ -93,8 +93,10 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/shotdynConfigVersio
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/shotdynConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/shotdynConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shotdyn)
-if(SHOTDYN_BUILD_TESTS)
+if(SHOTDYN_BUILD_TESTS AND NOT SHOTDYN_SANITIZE AND NOT SHOTDYN_FUZZ)
   # Installs into a scratch prefix and builds tests/install/consumer against the package.
+  # Not in the sanitizer builds: the consumer is an ordinary (uninstrumented) project, which
+  # cannot link libraries carrying ASan's runtime references.
   add_test(NAME install.consumer
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test -P ${PROJECT_SOURCE_DIR}/tests/install/run_install_test.cmake)
