@@ -51,31 +51,44 @@ Drift Run(const CaseSpec& c, double interval) {
   return d;
 }
 
+// Scales rtol and every atol by the same factor, so that rtol becomes `rtol`.
+void SetRtol(CaseSpec& c, double rtol) {
+  const double scale = rtol / c.solver.rtol;
+  c.solver.rtol *= scale;
+  c.solver.atol_position_m *= scale;
+  c.solver.atol_velocity_m_s *= scale;
+  c.solver.atol_orientation *= scale;
+  c.solver.atol_angular_velocity_rad_s *= scale;
+}
+
+void Print(const char* what, const CaseSpec& c, double rev_s, const Drift& d, double wall_s) {
+  std::printf("%s: %s, %.0f revolutions (%.3g s), ", what, c.run.solver.c_str(), c.run.t_end_s / rev_s, c.run.t_end_s);
+  if (c.run.solver == "genalpha")
+    std::printf("h %.3g s, rho_inf %.2g", c.solver.fixed_step_s, c.solver.rho_infinity);
+  else
+    std::printf("rtol %.1e, max_order %d", c.solver.rtol, c.solver.max_order);
+  std::printf(": %ld steps, %ld residuals, %ld Jacobians, %.1f s wall\n", d.summary.steps,
+              d.summary.residual_evaluations, d.summary.jacobian_evaluations, wall_s);
+  std::printf("%s: max drift: energy %.3e, linear momentum %.3e, angular momentum %.3e\n", what, d.energy, d.linear,
+              d.angular);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const CheckArgs args = ParseArgs(argc, argv);
   CaseSpec c = LoadCase(args, "conservation/conservation.toml");
   const double omega = c.initial.spin_rate_rad_s, rev_s = 2 * std::numbers::pi / omega;
+  // The checked run: generalised-α at ρ∞ = 1 (the implicit midpoint rule), h = 5e-5 s.
+  // Measured (this machine): 1000 revolutions, 1e6 steps, 42 s: drifts energy 2.5e-7,
+  // linear momentum 1.1e-14, angular momentum 6.0e-9. At h = 1e-4 the energy drift is 9.75e-7
+  // after 100 revolutions and 9.77e-7 after 1000 (bounded, not growing), 3.85x the h = 5e-5
+  // value (the O(h²) of a second-order symplectic method). The quick (CI) mode runs the
+  // first 100 revolutions of the same run (energy 2.5e-7: the bound is reached within the
+  // first revolutions, so 100 revolutions test the same 1e-6 goal, not a weaker one).
   const int revolutions = args.quick ? 100 : 1000;
   c.run.t_end_s = revolutions * rev_s;
-  // Quick (CI) mode: 100 revolutions at rtol 1e-8 (measured on 10 revolutions: 26080 steps,
-  // 1.3 s, drifts 2.2e-6 energy / 2.4e-6 angular momentum). It does NOT show 1e-6: BDF2's
-  // drift at 1e-8 is ~2e-6 per 10 revolutions. Full mode keeps the file's rtol 1e-10
-  // (10 revolutions: 2.0e5 steps, 6.8 s, drifts 8.2e-8 / 3.1e-8, i.e. ~680 s and, if the
-  // drift grows linearly, ~8e-6 over 1000 revolutions: 1e-6 is not expected to be met).
-  // Order 5 at 1e-10 (10 rev: 2.0e5 steps, 7.7 s) conserved energy better (4.9e-10) but
-  // not angular momentum (5.0e-8); order 5 at rtol 1e-8 took 6.7x the steps of order 2.
-  double limit = 1e-6;
-  if (args.quick) {
-    const double scale = 1e-8 / c.solver.rtol;
-    c.solver.rtol *= scale;
-    c.solver.atol_position_m *= scale;
-    c.solver.atol_velocity_m_s *= scale;
-    c.solver.atol_orientation *= scale;
-    c.solver.atol_angular_velocity_rad_s *= scale;
-    limit = 1e-4;  // a bound on the measured BDF2 drift at rtol 1e-8, not the 1e-6 goal
-  }
+  const double limit = 1e-6;  // the goal, in both modes
   // Experiment knobs (not used by ctest): CONS_REVS, CONS_ORDER, CONS_RTOL, and CONS_SOLVER,
   // CONS_STEP, CONS_RHO (e.g. genalpha with a fixed step and its spectral radius), CONS_MAX_STEPS.
   if (const char* s = std::getenv("CONS_SOLVER")) c.run.solver = s;
@@ -84,14 +97,9 @@ int main(int argc, char** argv) {
   if (const char* s = std::getenv("CONS_RHO")) c.solver.rho_infinity = std::atof(s);
   if (const char* s = std::getenv("CONS_REVS")) c.run.t_end_s = std::atof(s) * rev_s;
   if (const char* s = std::getenv("CONS_ORDER")) c.solver.max_order = std::atoi(s);
-  if (const char* s = std::getenv("CONS_RTOL")) {
-    const double scale = std::atof(s) / c.solver.rtol;
-    c.solver.rtol *= scale;
-    c.solver.atol_position_m *= scale;
-    c.solver.atol_velocity_m_s *= scale;
-    c.solver.atol_orientation *= scale;
-    c.solver.atol_angular_velocity_rad_s *= scale;
-  }
+  if (const char* s = std::getenv("CONS_RTOL")) SetRtol(c, std::atof(s));
+  if (c.solver.fixed_step_s > 0)  // a fixed-step run of 1000 revolutions takes 1e6 steps
+    c.solver.max_steps = std::max(c.solver.max_steps, static_cast<long>(2 * c.run.t_end_s / c.solver.fixed_step_s));
   {
     // Spin about the axis through the mass centre: cancel the mass-centre velocity
     // Ω e_x × r_cg that a spin about x_G gives the off-axis (bowed) rod.
@@ -103,22 +111,37 @@ int main(int argc, char** argv) {
     c.initial.velocity_z_m_s = -omega * cg(1);
   }
   Report report("conservation");
-  const auto t0 = std::chrono::steady_clock::now();
+  auto t0 = std::chrono::steady_clock::now();
   const Drift d = Run(c, c.output.interval_s);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("%.0f revolutions (%.3g s), rtol %.1e, max_order %d: %ld steps, %ld residuals, %ld Jacobians, %.1f s wall\n",
-              c.run.t_end_s / rev_s, c.run.t_end_s, c.solver.rtol, c.solver.max_order, d.summary.steps,
-              d.summary.residual_evaluations, d.summary.jacobian_evaluations, wall);
-  std::printf("max drift: energy %.3e, linear momentum %.3e, angular momentum %.3e\n", d.energy, d.linear, d.angular);
+  Print("checked", c, rev_s, d, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   WriteCsv(args.out_dir + "/history.csv",
            {"t", "energy_drift_rel", "linear_momentum_drift_rel", "angular_momentum_drift_rel", "energy_j",
             "max_quaternion_drift"},
            d.history);
+
+  // Contrast, reported and plotted but not checked: IDA's BDF2 at a tight tolerance, whose
+  // energy error grows steadily with time (measured: rtol 1e-10, 100 revolutions, 1.34e6 steps,
+  // 34 s, energy 7.9e-7; rtol 1e-11 reached only 173 revolutions in 5e6 steps, 2.0e-7). Quick:
+  // 10 revolutions at rtol 1e-8 (25900 steps, 0.7 s, energy 1.9e-6); full: 100 at 1e-10.
+  CaseSpec bdf = c;
+  bdf.run.solver = "ida-klu";
+  bdf.run.t_end_s = (args.quick ? 10 : 100) * rev_s;
+  SetRtol(bdf, args.quick ? 1e-8 : 1e-10);
+  bdf.solver.max_steps = 5'000'000;
+  t0 = std::chrono::steady_clock::now();
+  const Drift b = Run(bdf, c.output.interval_s);
+  Print("contrast", bdf, rev_s, b, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  WriteCsv(args.out_dir + "/history_bdf.csv",
+           {"t", "energy_drift_rel", "linear_momentum_drift_rel", "angular_momentum_drift_rel", "energy_j",
+            "max_quaternion_drift"},
+           b.history);
+
   report.CheckTrue("run finished", d.summary.Succeeded(), d.summary.message);
-  if (!d.summary.Succeeded()) limit = -1;  // drifts of an unfinished run prove nothing: fail them too
-  report.CheckLess("max relative energy drift", d.energy, limit, "");
-  // Linear momentum is conserved to round-off (measured ~1e-15): Σ(F_A + F_B) = 0 per element.
-  report.CheckLess("max linear momentum drift / (m Omega a)", d.linear, limit, "");
-  report.CheckLess("max relative angular momentum drift", d.angular, limit, "");
+  const double bound = d.summary.Succeeded() ? limit : -1;  // drifts of an unfinished run prove nothing
+  report.CheckLess("max relative energy drift", d.energy, bound, "");
+  // Linear momentum is conserved to round-off (measured ~1e-14): Σ(F_A + F_B) = 0 per element,
+  // and the midpoint rule keeps linear invariants exactly.
+  report.CheckLess("max linear momentum drift / (m Omega a)", d.linear, bound, "");
+  report.CheckLess("max relative angular momentum drift", d.angular, bound, "");
   return report.Finish();
 }

@@ -12,13 +12,19 @@ from plotting import plt, read_csv as read  # noqa: E402
 
 
 def main(d):
-    h = read(os.path.join(d, "history.csv"))
     fig, ax = plt.subplots(figsize=(7, 4.5))
     floor = 1e-18  # log axis: exact zeros at t = 0
-    for key, label in (("energy_drift_rel", "energy (relative)"),
-                       ("linear_momentum_drift_rel", "linear momentum / (m Omega a)"),
-                       ("angular_momentum_drift_rel", "angular momentum (relative)")):
-        ax.semilogy(h["t"], [max(v, floor) for v in h[key]], lw=0.8, label=label)
+    runs = [("history.csv", "generalised-alpha, rho_inf = 1", "-")]
+    if os.path.exists(os.path.join(d, "history_bdf.csv")):
+        runs.append(("history_bdf.csv", "BDF2 (IDA), not checked", ":"))
+    for file, run, style in runs:
+        h = read(os.path.join(d, file))
+        for (key, label), colour in zip((("energy_drift_rel", "energy (relative)"),
+                                         ("linear_momentum_drift_rel", "linear momentum / (m Omega a)"),
+                                         ("angular_momentum_drift_rel", "angular momentum (relative)")),
+                                        ("C0", "C1", "C2")):
+            ax.semilogy(h["t"], [max(v, floor) for v in h[key]], lw=0.8, ls=style, color=colour,
+                        label=run + ": " + label)
     ax.axhline(1e-6, color="k", lw=0.8, ls="--", label="limit 1e-6")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("drift")
