@@ -79,6 +79,12 @@ int main(int argc, char** argv) {
     std::error_code ec;
     sweep.program = std::filesystem::read_symlink("/proc/self/exe", ec).string();
     if (ec) sweep.program = argv[0];
+    // SIGINT / SIGTERM stop the sweep's runs cleanly (a second one kills them); the sweep
+    // still writes sweep.csv.
+    const shotdyn::InterruptHandler interrupt_handler(shotdyn::SecondSignal::kCount);
+    sweep.interrupt = &shotdyn::InterruptFlag();
+    sweep.interrupt_count = &shotdyn::InterruptCount;
+    sweep.interrupt_signal = &shotdyn::InterruptSignal;
     const int code = shotdyn::SweepCommand(sweep);
     shotdyn::SweepComm::SetCurrent(nullptr);
     return code;

@@ -1,6 +1,7 @@
 #include "apps/shotdyn/sweep_command.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -121,32 +123,69 @@ std::string LastLine(const fs::path& file) {
   return last;
 }
 
-// Runs `shotdyn run` for one variant with stdout and stderr to `log`; returns its exit code
-// (or 128 + signal).
-int RunChild(const std::string& program, const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(program.c_str()));
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return -1;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return -1;
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return -1;
-}
+// The `shotdyn run` processes a sweep has running, so that a stop request reaches each
+// of them exactly once. Every child runs in its own process group: a Ctrl-C at the
+// terminal then reaches only the sweep, which passes it on as one SIGTERM (a child that
+// got both the terminal's SIGINT and the sweep's SIGTERM would be killed by the second
+// before writing its outputs). A run is only started while no stop has been requested,
+// checked under the same lock that StopAll takes, so no child misses the request.
+class RunningChildren {
+ public:
+  explicit RunningChildren(const std::atomic<bool>* stop) : stop_(stop) {}
+
+  /// Runs `program args` with stdout and stderr to `log` and waits for it. Returns its
+  /// exit code (128 + signal if a signal ended it), -1 if it could not be started, or
+  /// nullopt when a stop had been requested and it was not started.
+  std::optional<int> Run(const std::string& program, const std::vector<std::string>& args, const fs::path& log) {
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(program.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    {
+      std::lock_guard lock(mutex_);
+      if (stop_ != nullptr && stop_->load()) return std::nullopt;
+      posix_spawn_file_actions_t actions;
+      posix_spawn_file_actions_init(&actions);
+      posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+      posix_spawnattr_t attributes;
+      posix_spawnattr_init(&attributes);
+      posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+      posix_spawnattr_setpgroup(&attributes, 0);  // a group of its own
+      const int rc = posix_spawn(&pid, program.c_str(), &actions, &attributes, argv.data(), environ);
+      posix_spawnattr_destroy(&attributes);
+      posix_spawn_file_actions_destroy(&actions);
+      if (rc != 0) return -1;
+      running_.insert(pid);
+    }
+    int status = 0;
+    int code = -1;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (WIFEXITED(status)) code = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) code = 128 + WTERMSIG(status);
+    std::lock_guard lock(mutex_);
+    running_.erase(pid);
+    return code;
+  }
+
+  /// Sends `signal_number` to every running child; returns how many there were.
+  size_t SignalAll(int signal_number) {
+    std::lock_guard lock(mutex_);
+    for (pid_t pid : running_) ::kill(pid, signal_number);
+    return running_.size();
+  }
+
+ private:
+  const std::atomic<bool>* stop_;
+  std::mutex mutex_;
+  std::set<pid_t> running_;
+};
 
 struct Outcome {
-  std::string status;  // ok, failed, error
+  std::string status;  // ok, failed, error, interrupted, not run
   std::string row;     // the CSV line without the trailing newline
   bool reused = false;
 };
@@ -208,6 +247,9 @@ int SweepCommand(const SweepCommandOptions& options) {
   ProgressLine progress(!options.quiet && root);
   const double started = progress.Elapsed_s();
 
+  RunningChildren children(options.interrupt);
+  auto stop_requested = [&] { return options.interrupt != nullptr && options.interrupt->load(); };
+
   auto work = [&]() {
     for (size_t k; (k = next.fetch_add(1)) < mine.size();) {
       const SweepRun& run = sweep.runs[static_cast<size_t>(mine[k])];
@@ -217,20 +259,29 @@ int SweepCommand(const SweepCommandOptions& options) {
       if (summary && summary->value("complete", false)) {
         o.reused = true;  // resumed: complete outputs from an earlier sweep
       } else {
+        summary.reset();  // an unfinished earlier attempt is rerun, its values not reported
         std::vector<std::string> args = {"run", sweep.base_case, "-q", "-o", dir.string()};
         for (const CaseOverride& ov : run.overrides) {
           args.push_back("--set");
           args.push_back(ov.Text());
         }
         const fs::path log = out / "logs" / (RunName(run.index) + ".log");
-        const int code = RunChild(options.program, args, log);
-        summary = code == kExitOk || code == kExitSolverFailure ? ReadSummary(dir) : std::nullopt;
-        if (code != kExitOk) {
-          o.status = code == kExitSolverFailure ? "failed" : "error";
-          std::string message = summary ? JsonField(*summary, "/solver_summary/message") : "";
-          if (message.empty()) message = LastLine(log);
-          if (message.empty()) message = "shotdyn run exited with code " + std::to_string(code);
-          o.row = message;
+        const std::optional<int> code = children.Run(options.program, args, log);
+        if (!code) {
+          o.status = "not run";
+          o.row = "the sweep was stopped before this run started";
+        } else {
+          const bool stopped = stop_requested() && *code >= kExitSignalBase;
+          summary = *code == kExitOk || *code == kExitSolverFailure || stopped ? ReadSummary(dir) : std::nullopt;
+          if (*code != kExitOk) {
+            o.status = stopped ? "interrupted" : *code == kExitSolverFailure ? "failed" : "error";
+            std::string message = summary ? JsonField(*summary, "/solver_summary/message") : "";
+            if (message.empty()) message = LastLine(log);
+            if (message.empty() || stopped)
+              message = stopped ? "stopped by the sweep's interruption (exit code " + std::to_string(*code) + ")"
+                                : "shotdyn run exited with code " + std::to_string(*code);
+            o.row = message;
+          }
         }
       }
       if (o.status.empty()) o.status = "ok";
@@ -255,9 +306,39 @@ int SweepCommand(const SweepCommandOptions& options) {
       outcomes[static_cast<size_t>(run.index)] = std::move(o);
     }
   };
+
+  // Passes a stop request on to the running children: the first signal as SIGTERM (each
+  // stops at its next step and writes its outputs), a second one as SIGKILL.
+  std::atomic<bool> workers_finished{false};
+  int first_signal = 0;
+  std::thread monitor([&] {
+    int passed_on = 0;
+    while (!workers_finished.load()) {
+      const int received = !stop_requested()         ? 0
+                           : options.interrupt_count ? std::max(1, options.interrupt_count())
+                                                     : 1;
+      if (received > passed_on) {
+        const bool kill = received >= 2;
+        const size_t n = children.SignalAll(kill ? SIGKILL : SIGTERM);
+        if (passed_on == 0 && options.interrupt_signal != nullptr) first_signal = options.interrupt_signal();
+        passed_on = received;
+        std::lock_guard lock(progress_mutex);
+        progress.Clear();
+        if (!options.quiet)
+          std::fprintf(stderr,
+                       kill ? "shotdyn: sweep: second stop request: killing %zu running run%s\n"
+                            : "shotdyn: sweep: stopping: no new runs start, %zu running run%s asked to stop (again "
+                              "to kill them); sweep.csv will list every run, and the same command resumes\n",
+                       n, n == 1 ? "" : "s");
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
   std::vector<std::thread> workers;
   for (int w = 0; w < std::min<int>(jobs, static_cast<int>(mine.size())); ++w) workers.emplace_back(work);
   for (auto& t : workers) t.join();
+  workers_finished.store(true);
+  monitor.join();
   progress.Clear();
   const double wall_s = progress.Elapsed_s() - started;
 
@@ -271,13 +352,15 @@ int SweepCommand(const SweepCommandOptions& options) {
   if (!root) return comm->AnyOf(false) ? kExitSolverFailure : kExitOk;  // matches rank 0's collective below
 
   std::sort(rows.begin(), rows.end());
-  int n_ok = 0, n_bad = 0;
+  int n_ok = 0, n_bad = 0, n_stopped = 0;
   std::ostringstream csv;
   for (size_t i = 0; i < header.size(); ++i) csv << (i ? "," : "") << CsvField(header[i]);
   csv << "\n";
   for (const auto& [index, text] : rows) {
     const size_t nl = text.find('\n');
-    (text.substr(0, nl) == "ok" ? n_ok : n_bad)++;
+    const std::string status = text.substr(0, nl);
+    (status == "ok" ? n_ok : n_bad)++;
+    n_stopped += status == "interrupted" || status == "not run";
     csv << text.substr(nl + 1) << "\n";
   }
   const fs::path csv_path = out / "sweep.csv";
@@ -294,11 +377,16 @@ int SweepCommand(const SweepCommandOptions& options) {
     fs::rename(tmp, csv_path);
   }
   (void)(comm ? comm->AnyOf(n_bad > 0) : false);
-  std::printf("shotdyn: sweep of %zu runs: %d complete, %d failed (%d resumed on this rank), %.3g s wall on %d rank%s x %d "
-              "worker%s\n",
-              sweep.runs.size(), n_ok, n_bad, reused, wall_s, ranks, ranks == 1 ? "" : "s", jobs, jobs == 1 ? "" : "s");
+  std::printf("shotdyn: sweep of %zu runs: %d complete, %d failed (%d of them stopped by an interruption; %d resumed on "
+              "this rank), %.3g s wall on %d rank%s x %d worker%s\n",
+              sweep.runs.size(), n_ok, n_bad, n_stopped, reused, wall_s, ranks, ranks == 1 ? "" : "s", jobs,
+              jobs == 1 ? "" : "s");
   std::printf("shotdyn: results in %s (one row per run), outputs in %s/run_NNNN/, logs in %s/logs/\n",
               csv_path.string().c_str(), out.string().c_str(), out.string().c_str());
+  if (n_stopped > 0) {
+    std::printf("shotdyn: the sweep was interrupted: run the same command again to resume it\n");
+    return kExitSignalBase + (first_signal != 0 ? first_signal : SIGINT);
+  }
   return n_bad > 0 ? kExitSolverFailure : kExitOk;
 }
 

@@ -5,6 +5,7 @@
 // mpirun in a build with SHOTDYN_MPI), then writes DIR/sweep.csv: one row per run,
 // the swept values and the summary results.
 
+#include <atomic>
 #include <optional>
 #include <string>
 
@@ -16,10 +17,19 @@ struct SweepCommandOptions {
   int jobs = 0;                           ///< workers per process; 0 = the machine's cores
   bool quiet = false;
   std::string program;                    ///< the shotdyn executable to run each case with
+  /// Stop request (normally InterruptFlag(), with a handler that counts signals): once
+  /// set, no new run starts and each running one is sent SIGTERM, so it stops at its next
+  /// step and writes its outputs; null = none.
+  const std::atomic<bool>* interrupt = nullptr;
+  int (*interrupt_count)() = nullptr;   ///< signals received so far; a second one SIGKILLs the runs
+  int (*interrupt_signal)() = nullptr;  ///< the first signal, for the exit code (130 if null)
 };
 
 /// Returns the exit code: 0 all runs complete, 3 some run failed (recorded in
-/// sweep.csv), 2 bad sweep file or a run's case invalid (nothing run or written).
+/// sweep.csv), 2 bad sweep file or a run's case invalid (nothing run or written),
+/// 128 + signal when interrupted (sweep.csv then holds every run: complete ones, those
+/// stopped ("interrupted") and those never started ("not run"); the same command
+/// resumes the sweep, skipping the complete runs).
 [[nodiscard]] int SweepCommand(const SweepCommandOptions& options);
 
 }  // namespace shotdyn
