@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
 
   // Contrast, reported and plotted but not checked: IDA's BDF2 at a tight tolerance, whose
   // energy error grows steadily with time (measured: rtol 1e-10, 100 revolutions, 1.34e6 steps,
-  // 34 s, energy 7.9e-7; rtol 1e-11 reached only 173 revolutions in 5e6 steps, 2.0e-7). Quick:
+  // 34-55 s, energy 6.5e-7, angular momentum 2.2e-7; rtol 1e-11 reached only 173 revolutions in 5e6 steps, 2.0e-7). Quick:
   // 10 revolutions at rtol 1e-8 (25900 steps, 0.7 s, energy 1.9e-6); full: 100 at 1e-10.
   CaseSpec bdf = c;
   bdf.run.solver = "ida-klu";
