@@ -123,6 +123,31 @@ inline double PeakRssMb() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
+/// Checks argv against the options a benchmark knows (`options` take a value, `flags` do
+/// not). On --help / -h prints `usage` and returns false (the caller exits 0); an unknown
+/// option or a missing value throws std::invalid_argument naming it, so that a mistyped
+/// option never starts a long run with the defaults.
+inline bool CheckArgs(int argc, char** argv, const std::string& usage, const std::vector<std::string>& options,
+                      const std::vector<std::string>& flags) {
+  auto known = [](const std::vector<std::string>& list, const std::string& a) {
+    for (const auto& k : list)
+      if (k == a) return true;
+    return false;
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(usage.c_str(), stdout);
+      return false;
+    }
+    if (known(flags, a)) continue;
+    if (!known(options, a)) throw std::invalid_argument("unknown option '" + a + "' (--help lists the options)");
+    if (i + 1 >= argc) throw std::invalid_argument("option '" + a + "' needs a value");
+    ++i;
+  }
+  return true;
+}
+
 /// "--name value" from argv, or `fallback`.
 inline std::string Arg(int argc, char** argv, const std::string& name, const std::string& fallback) {
   for (int i = 1; i + 1 < argc; ++i)

@@ -131,6 +131,16 @@ int Driver(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   try {
+    const char* usage =
+        "usage: scaling [--case FILE] [--t-end S] [--out DIR] [--elements 50,100,...] [--solvers a,b]\n"
+        "               [--budget S] [--max-order Q] [--genalpha-step H] [--delta-cj F] [--klu-ordering 0|1|2]\n"
+        "               [--constraint-pins] [--no-plot]\n"
+        "(see the comment at the top of bench/scaling.cpp for what each does)\n";
+    if (!shotdyn::bench::CheckArgs(argc, argv, usage,
+                                   {"--case", "--t-end", "--out", "--elements", "--solvers", "--budget", "--max-order",
+                                    "--genalpha-step", "--delta-cj", "--klu-ordering", "--child", "--solver"},
+                                   {"--constraint-pins", "--no-plot"}))
+      return 0;
     if (shotdyn::bench::Flag(argc, argv, "--child") || !shotdyn::bench::Arg(argc, argv, "--child", "").empty())
       return shotdyn::bench::Child(argc, argv);
     return shotdyn::bench::Driver(argc, argv);

@@ -134,6 +134,14 @@ int Main(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   try {
+    const char* usage =
+        "usage: work_precision [--case FILE] [--elements N] [--t-end S] [--out DIR] [--solvers a,b,...]\n"
+        "                      [--constraint-pins] [--genalpha-rtol R] [--no-plot]\n"
+        "(see the comment at the top of bench/work_precision.cpp for what each does)\n";
+    if (!shotdyn::bench::CheckArgs(argc, argv, usage,
+                                   {"--case", "--elements", "--t-end", "--out", "--solvers", "--genalpha-rtol"},
+                                   {"--constraint-pins", "--no-plot"}))
+      return 0;
     return shotdyn::bench::Main(argc, argv);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "work_precision: %s\n", e.what());
