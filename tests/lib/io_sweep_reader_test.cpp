@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "lib/io/case_reader.h"
 #include "lib/io/input_error.h"
 #include "lib/io/sweep_spec.h"
 
@@ -97,6 +98,18 @@ TEST_F(SweepReader, RandomSamplesAreInRangeAndDependOnlyOnTheSeed) {
   EXPECT_GT(hi, 2.6e11);
   const SweepSpec c = Read("random = {count = 50, seed = 8}\n[[vary]]\nkey = \"run.t_end\"\nmin = 1\nmax = 2\n");
   EXPECT_NE(Values(a, 1), Values(c, 0));
+}
+
+TEST(ShippedSweeps, TheStiffnessSweepOfTheDefaultRoundIsTwoHundredValidRuns) {
+  // cases/sweeps/apfsds_stiffness_200.toml (docs/workflows.md "Measured"): its base case and
+  // every one of its 200 variants must read, or the documented command breaks silently.
+  const SweepSpec s = ReadSweepFile(std::string(SHOTDYN_SOURCE_DIR) + "/cases/sweeps/apfsds_stiffness_200.toml");
+  ASSERT_EQ(s.runs.size(), 200u);
+  ASSERT_EQ(s.parameters.size(), 2u);
+  EXPECT_EQ(s.parameters[0].key, "part.penetrator.material.E");
+  EXPECT_EQ(s.parameters[1].key, "band.front.clearance");
+  EXPECT_EQ(std::stod(s.runs.back().overrides[1].value), 4e-4) << "the clearance range ends exactly on 0.4 mm";
+  for (const SweepRun& run : s.runs) EXPECT_NO_THROW((void)ReadCaseFile(s.base_case, {"ida-klu"}, run.overrides)) << run.index;
 }
 
 TEST_F(SweepReader, ErrorsNameTheSweepKey) {
