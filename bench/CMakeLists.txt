@@ -3,6 +3,7 @@
 find_package(benchmark REQUIRED)
 add_executable(element_kernels_bench element_kernels_bench.cpp)
 target_link_libraries(element_kernels_bench PRIVATE shotdyn::models benchmark::benchmark shotdyn_warnings)
+target_compile_definitions(element_kernels_bench PRIVATE SHOTDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Solver benchmarks: plain executables writing CSV and PNG (bench/run_solver_benchmarks.sh
 # runs both; docs/solvers.md has the numbers). Not part of ctest.

@@ -3,7 +3,10 @@
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <string>
+#include <vector>
 
+#include "lib/io/case_reader.h"
 #include "models/beam/beam_element.h"
 #include "models/shot/shot_model.h"
 
@@ -80,6 +83,34 @@ void BM_Jacobian(benchmark::State& st) {
   st.SetComplexityN(st.range(0));
 }
 BENCHMARK(BM_Jacobian)->Arg(200)->Arg(1600)->Complexity();
+
+// The default in-bore round (cases/apfsds_120mm.toml) with the penetrator refined to
+// range(0) elements; range(1) = 0 drops the sabot-penetrator interface, so the difference
+// of the two rows is what the interface links cost.
+CaseSpec InBoreCase(int penetrator_elements, bool with_interface) {
+  CaseSpec c = ReadCaseFile(std::string(SHOTDYN_SOURCE_DIR) + "/cases/apfsds_120mm.toml", {"ida-klu"});
+  for (PartSpec& p : c.parts)
+    if (p.name == "penetrator") p.elements = penetrator_elements;
+  if (!with_interface) c.interfaces.clear();
+  return c;
+}
+
+void BM_InBoreResidual(benchmark::State& st) {
+  const ShotModel m(InBoreCase(static_cast<int>(st.range(0)), st.range(1) != 0));
+  std::vector<double> y(static_cast<size_t>(m.Size())), yp(y.size()), r(y.size());
+  m.InitialState(0, y, yp);
+  for (auto _ : st) benchmark::DoNotOptimize(m.Residual(1e-3, y, yp, r));
+}
+BENCHMARK(BM_InBoreResidual)->Args({200, 1})->Args({200, 0})->Args({1600, 1})->Args({1600, 0});
+
+void BM_InBoreJacobian(benchmark::State& st) {
+  const ShotModel m(InBoreCase(static_cast<int>(st.range(0)), st.range(1) != 0));
+  std::vector<double> y(static_cast<size_t>(m.Size())), yp(y.size());
+  std::vector<double> v(static_cast<size_t>(m.JacobianPattern().NonZeros()));
+  m.InitialState(0, y, yp);
+  for (auto _ : st) benchmark::DoNotOptimize(m.Jacobian(1e-3, y, yp, 1e5, v));
+}
+BENCHMARK(BM_InBoreJacobian)->Args({200, 1})->Args({200, 0})->Args({1600, 1})->Args({1600, 0});
 
 }  // namespace
 }  // namespace shotdyn
