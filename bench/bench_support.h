@@ -43,7 +43,21 @@ inline CaseSpec LoadCase(const std::string& path, int elements, bool penalty_pin
 struct EndQuantity {
   std::string name;
   std::function<double(const ShotModel&, std::span<const double> y)> value;
+  /// Quantities of one kind share a scale: the root-sum-square of their reference values
+  /// (e.g. the transverse speed for the two velocity components), so a component that
+  /// happens to be near zero does not get an inflated relative error.
+  int kind = 0;
 };
+
+/// Each quantity's error scale: the root-sum-square of the reference values of its kind.
+inline std::vector<double> ErrorScales(const std::vector<EndQuantity>& quantities, const std::vector<double>& reference) {
+  std::vector<double> scales(quantities.size(), 0.0);
+  for (size_t k = 0; k < quantities.size(); ++k)
+    for (size_t j = 0; j < quantities.size(); ++j)
+      if (quantities[j].kind == quantities[k].kind) scales[k] += reference[j] * reference[j];
+  for (double& s : scales) s = std::sqrt(s);
+  return scales;
+}
 
 /// The whirl rod: the mid-span node's transverse velocity components and its orbit radius.
 inline std::vector<EndQuantity> WhirlRodQuantities() {
@@ -56,7 +70,8 @@ inline std::vector<EndQuantity> WhirlRodQuantities() {
       {"mid_orbit_radius_m",
        [mid](const ShotModel& m, std::span<const double> y) {
          return std::hypot(y[mid(m) + node_offset::kPosition + 1], y[mid(m) + node_offset::kPosition + 2]);
-       }},
+       },
+       1},
   };
 }
 
@@ -69,9 +84,9 @@ inline std::vector<EndQuantity> LaunchQuantities() {
       {"pitch_rate_rad_s", [launch](const ShotModel& m, std::span<const double> y) { return launch(m, y).pitch_rate_rad_s; }},
       {"yaw_rate_rad_s", [launch](const ShotModel& m, std::span<const double> y) { return launch(m, y).yaw_rate_rad_s; }},
       {"bounce_velocity_y_m_s",
-       [launch](const ShotModel& m, std::span<const double> y) { return launch(m, y).bounce_velocity_y_m_s; }},
+       [launch](const ShotModel& m, std::span<const double> y) { return launch(m, y).bounce_velocity_y_m_s; }, 1},
       {"bounce_velocity_z_m_s",
-       [launch](const ShotModel& m, std::span<const double> y) { return launch(m, y).bounce_velocity_z_m_s; }},
+       [launch](const ShotModel& m, std::span<const double> y) { return launch(m, y).bounce_velocity_z_m_s; }, 1},
   };
 }
 

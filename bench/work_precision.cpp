@@ -31,10 +31,13 @@ struct Sweep {
   std::vector<double> values;  // rtol, or the step for genalpha
 };
 
-std::vector<Sweep> Sweeps(const std::vector<std::string>& solvers) {
+std::vector<Sweep> Sweeps(const std::vector<std::string>& solvers, bool fired) {
   std::vector<Sweep> sweeps;
   for (const auto& s : solvers) {
-    if (s == "genalpha") {
+    if (s == "genalpha" && fired) {
+      // In the bore the band contact sets the scale: IDA's own steps there are ~1.3 µs.
+      sweeps.push_back({s, {4e-6, 2e-6, 1e-6, 5e-7, 2.5e-7}});
+    } else if (s == "genalpha") {
       sweeps.push_back({s, {2e-4, 1e-4, 5e-5, 2.5e-5, 1.25e-5}});
     } else if (s == "arkode-dopri5") {
       // Stability-bound: the step hardly depends on rtol (measured ~2e-7 s at 50 elements).
@@ -76,10 +79,11 @@ int Main(int argc, char** argv) {
   }
   std::vector<double> ref_values;
   for (const auto& q : quantities) ref_values.push_back(q.value(model, reference.y_end));
-  // Each error is relative to the reference magnitude of its kind: the transverse speed for
-  // the velocity components, the orbit radius for the radius.
-  const double speed = std::hypot(ref_values[0], ref_values[1]);
-  const std::vector<double> scales = {speed, speed, std::abs(ref_values[2])};
+  // Each error is relative to the reference magnitude of its kind (bench_support.h
+  // ErrorScales): the transverse speed for the velocity components, the orbit radius for the
+  // radius; the transverse angular rate for the launch rates, the bounce speed for the
+  // bounce velocities.
+  const std::vector<double> scales = ErrorScales(quantities, ref_values);
 
   std::ofstream csv(out / "work_precision.csv");
   csv << "solver,parameter,wall_time_s,steps,residual_evaluations,jacobian_evaluations,linear_setups,status";
@@ -104,7 +108,7 @@ int Main(int argc, char** argv) {
   };
   write_row("reference-check", 1e-11, check);
 
-  for (const Sweep& sweep : Sweeps(solvers)) {
+  for (const Sweep& sweep : Sweeps(solvers, spec.bore.present)) {
     for (double value : sweep.values) {
       SolverOptions options = spec.solver;
       if (sweep.solver == "genalpha") {
