@@ -1,15 +1,30 @@
 #!/usr/bin/env bash
-# Runs the solver benchmarks at the sizes docs/solvers.md reports and writes their CSVs and
-# PNGs under OUT (default out/bench):
+# Runs the solver benchmarks at the sizes docs/solvers.md and the README report and writes
+# their CSVs and PNGs under OUT (default out/bench):
 #
 #   bench/run_solver_benchmarks.sh [BUILD_DIR] [OUT]
 #
-# BUILD_DIR defaults to build/release (tools/dev.sh's). Minutes on a 2-core machine, most of
-# it the explicit Runge–Kutta runs, which are stability-bound.
+#   OUT/whirl/   work-precision (50 elements) and scaling (50-3200 elements) of the whirl rod
+#   OUT/inbore/  the same for the default in-bore round (cases/apfsds_120mm.toml) to 5.6 ms,
+#                just past shot exit: work-precision at the default 40-element penetrator,
+#                scaling with the penetrator refined from 50 to 3200 elements, and explicit
+#                RK at 1600 elements for 300 s of wall time (rk1600.csv: the time it reached)
+#
+# BUILD_DIR defaults to build/release (tools/dev.sh's). About 45 minutes on a 2-core
+# machine, most of it the dense and explicit runs.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${1:-$ROOT/build/release}"
 OUT="${2:-$ROOT/out/bench}"
-cmake --build "$BUILD" --target work_precision scaling >&2
-"$BUILD/bench/work_precision" --out "$OUT" --t-end 0.01
-"$BUILD/bench/scaling" --out "$OUT" --t-end 0.01 --solvers ida-klu,ida-dense,arkode-dopri5,genalpha
+CASE="$ROOT/cases/apfsds_120mm.toml"
+cmake --build "$BUILD" --target work_precision scaling element_kernels_bench >&2
+mkdir -p "$OUT/whirl" "$OUT/inbore"
+"$BUILD/bench/work_precision" --out "$OUT/whirl" --t-end 0.01
+"$BUILD/bench/scaling" --out "$OUT/whirl" --t-end 0.01 --solvers ida-klu,ida-dense,arkode-dopri5,genalpha
+"$BUILD/bench/work_precision" --out "$OUT/inbore" --case "$CASE" --t-end 5.6e-3 --elements 40
+"$BUILD/bench/scaling" --out "$OUT/inbore" --case "$CASE" --t-end 5.6e-3 --elements 50,200,400,1000,1600,3200 \
+    --solvers ida-klu,genalpha,ida-dense,arkode-dopri5 --genalpha-step 1e-6 --budget 400
+"$BUILD/bench/scaling" --child 1600 --solver arkode-dopri5 --case "$CASE" --t-end 5.6e-3 --budget 300 \
+    > "$OUT/inbore/rk1600.csv"
+"$BUILD/bench/element_kernels_bench" --benchmark_min_time=0.5 --benchmark_out="$OUT/inbore/kernels.json" \
+    --benchmark_out_format=json
