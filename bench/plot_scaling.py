@@ -3,7 +3,9 @@ memory against the number of elements, one line per solver. Runs that hit the wa
 budget are drawn hollow at the time they would take at the rate they ran (wall · t_end / t_reached).
 Run under Debian's /usr/bin/python3 (python3-matplotlib).
 
-    /usr/bin/python3 bench/plot_scaling.py scaling.csv scaling.png
+    /usr/bin/python3 bench/plot_scaling.py scaling.csv scaling.png [TITLE]
+
+TITLE names the case (default "Whirl rod").
 """
 import csv
 import sys
@@ -14,7 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def main(csv_path, png_path):
+def main(csv_path, png_path, title="Whirl rod"):
     with open(csv_path, newline="") as f:
         rows = list(csv.DictReader(f))
     t_end = max(float(r["t_reached_s"]) for r in rows)
@@ -35,10 +37,10 @@ def main(csv_path, png_path):
         ax.set_ylabel(label)
         ax.grid(True, which="both", alpha=0.3)
     axes.flat[0].legend()
-    fig.suptitle("Whirl rod refined: t_end %g s" % t_end)
+    fig.suptitle("%s refined: t_end %g s" % (title, t_end))
     fig.tight_layout()
     fig.savefig(png_path, dpi=120)
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:3])
+    main(*sys.argv[1:4])

@@ -122,7 +122,9 @@ int Driver(int argc, char** argv) {
   csv.close();
   std::fprintf(stderr, "scaling: wrote %s\n", (out / "scaling.csv").c_str());
   if (!Flag(argc, argv, "--no-plot"))
-    Plot(source + "/bench/plot_scaling.py", (out / "scaling.csv").string() + " " + (out / "scaling.png").string());
+    Plot(source + "/bench/plot_scaling.py", (out / "scaling.csv").string() + " " + (out / "scaling.png").string() +
+                                                 " \"" + std::filesystem::path(Arg(argc, argv, "--case", "whirl rod")).stem().string() +
+                                                 " (penetrator)\"");
   return 0;
 }
 
