@@ -99,10 +99,17 @@ bool WaitFor(Condition condition, std::chrono::milliseconds timeout) {
   return condition();
 }
 
-/// A fresh, empty folder for one test.
-inline fs::path FreshDir(const std::string& name) {
+/// A folder path for one test that does not exist (what an earlier run left there is
+/// removed): for an output folder the program is to create, or must not create on bad input.
+inline fs::path AbsentDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("shotdyn-apps-test-" + std::to_string(::getpid())) / name;
   fs::remove_all(d);
+  return d;
+}
+
+/// A fresh, empty folder for one test.
+inline fs::path FreshDir(const std::string& name) {
+  const fs::path d = AbsentDir(name);
   fs::create_directories(d);
   return d;
 }

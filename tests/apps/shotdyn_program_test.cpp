@@ -2,46 +2,19 @@
 // code 2, one clear message naming the file and the key, and writes nothing; a
 // good short case writes its outputs and exits 0; bad command lines exit 2.
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "tests/apps/program_runner.h"
+
+namespace shotdyn::test {
 namespace {
-
-namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result RunProgram(const std::string& args) {
-  const std::string cmd = std::string(SHOTDYN_PROGRAM) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path TempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("shotdyn-apps-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  return d;
-}
 
 std::string FirstLineExpectation(const fs::path& file) {
   std::ifstream in(file);
@@ -59,8 +32,8 @@ class BadCase : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BadCase, ExitsTwoWithAClearMessageAndWritesNothing) {
   const fs::path file = GetParam();
-  const fs::path out = TempDir(file.stem().string());
-  const Result r = RunProgram("run " + file.string() + " -o " + out.string());
+  const fs::path out = AbsentDir(file.stem().string());
+  const ProgramResult r = RunProgram("run " + file.string() + " -o " + out.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(file.filename().string()), std::string::npos) << "message does not name the file: " << r.output;
   const std::string expect = FirstLineExpectation(file);
@@ -86,16 +59,16 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadCase, ::testing::ValuesIn(CorpusFiles()), []
 });
 
 TEST(ShotdynProgram, MissingCaseFileIsBadInput) {
-  const fs::path out = TempDir("missing");
-  const Result r = RunProgram("run /nonexistent/case.toml -o " + out.string());
+  const fs::path out = AbsentDir("missing");
+  const ProgramResult r = RunProgram("run /nonexistent/case.toml -o " + out.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("/nonexistent/case.toml"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(ShotdynProgram, UnknownSolverOptionIsBadInput) {
-  const fs::path out = TempDir("solver");
-  const Result r = RunProgram("run --solver rk99 -o " + out.string());
+  const fs::path out = AbsentDir("solver");
+  const ProgramResult r = RunProgram("run --solver rk99 -o " + out.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("rk99"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ida-klu"), std::string::npos) << "should list the accepted solvers: " << r.output;
@@ -108,38 +81,10 @@ TEST(ShotdynProgram, UnknownSubcommandOrOptionExitsTwo) {
 }
 
 TEST(ShotdynProgram, ShortRunWritesAllOutputs) {
-  const fs::path dir = TempDir("good");
-  fs::create_directories(dir);
-  const fs::path case_file = dir / "short.toml";
-  std::ofstream(case_file) << R"(title = "short spinning bowed rod"
-[run]
-t_end = 0.02
-[[part]]
-name = "rod"
-elements = 6
-[part.material]
-E = 210e9
-nu = 0.3
-rho = 7850
-[[part.section]]
-length = 0.5
-outer_diameter = 0.01
-[part.bow]
-shape = "half-sine"
-amplitude_y = 1e-3
-[[pin]]
-node = 0
-[[pin]]
-node = 6
-mode = "axis"
-[initial]
-spin_rate = 100.0
-[output]
-interval = 1e-3
-snapshot_times = [0.01]
-)";
+  const fs::path dir = FreshDir("good");
+  const fs::path case_file = WriteRodCase(dir, "short", 0.02);
   const fs::path out = dir / "out";
-  const Result r = RunProgram("run " + case_file.string() + " -o " + out.string() + " --quiet");
+  const ProgramResult r = RunProgram("run " + case_file.string() + " -o " + out.string() + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find(out.string()), std::string::npos) << "must say where the outputs went: " << r.output;
   for (const char* f : {"summary.json", "history.csv", "case.toml", "snapshots/snapshot_000.csv"})
@@ -151,38 +96,28 @@ snapshot_times = [0.01]
   int rows = 0;
   for (std::string line; std::getline(hist, line);) ++rows;
   EXPECT_EQ(rows, 21);  // t = 0 and 20 outputs at 1 ms
-  std::ifstream summary(out / "summary.json");
-  std::stringstream ss;
-  ss << summary.rdbuf();
-  EXPECT_NE(ss.str().find("\"complete\": true"), std::string::npos);
-  EXPECT_NE(ss.str().find("\"steps\""), std::string::npos);
+  const std::string summary = ReadText(out / "summary.json");
+  EXPECT_NE(summary.find("\"complete\": true"), std::string::npos);
+  EXPECT_NE(summary.find("\"steps\""), std::string::npos);
   // Leaves no staging folder beside the output.
   for (const auto& e : fs::directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
 }
 
-}  // namespace
-
-namespace shotdyn {
-namespace {
-
 // `shotdyn run` with no case fires the built-in APFSDS round to shot exit and reports its
 // launch parameters; the exit values follow the paper's definitions (tested in
 // tests/models/launch_parameters_test.cpp), here only that the run gets there.
 TEST(ShotdynProgram, DefaultRunFiresTheRoundAndPrintsLaunchParameters) {
-  const fs::path dir = TempDir("default");
-  fs::create_directories(dir);
-  const Result r = RunProgram("run -o " + (dir / "out").string() + " --quiet");
+  const fs::path dir = FreshDir("default");
+  const ProgramResult r = RunProgram("run -o " + (dir / "out").string() + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* s : {"shot exit at t =", "pitch rate", "yaw rate", "bounce vel y", "bend"})
     EXPECT_NE(r.output.find(s), std::string::npos) << s << " missing from: " << r.output;
-  std::ifstream summary(dir / "out" / "summary.json");
-  std::stringstream ss;
-  ss << summary.rdbuf();
-  EXPECT_NE(ss.str().find("\"shot_exited\": true"), std::string::npos);
-  EXPECT_NE(ss.str().find("\"pitch_rate_rad_s\""), std::string::npos);
+  const std::string summary = ReadText(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"shot_exited\": true"), std::string::npos);
+  EXPECT_NE(summary.find("\"pitch_rate_rad_s\""), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "out" / "launch.csv"));
 }
 
 }  // namespace
-}  // namespace shotdyn
+}  // namespace shotdyn::test

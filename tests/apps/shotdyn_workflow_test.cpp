@@ -3,14 +3,11 @@
 // only needs a complete run.
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,68 +15,38 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/apps/program_runner.h"
+
+namespace shotdyn::test {
 namespace {
-
-namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result Shotdyn(const std::string& args) {
-  const std::string cmd = std::string(SHOTDYN_PROGRAM) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path TempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("shotdyn-workflow-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  return d;
-}
-
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 bool HaveMatplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0; }
 
 const std::string kRifled = std::string(SHOTDYN_SOURCE_DIR) + "/cases/rifled_30mm.toml";
 
 TEST(RunSet, OverridesReachTheModelAndTheCaseCopy) {
-  const fs::path out = TempDir("set");
-  const Result r = Shotdyn("run " + kRifled + " -q -o " + out.string() +
-                       " --set part.projectile.material.E=1.9e11 --set 'run.solver=\"ida-dense\"'"
-                       " --set part[0].elements=8");
+  const fs::path out = AbsentDir("set");
+  const ProgramResult r = RunProgram("run " + kRifled + " -q -o " + out.string() +
+                                     " --set part.projectile.material.E=1.9e11 --set 'run.solver=\"ida-dense\"'"
+                                     " --set part[0].elements=8");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto doc = nlohmann::json::parse(ReadText(out / "summary.json"));
+  const auto doc = ReadJson(out / "summary.json");
   EXPECT_EQ(doc["inputs"]["parts"][0]["E_pa"].get<double>(), 1.9e11);
   EXPECT_EQ(doc["inputs"]["parts"][0]["elements"].get<int>(), 8);
   EXPECT_EQ(doc["solver_summary"]["solver"].get<std::string>(), "ida-dense");
   const std::string copy = ReadText(out / "case.toml");
   EXPECT_NE(copy.find("part.projectile.material.E=1.9e11"), std::string::npos) << "the copy records the overrides";
   // The copy is the case as run: running it again without overrides reads the same inputs.
-  const fs::path again = TempDir("set-again");
-  ASSERT_EQ(Shotdyn("run " + (out / "case.toml").string() + " -q -o " + again.string()).exit_code, 0);
-  const auto doc2 = nlohmann::json::parse(ReadText(again / "summary.json"));
+  const fs::path again = AbsentDir("set-again");
+  ASSERT_EQ(RunProgram("run " + (out / "case.toml").string() + " -q -o " + again.string()).exit_code, 0);
+  const auto doc2 = ReadJson(again / "summary.json");
   EXPECT_EQ(doc2["inputs"]["parts"], doc["inputs"]["parts"]);
 }
 
 TEST(Progress, SilentWhenStderrIsNotATerminal) {
   // popen gives the program a pipe: no progress line, however long the run.
-  const fs::path out = TempDir("progress");
-  const Result r = Shotdyn("run " + kRifled + " -o " + out.string());
+  const fs::path out = AbsentDir("progress");
+  const ProgramResult r = RunProgram("run " + kRifled + " -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("ETA"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find('\r'), std::string::npos) << r.output;
@@ -87,8 +54,8 @@ TEST(Progress, SilentWhenStderrIsNotATerminal) {
 
 TEST(RunSet, BadOverrideIsBadInputNamingItAndWritesNothing) {
   for (const std::string o : {"band.rear.clearance=1", "part.projectile.material.E=-5", "part[0].material.E", "x..y=1"}) {
-    const fs::path out = TempDir("set-bad");
-    const Result r = Shotdyn("run " + kRifled + " -o " + out.string() + " --set '" + o + "'");
+    const fs::path out = AbsentDir("set-bad");
+    const ProgramResult r = RunProgram("run " + kRifled + " -o " + out.string() + " --set '" + o + "'");
     EXPECT_EQ(r.exit_code, 2) << o << ": " << r.output;
     EXPECT_NE(r.output.find("'" + o + "'"), std::string::npos) << "message names the override: " << r.output;
     EXPECT_FALSE(fs::exists(out)) << o;
@@ -127,11 +94,11 @@ std::string CsvWithoutWallTime(const fs::path& csv) {
 const std::string kTinySweep = std::string(SHOTDYN_TEST_DATA_DIR) + "/sweeps/tiny.toml";
 
 TEST(Sweep, SameResultsWhateverTheJobsFailuresRecordedAndResumable) {
-  const fs::path j1 = TempDir("sweep-j1"), j2 = TempDir("sweep-j2");
-  const Result r1 = Shotdyn("sweep " + kTinySweep + " -j 1 -o " + j1.string());
+  const fs::path j1 = AbsentDir("sweep-j1"), j2 = AbsentDir("sweep-j2");
+  const ProgramResult r1 = RunProgram("sweep " + kTinySweep + " -j 1 -o " + j1.string());
   // Exit 3: two runs are meant to fail (20 solver steps); the others still run.
   ASSERT_EQ(r1.exit_code, 3) << r1.output;
-  const Result r2 = Shotdyn("sweep " + kTinySweep + " -j 2 -q -o " + j2.string());
+  const ProgramResult r2 = RunProgram("sweep " + kTinySweep + " -j 2 -q -o " + j2.string());
   ASSERT_EQ(r2.exit_code, 3) << r2.output;
   const std::string a = CsvWithoutWallTime(j1 / "sweep.csv");
   EXPECT_EQ(a, CsvWithoutWallTime(j2 / "sweep.csv")) << "every value but the wall time is the same at -j 1 and -j 2";
@@ -156,22 +123,22 @@ TEST(Sweep, SameResultsWhateverTheJobsFailuresRecordedAndResumable) {
   // Resume: complete runs are not rerun (their summary.json is left untouched), failed ones are.
   const auto stamp = fs::last_write_time(j1 / "run_0002" / "summary.json");
   fs::remove_all(j1 / "run_0003");  // as if interrupted before run 3 finished
-  const Result r3 = Shotdyn("sweep " + kTinySweep + " -j 2 -o " + j1.string());
+  const ProgramResult r3 = RunProgram("sweep " + kTinySweep + " -j 2 -o " + j1.string());
   ASSERT_EQ(r3.exit_code, 3) << r3.output;
   EXPECT_NE(r3.output.find("1 resumed"), std::string::npos) << r3.output;
   EXPECT_EQ(fs::last_write_time(j1 / "run_0002" / "summary.json"), stamp);
   EXPECT_EQ(CsvWithoutWallTime(j1 / "sweep.csv"), a);
 
   if (!HaveMatplotlib()) return;
-  const Result p = Shotdyn("plot " + j1.string());
+  const ProgramResult p = RunProgram("plot " + j1.string());
   ASSERT_EQ(p.exit_code, 0) << p.output;
   EXPECT_TRUE(fs::exists(j1 / "plots" / "sensitivity_part.projectile.material.E.png")) << p.output;
 }
 
 #ifdef SHOTDYN_MPIEXEC
 TEST(Sweep, UnderMpirunGivesTheSameCsv) {
-  const fs::path serial = TempDir("sweep-serial"), mpi = TempDir("sweep-mpi");
-  ASSERT_EQ(Shotdyn("sweep " + kTinySweep + " -j 1 -q -o " + serial.string()).exit_code, 3);
+  const fs::path serial = AbsentDir("sweep-serial"), mpi = AbsentDir("sweep-mpi");
+  ASSERT_EQ(RunProgram("sweep " + kTinySweep + " -j 1 -q -o " + serial.string()).exit_code, 3);
   // As root OpenMPI needs --allow-run-as-root; --oversubscribe lets 2 ranks share fewer cores.
   const std::string cmd = std::string(SHOTDYN_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " + SHOTDYN_PROGRAM +
                           " sweep " + kTinySweep + " -j 1 -q -o " + mpi.string() + " 2>&1";
@@ -185,8 +152,7 @@ TEST(Sweep, UnderMpirunGivesTheSameCsv) {
 #endif
 
 TEST(Sweep, BadSweepIsBadInputNamingTheKeyAndWritesNothing) {
-  const fs::path dir = TempDir("sweep-bad");
-  fs::create_directories(dir);
+  const fs::path dir = FreshDir("sweep-bad");
   const std::string base = std::string(SHOTDYN_SOURCE_DIR) + "/cases/rifled_30mm.toml";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"[[vary]]\nkey = \"part.shell.material.E\"\nvalues = [1e9]\n", "vary[0].key"},
@@ -195,7 +161,7 @@ TEST(Sweep, BadSweepIsBadInputNamingTheKeyAndWritesNothing) {
   for (const auto& [body, expect] : cases) {
     std::ofstream(dir / "s.toml") << "base = \"" << base << "\"\n" << body;
     const fs::path out = dir / "out";
-    const Result r = Shotdyn("sweep " + (dir / "s.toml").string() + " -o " + out.string());
+    const ProgramResult r = RunProgram("sweep " + (dir / "s.toml").string() + " -o " + out.string());
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("s.toml"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(expect), std::string::npos) << r.output;
@@ -205,25 +171,26 @@ TEST(Sweep, BadSweepIsBadInputNamingTheKeyAndWritesNothing) {
 
 TEST(Plot, RunFiguresAppear) {
   if (!HaveMatplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib (python3-matplotlib)";
-  const fs::path out = TempDir("plot-run");
-  ASSERT_EQ(Shotdyn("run " + kRifled + " -q -o " + out.string() + " --set 'output.snapshot_times=[1e-3, 2e-3]'").exit_code, 0);
-  const Result r = Shotdyn("plot " + out.string());
+  const fs::path out = AbsentDir("plot-run");
+  ASSERT_EQ(
+      RunProgram("run " + kRifled + " -q -o " + out.string() + " --set 'output.snapshot_times=[1e-3, 2e-3]'").exit_code,
+      0);
+  const ProgramResult r = RunProgram("plot " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* png : {"pitch_yaw.png", "bounce.png", "bounce_velocity.png", "angular_rates.png", "band_forces.png",
                           "spin.png", "orbit.png", "deformed_shape.png"})
     EXPECT_GT(fs::file_size(out / "plots" / png), 1000u) << png << "\n" << r.output;
-  EXPECT_EQ(Shotdyn("plot " + TempDir("plot-empty").string()).exit_code, 2);
+  EXPECT_EQ(RunProgram("plot " + AbsentDir("plot-empty").string()).exit_code, 2);
 }
 
 TEST(UserLoad, UnregisteredTypeIsBadInputListingTheRegistered) {
-  const fs::path dir = TempDir("user-load");
-  fs::create_directories(dir);
+  const fs::path dir = FreshDir("user-load");
   std::ofstream(dir / "u.toml") << "[run]\nt_end = 0.001\n[[part]]\nname = \"rod\"\nelements = 4\n"
                                    "[part.material]\nE = 2e11\nnu = 0.3\nrho = 7800.0\n"
                                    "[[part.section]]\nlength = 0.5\nouter_diameter = 0.01\n"
                                    "[[user_load]]\ntype = \"tip_spring\"\n[user_load.parameters]\nk = 1.0\nmode = \"y\"\n"
                                    "table = [1, 2]\n";
-  const Result r = Shotdyn("run " + (dir / "u.toml").string() + " -o " + (dir / "out").string());
+  const ProgramResult r = RunProgram("run " + (dir / "u.toml").string() + " -o " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("user_load[0].type"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("'tip_spring'"), std::string::npos) << r.output;
@@ -232,21 +199,20 @@ TEST(UserLoad, UnregisteredTypeIsBadInputListingTheRegistered) {
                                      "[part.material]\nE = 2e11\nnu = 0.3\nrho = 7800.0\n"
                                      "[[part.section]]\nlength = 0.5\nouter_diameter = 0.01\n"
                                      "[[user_load]]\ntype = \"x\"\nparameters = {k = true}\n";
-  const Result b = Shotdyn("run " + (dir / "bad.toml").string());
+  const ProgramResult b = RunProgram("run " + (dir / "bad.toml").string());
   EXPECT_EQ(b.exit_code, 2) << b.output;
   EXPECT_NE(b.output.find("user_load[0].parameters.k"), std::string::npos) << b.output;
 }
 
 TEST(Info, FreeFreeRodMatchesEulerBernoulliAndMassProperties) {
-  const fs::path dir = TempDir("info");
-  fs::create_directories(dir);
+  const fs::path dir = FreshDir("info");
   // A slender (L/D = 100) steel rod: 1 m, 10 mm, pinned at its rear node so that `info`
   // must drop the pin to report free–free modes.
   std::ofstream(dir / "rod.toml") << "[run]\nt_end = 0.01\n[[part]]\nname = \"rod\"\nelements = 40\nbase_x = 0.2\n"
                                      "[part.material]\nE = 2e11\nnu = 0.3\nrho = 7800.0\n"
                                      "[[part.section]]\nlength = 1.0\nouter_diameter = 0.01\n"
                                      "[[pin]]\nnode = 0\nmode = \"axis\"\n";
-  const Result r = Shotdyn("info " + (dir / "rod.toml").string() + " --json");
+  const ProgramResult r = RunProgram("info " + (dir / "rod.toml").string() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto doc = nlohmann::json::parse(r.output);
   const double pi = 3.141592653589793, d = 0.01, area = pi * d * d / 4, mass = 7800.0 * area * 1.0;
@@ -270,10 +236,11 @@ TEST(Info, FreeFreeRodMatchesEulerBernoulliAndMassProperties) {
   const double f2 = f1 * (7.85320 * 7.85320) / (4.73004 * 4.73004);
   EXPECT_NEAR(f[1].get<double>(), f2, 0.01 * f2) << r.output;
 
-  const Result text = Shotdyn("info " + (dir / "rod.toml").string());
+  const ProgramResult text = RunProgram("info " + (dir / "rod.toml").string());
   ASSERT_EQ(text.exit_code, 0);
   EXPECT_NE(text.output.find("critical whirl speed"), std::string::npos) << text.output;
-  EXPECT_EQ(Shotdyn("info " + (dir / "rod.toml").string() + " --set part.rod.elements=0").exit_code, 2);
+  EXPECT_EQ(RunProgram("info " + (dir / "rod.toml").string() + " --set part.rod.elements=0").exit_code, 2);
 }
 
 }  // namespace
+}  // namespace shotdyn::test

@@ -2,44 +2,17 @@
 // constraint multipliers before running (exit 2, one line naming the file, the solver and
 // why, nothing written), and runs the same rod pinned by penalties.
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "tests/apps/program_runner.h"
+
+namespace shotdyn::test {
 namespace {
-
-namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result RunShotdyn(const std::string& args) {
-  const std::string cmd = std::string(SHOTDYN_PROGRAM) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path Dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("shotdyn-solver-choice-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  return d;
-}
 
 // A short spinning bowed rod on two pins; `pin_method` "constraint" adds 2 × (3 + 2) = 10
 // multipliers (point pin: 3 components, axis pin: 2; each a λ and a μ).
@@ -79,10 +52,10 @@ class SolverChoice : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SolverChoice, OdeFormSolversRefuseMultipliersBeforeRunning) {
   const std::string solver = GetParam();
-  const fs::path dir = Dir(solver + "-constraint");
+  const fs::path dir = AbsentDir("solver-choice-" + solver + "-constraint");
   const fs::path file = WriteCase(dir, "constraint", solver);
   const fs::path out = dir / "out";
-  const Result r = RunShotdyn("run " + file.string() + " -o " + out.string() + " --quiet");
+  const ProgramResult r = RunProgram("run " + file.string() + " -o " + out.string() + " --quiet");
   const bool ode_form = solver == "cvode-klu" || solver == "arkode-dopri5";
   if (!ode_form) {
     EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -100,14 +73,13 @@ TEST_P(SolverChoice, OdeFormSolversRefuseMultipliersBeforeRunning) {
 
 TEST_P(SolverChoice, EverySolverRunsThePenaltyPinnedRod) {
   const std::string solver = GetParam();
-  const fs::path dir = Dir(solver + "-penalty");
+  const fs::path dir = AbsentDir("solver-choice-" + solver + "-penalty");
   const fs::path file = WriteCase(dir, "penalty", "ida-klu");
   const fs::path out = dir / "out";
   // --solver overrides the case's run.solver.
-  const Result r = RunShotdyn("run " + file.string() + " -o " + out.string() + " --quiet --solver " + solver);
+  const ProgramResult r = RunProgram("run " + file.string() + " -o " + out.string() + " --quiet --solver " + solver);
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  std::ifstream summary(out / "summary.json");
-  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  const std::string text = ReadText(out / "summary.json");
   EXPECT_NE(text.find("\"solver\": \"" + solver + "\""), std::string::npos) << text.substr(0, 400);
 }
 
@@ -121,3 +93,4 @@ INSTANTIATE_TEST_SUITE_P(AllSolvers, SolverChoice,
                          });
 
 }  // namespace
+}  // namespace shotdyn::test
