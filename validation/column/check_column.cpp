@@ -3,7 +3,8 @@
 // For P/Pcr = 0, 0.25, 0.5, 0.75 (and 0.9 in full mode): end load −P e_x on the last
 // node, state = exact compressed equilibrium (every node's x scaled by 1 − P/EA about
 // node 0, at rest), static residual checked, first bending frequency from the
-// linearisation (harness LowNaturalFrequenciesHz), ratio to P = 0 on the same mesh.
+// linearisation (models/analysis/modal.h NaturalFrequenciesHz), ratio to P = 0 on the
+// same mesh, against the analytic sqrt(1 - P/Pcr).
 // Writes column.csv (P/Pcr, P, f1, ratio, analytic ratio, residual/P).
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "models/analysis/modal.h"
 #include "validation/common/harness.h"
 
 using namespace shotdyn;
@@ -68,7 +70,7 @@ Point Evaluate(const CaseSpec& base, double load_ratio, double pcr, double ea) {
   pt.ratio_load = load_ratio;
   pt.residual_rel = worst / std::max(p, pcr);  // relative to P (to Pcr for P = 0); moments per unit length
   // Rigid spin about the axis is free (~0 Hz, below 1 Hz); 1e-6 merges the y/z pair.
-  const std::vector<double> f = DistinctFrequencies(LowNaturalFrequenciesHz(model, y, yp, 1.0), 1e-6);
+  const std::vector<double> f = DistinctFrequencies(NaturalFrequenciesHz(model, y, yp, 1.0), 1e-6);
   pt.f1_hz = f.empty() ? std::nan("") : f[0];
   return pt;
 }

@@ -1,14 +1,14 @@
 #pragma once
 // Validation harness: load a validation case, run it through the library (model,
-// IDA solver, recorder) in memory, linearise a model for its natural
-// frequencies, and report pass/fail lines. Used by every validation/<case>/check_*.cpp.
+// IDA solver, recorder) in memory, and report pass/fail lines. Used by every
+// validation/<case>/check_*.cpp. Checks that need natural frequencies take them from the
+// library's modal analysis (models/analysis/modal.h, as `shotdyn info` does) and compare
+// them with their own analytic references.
 
 #include <functional>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "lib/io/case_spec.h"
 #include "lib/solve/solver.h"
@@ -36,24 +36,6 @@ SolverSummary Simulate(const CaseSpec& spec, const ShotModel& model, double inte
 
 /// Runs `jobs` on up to `threads` threads (each job builds its own model and solver).
 void RunParallel(std::vector<std::function<void()>> jobs, int threads = 2);
-
-/// Natural frequencies [Hz] (sorted, ascending, > `min_hz`) of the model linearised
-/// about state (y, yp), with pinned components eliminated. Dense: small models only.
-[[nodiscard]] std::vector<double> NaturalFrequenciesHz(const ShotModel& model, std::span<const double> y,
-                                                       std::span<const double> yp, double min_hz = 1e-3);
-
-/// As NaturalFrequenciesHz, but by shift-invert about a real shift σ = 2π shift_hz:
-/// eigenvalues μ = 1/(s − σ) of −(B + σA)⁻¹A, so the lowest modes are the largest
-/// eigenvalues and keep full relative accuracy. NaturalFrequenciesHz works on −A⁻¹B,
-/// whose norm is set by the stiffest (rotary-inertia, ~1e5-1e6 Hz) modes; its lowest
-/// frequencies then carry absolute errors ~1e-3 Hz (the y/z pairs split by up to 3e-4
-/// relative). Use this one for convergence studies of the low modes.
-[[nodiscard]] std::vector<double> LowNaturalFrequenciesHz(const ShotModel& model, std::span<const double> y,
-                                                          std::span<const double> yp, double min_hz = 1e-3,
-                                                          double shift_hz = 1.0);
-
-/// Collapses frequencies that agree within rel_tol (the y and z planes of a round rod).
-[[nodiscard]] std::vector<double> DistinctFrequencies(const std::vector<double>& f, double rel_tol = 1e-6);
 
 /// Prints a PASS/FAIL line and records the outcome.
 class Report {

@@ -1,8 +1,9 @@
 // V2 modal check. See modal.toml for what it shows.
 //
 // The model is linearised at its initial state (at rest, straight, stress-free) with
-// the harness's LowNaturalFrequenciesHz (NaturalFrequenciesHz by shift-invert, for full
-// accuracy on the low modes); the y/z pairs of the round rod are merged.
+// the library's NaturalFrequenciesHz (models/analysis/modal.h: dense, by shift-invert, for
+// full accuracy on the low modes); the y/z pairs of the round rod are merged. The
+// references below are the continuum formulas, computed here independently of the model.
 // Rigid-body and quaternion-norm modes are ~0 Hz and fall below min_hz; axial and
 // torsion modes are above 1.5 kHz, so the three lowest distinct frequencies above
 // min_hz are the first three bending modes.
@@ -15,6 +16,7 @@
 #include <mutex>
 #include <numbers>
 
+#include "models/analysis/modal.h"
 #include "validation/common/harness.h"
 
 using namespace shotdyn;
@@ -69,11 +71,11 @@ std::vector<double> BendingHz(const CaseSpec& c) {
   const ShotModel model(c);
   std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size());
   model.InitialState(0.0, y, yp);
-  // Shift-invert (harness LowNaturalFrequenciesHz): the plain NaturalFrequenciesHz loses
-  // ~1e-5-3e-4 relative accuracy on these low modes (its y/z pairs split by that much),
-  // which would hide the discretisation error of fine meshes. The y and z planes then
-  // agree to ~1e-10; 1e-6 merges them and is far below the 1.8x spacing of the modes.
-  std::vector<double> f = DistinctFrequencies(LowNaturalFrequenciesHz(model, y, yp, kMinHz), 1e-6);
+  // Shift-invert (NaturalFrequenciesHz): the plain eigenvalues of −A⁻¹B lose ~1e-5-3e-4
+  // relative accuracy on these low modes (their y/z pairs split by that much), which would
+  // hide the discretisation error of fine meshes. The y and z planes then agree to ~1e-10;
+  // 1e-6 merges them and is far below the 1.8x spacing of the modes.
+  std::vector<double> f = DistinctFrequencies(NaturalFrequenciesHz(model, y, yp, kMinHz), 1e-6);
   if (f.size() > 3) f.resize(3);
   return f;
 }
