@@ -37,6 +37,25 @@ SolverSummary Simulate(const CaseSpec& spec, const ShotModel& model, double inte
 /// Runs `jobs` on up to `threads` threads (each job builds its own model and solver).
 void RunParallel(std::vector<std::function<void()>> jobs, int threads = 2);
 
+/// Where the peak of a sweep lies: samples ordered by x, the vertex of the parabola through
+/// the sample of largest y and its two neighbours (that sample's x when it is the first or the
+/// last, or when the three do not curve downwards). E.g. the speed of a whirl resonance,
+/// ParabolicPeak(runs, &Run::speed_hz, &Run::max_amp_m).
+template <typename Sample, typename X, typename Y>
+[[nodiscard]] double ParabolicPeak(const std::vector<Sample>& samples, X x, Y y) {
+  const auto x_of = [&](size_t i) -> double { return std::invoke(x, samples[i]); };
+  const auto y_of = [&](size_t i) -> double { return std::invoke(y, samples[i]); };
+  size_t k = 0;
+  for (size_t i = 1; i < samples.size(); ++i)
+    if (y_of(i) > y_of(k)) k = i;
+  if (k == 0 || k + 1 == samples.size()) return x_of(k);
+  const double x0 = x_of(k - 1), x1 = x_of(k), x2 = x_of(k + 1);
+  const double y0 = y_of(k - 1), y1 = y_of(k), y2 = y_of(k + 1);
+  const double d0 = (y1 - y0) / (x1 - x0), d1 = (y2 - y1) / (x2 - x1), a = (d1 - d0) / (x2 - x0);
+  if (a >= 0) return x1;
+  return 0.5 * (x0 + x1) - d0 / (2 * a);
+}
+
 /// Prints a PASS/FAIL line and records the outcome.
 class Report {
  public:

@@ -80,19 +80,8 @@ RunOut RunOne(CaseSpec c, double speed_hz) {
   return r;
 }
 
-/// Speed of the peak: vertex of the parabola through the largest sample and its neighbours
-/// (as validation/whirl).
-double PeakSpeed(const std::vector<RunOut>& runs) {
-  size_t k = 0;
-  for (size_t i = 1; i < runs.size(); ++i)
-    if (runs[i].max_amp_m > runs[k].max_amp_m) k = i;
-  if (k == 0 || k + 1 == runs.size()) return runs[k].speed_hz;
-  const double x0 = runs[k - 1].speed_hz, x1 = runs[k].speed_hz, x2 = runs[k + 1].speed_hz;
-  const double y0 = runs[k - 1].max_amp_m, y1 = runs[k].max_amp_m, y2 = runs[k + 1].max_amp_m;
-  const double d0 = (y1 - y0) / (x1 - x0), d1 = (y2 - y1) / (x2 - x1), a = (d1 - d0) / (x2 - x0);
-  if (a >= 0) return x1;
-  return 0.5 * (x0 + x1) - d0 / (2 * a);
-}
+/// Speed of the amplitude peak over a sweep of speeds.
+double PeakSpeed(const std::vector<RunOut>& runs) { return ParabolicPeak(runs, &RunOut::speed_hz, &RunOut::max_amp_m); }
 
 }  // namespace
 
