@@ -7,7 +7,7 @@
 
 #include <chrono>
 
-#include "solvers/ida/sundials_handles.h"
+#include "solvers/common/sundials_handles.h"
 
 namespace shotdyn::timed_linear_solver {
 

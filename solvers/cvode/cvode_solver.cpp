@@ -14,7 +14,7 @@
 
 #include "solvers/common/ode_callbacks.h"
 #include "solvers/common/solver_support.h"
-#include "solvers/ida/sundials_handles.h"
+#include "solvers/common/sundials_handles.h"
 
 namespace shotdyn {
 namespace {

@@ -19,8 +19,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "solvers/common/sundials_handles.h"
 #include "solvers/common/timed_linear_solver.h"
-#include "solvers/ida/sundials_handles.h"
 
 namespace shotdyn {
 namespace {
@@ -29,6 +29,11 @@ namespace {
 // N_Vector data is viewed as double: both need the types to agree exactly.
 static_assert(std::is_same_v<sunindextype, CscPattern::Index>, "sunindextype must be 64-bit (see NOTES.md)");
 static_assert(std::is_same_v<sunrealtype, double>, "SUNDIALS must be built in double precision");
+
+struct IdaMemoryDeleter {
+  void operator()(void* memory) const noexcept { IDAFree(&memory); }
+};
+using IdaMemory = sundials::UniqueHandle<void*, IdaMemoryDeleter>;
 
 // Multipliers have no common unit and are algebraic: IDASetSuppressAlg leaves them
 // out of the local error test, but IDA's Newton convergence test and IDACalcIC
@@ -401,7 +406,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   sundials::LinearSolver linear_solver;
   timed_linear_solver::Timings linear_timings;  // factorisation and solve times of linear_solver
   sundials::LinearSolver timed_solver;  // wraps linear_solver; released before it
-  sundials::IdaMemory ida;
+  IdaMemory ida;
 
   const auto StopMessage = [&](TerminationReason reason, double t) {
     return (reason == TerminationReason::kWallClockLimit
@@ -435,7 +440,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     std::copy(y0.begin(), y0.end(), View(y.Get(), size).begin());
     std::copy(yp0.begin(), yp0.end(), View(yp.Get(), size).begin());
 
-    ida = CheckCreated(sundials::IdaMemory(IDACreate(context.Get())), "IDACreate");
+    ida = CheckCreated(IdaMemory(IDACreate(context.Get())), "IDACreate");
     Check(IDASetErrHandlerFn(ida.Get(), ErrorHandlerCallback, &data), "IDASetErrHandlerFn");
     Check(IDAInit(ida.Get(), ResidualCallback, t0, y.Get(), yp.Get()), "IDAInit");
     Check(IDASetUserData(ida.Get(), &data), "IDASetUserData");

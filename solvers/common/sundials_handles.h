@@ -1,11 +1,12 @@
 #pragma once
-// Move-only owners of the SUNDIALS C handles used by the IDA integrators.
-// Private to solvers/: no header outside this folder includes it.
+// Move-only owners of the SUNDIALS C handles every SUNDIALS-based solver uses (context,
+// vectors, matrices, linear solvers). The integrator memory blocks (IDA, CVODE, ERKStep)
+// get their owners in their solver's .cpp, from UniqueHandle.
+// Private to solvers/: no header outside it includes this one.
 //
 // The factory functions throw SundialsError when SUNDIALS cannot create the
 // object; the solver turns that into TerminationReason::kSetupFailure.
 
-#include <ida/ida.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
@@ -65,15 +66,11 @@ struct MatrixDeleter {
 struct LinearSolverDeleter {
   void operator()(SUNLinearSolver solver) const noexcept { SUNLinSolFree(solver); }
 };
-struct IdaMemoryDeleter {
-  void operator()(void* memory) const noexcept { IDAFree(&memory); }
-};
 
 using Context = UniqueHandle<SUNContext, ContextDeleter>;
 using Vector = UniqueHandle<N_Vector, VectorDeleter>;
 using Matrix = UniqueHandle<SUNMatrix, MatrixDeleter>;
 using LinearSolver = UniqueHandle<SUNLinearSolver, LinearSolverDeleter>;
-using IdaMemory = UniqueHandle<void*, IdaMemoryDeleter>;
 
 /// Throws SundialsError naming `call` unless `flag` is 0 (SUNDIALS' success).
 inline void Check(int flag, const char* call) {
