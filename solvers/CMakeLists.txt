@@ -4,6 +4,7 @@ add_library(shotdyn_solvers
   solver_factory.cpp
   ida/ida_solver.cpp
   common/solver_support.cpp
+  common/sundials_support.cpp
   cvode/cvode_solver.cpp
   arkode/arkode_solver.cpp
   genalpha/genalpha_solver.cpp

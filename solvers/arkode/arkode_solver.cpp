@@ -4,24 +4,19 @@
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
 
-#include <algorithm>
-#include <cstdlib>
-#include <stdexcept>
-#include <type_traits>
-#include <vector>
+#include <string>
 
 #include "solvers/common/ode_callbacks.h"
 #include "solvers/common/solver_support.h"
 #include "solvers/common/sundials_handles.h"
+#include "solvers/common/sundials_support.h"
 
 namespace shotdyn {
 namespace {
 
-static_assert(std::is_same_v<sunrealtype, double>, "SUNDIALS must be built in double precision");
-
 using ode_callbacks::CallbackData;
-using ode_callbacks::ConstView;
-using ode_callbacks::View;
+using sundials::ConstView;
+using sundials::View;
 using solver_support::FormatDouble;
 
 struct ErkStepMemoryDeleter {
@@ -32,12 +27,7 @@ using ErkStepMemory = sundials::UniqueHandle<void*, ErkStepMemoryDeleter>;
 // Dormand–Prince 5(4): the solution is propagated with the 5th-order weights.
 constexpr int kMethodOrder = 5;
 
-std::string FlagName(int flag) {
-  char* name = ERKStepGetReturnFlagName(flag);  // malloc'd by SUNDIALS
-  std::string result = name != nullptr ? name : ("flag " + std::to_string(flag));
-  std::free(name);
-  return result;
-}
+std::string FlagName(int flag) { return sundials::FlagName(ERKStepGetReturnFlagName, flag); }
 
 TerminationReason ReasonFor(int flag) {
   switch (flag) {
@@ -103,12 +93,9 @@ SolverSummary ArkodeSolver::Solve(const DaeSystem& system, double t0, std::span<
   ErkStepMemory erk;
 
   const auto finish = [&](TerminationReason reason, const std::string& what) {
-    summary.reason = reason;
     if (erk) CollectStatistics(erk.Get(), summary);
-    const bool failed = reason != TerminationReason::kSuccess && reason != TerminationReason::kStoppedByObserver;
-    const std::string details = failed ? ode_callbacks::Diagnostics(data) : std::string();
-    summary.message = Name() + ": " + what + (details.empty() ? "" : " (" + details + ")");
-    summary.wall_time_s = limits.ElapsedSeconds();
+    const std::string details = solver_support::IsFailure(reason) ? data.diagnostics.Text() : std::string();
+    solver_support::FinishSummary(summary, reason, what, details, limits.ElapsedSeconds());
     return summary;
   };
 
@@ -116,20 +103,17 @@ SolverSummary ArkodeSolver::Solve(const DaeSystem& system, double t0, std::span<
     using sundials::Check;
     using sundials::CheckCreated;
     context = sundials::MakeContext();
-    y = sundials::MakeSerialVector(n, context);
+    y = sundials::MakeSerialVector(y0, context);
     yp = sundials::MakeSerialVector(n, context);
-    std::copy(y0.begin(), y0.end(), View(y.Get(), size).begin());
 
     erk = CheckCreated(ErkStepMemory(ERKStepCreate(ode_callbacks::RhsCallback, t0, y.Get(), context.Get())),
                        "ERKStepCreate");
-    Check(ERKStepSetErrHandlerFn(erk.Get(), ode_callbacks::ErrorHandlerCallback<ARK_WARNING>, &data),
+    Check(ERKStepSetErrHandlerFn(erk.Get(), sundials::ErrorHandlerCallback<ARK_WARNING>, &data.diagnostics),
           "ERKStepSetErrHandlerFn");
     Check(ERKStepSetUserData(erk.Get(), &data), "ERKStepSetUserData");
     Check(ERKStepSetTableNum(erk.Get(), ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
 
-    const sundials::Vector atol = sundials::MakeSerialVector(n, context);
-    const std::vector<double> atol_values = solver_support::AbsoluteTolerances(system, options_, 1.0);
-    std::copy(atol_values.begin(), atol_values.end(), View(atol.Get(), size).begin());
+    const sundials::Vector atol = sundials::MakeToleranceVector(system, options_, 1.0, context);
     Check(ERKStepSVtolerances(erk.Get(), options_.rtol, atol.Get()), "ERKStepSVtolerances");  // ARKODE keeps a copy
 
     if (options_.initial_step_s > 0.0) Check(ERKStepSetInitStep(erk.Get(), options_.initial_step_s), "ERKStepSetInitStep");
@@ -143,7 +127,7 @@ SolverSummary ArkodeSolver::Solve(const DaeSystem& system, double t0, std::span<
   if (ode.Rhs(t0, ConstView(y.Get(), size), View(yp.Get(), size)) != EvalStatus::kOk)
     return finish(TerminationReason::kResidualFailure, "the right-hand side failed at t0 = " + FormatDouble(t0) + " s");
   if (!observer(t0, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
-    return finish(TerminationReason::kStoppedByObserver, "stopped by the observer at t = " + FormatDouble(t0) + " s");
+    return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t0));
 
   for (const double t_out : output_times) {
     if (const int flag = ERKStepSetStopTime(erk.Get(), t_out); flag != ARK_SUCCESS)
@@ -155,9 +139,7 @@ SolverSummary ArkodeSolver::Solve(const DaeSystem& system, double t0, std::span<
       long steps = 0;
       ERKStepGetNumSteps(erk.Get(), &steps);
       if (steps >= options_.max_steps)
-        return finish(TerminationReason::kTooMuchWork, "the budget of " + std::to_string(options_.max_steps) +
-                                                           " steps was used up at t = " +
-                                                           FormatDouble(summary.t_reached_s) + " s");
+        return finish(TerminationReason::kTooMuchWork, solver_support::StepBudgetMessage(options_, summary.t_reached_s));
       sunrealtype t_returned = summary.t_reached_s;
       const int flag = ERKStepEvolve(erk.Get(), t_out, y.Get(), &t_returned, ARK_ONE_STEP);
       if (flag < 0)
@@ -170,9 +152,9 @@ SolverSummary ArkodeSolver::Solve(const DaeSystem& system, double t0, std::span<
     if (const int flag = ERKStepGetDky(erk.Get(), t_out, 1, yp.Get()); flag != ARK_SUCCESS)
       return finish(TerminationReason::kSetupFailure, "ERKStepGetDky returned " + FlagName(flag));
     if (!observer(t_out, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
-      return finish(TerminationReason::kStoppedByObserver, "stopped by the observer at t = " + FormatDouble(t_out) + " s");
+      return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t_out));
   }
-  return finish(TerminationReason::kSuccess, "reached t = " + FormatDouble(summary.t_reached_s) + " s");
+  return finish(TerminationReason::kSuccess, solver_support::ReachedMessage(summary.t_reached_s));
 }
 
 }  // namespace shotdyn

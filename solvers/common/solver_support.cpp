@@ -111,6 +111,30 @@ std::string LimitMessage(TerminationReason reason, const SolverOptions& options,
   return "interrupted at t = " + FormatDouble(t) + " s";
 }
 
+std::string StepBudgetMessage(const SolverOptions& options, double t) {
+  return "the budget of " + std::to_string(options.max_steps) + " steps was used up at t = " + FormatDouble(t) + " s";
+}
+
+std::string ObserverStopMessage(double t) { return "stopped by the observer at t = " + FormatDouble(t) + " s"; }
+
+std::string ReachedMessage(double t) { return "reached t = " + FormatDouble(t) + " s"; }
+
+bool IsFailure(TerminationReason reason) {
+  return reason != TerminationReason::kSuccess && reason != TerminationReason::kStoppedByObserver;
+}
+
+void FinishSummary(SolverSummary& summary, TerminationReason reason, const std::string& what,
+                   const std::string& details, double wall_time_s) {
+  summary.reason = reason;
+  summary.message = summary.solver + ": " + what + (details.empty() ? "" : " (" + details + ")");
+  summary.wall_time_s = wall_time_s;
+}
+
+std::ptrdiff_t FirstNonFinite(std::span<const double> values) {
+  const auto it = std::find_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); });
+  return it == values.end() ? -1 : it - values.begin();
+}
+
 std::string OdeFormRefusal(const DaeSystem& system, const std::string& solver) {
   const auto& kinds = system.Kinds();
   const auto algebraic = std::count(kinds.begin(), kinds.end(), ComponentKind::kMultiplier);

@@ -1,6 +1,7 @@
 #pragma once
 // Pieces every integrator in solvers/ shares: option and input validation, per-kind
-// absolute tolerances, the wall-clock / interrupt check, and the ODE form
+// absolute tolerances, the wall-clock / interrupt check, timers, the summary's closing
+// message, and the ODE form
 //
 //   y' = f(t, y) = −F(t, y, 0) / D,   ∂f/∂y = −D⁻¹ ∂F/∂y,
 //
@@ -8,6 +9,7 @@
 // Private to solvers/ (no SUNDIALS types here, so it could be public, but nothing outside needs it).
 
 #include <chrono>
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
@@ -24,8 +26,8 @@ namespace shotdyn::solver_support {
 void RequirePositive(double value, const char* name);
 void RequireNonNegative(double value, const char* name);
 
-/// Checks the options every solver reads: tolerances, max_order in 1..5, max_steps, steps,
-/// the wall-clock budget. Throws std::invalid_argument.
+/// Checks the options every solver reads: tolerances, max_order in 1..5, klu_ordering in
+/// 0..2, max_steps, steps, the wall-clock budget. Throws std::invalid_argument.
 void ValidateCommonOptions(const SolverOptions& options);
 
 /// Throws std::invalid_argument on inconsistent sizes or output times that are empty,
@@ -53,6 +55,38 @@ class RunLimits {
 
 /// Message of a stop for `reason` (wall clock, interrupt) at time t.
 [[nodiscard]] std::string LimitMessage(TerminationReason reason, const SolverOptions& options, double t);
+
+/// "the budget of N steps was used up at t = ... s" (SolverOptions::max_steps spent).
+[[nodiscard]] std::string StepBudgetMessage(const SolverOptions& options, double t);
+/// "stopped by the observer at t = ... s".
+[[nodiscard]] std::string ObserverStopMessage(double t);
+/// "reached t = ... s".
+[[nodiscard]] std::string ReachedMessage(double t);
+
+/// True unless the run succeeded or its observer stopped it: the reasons after which a
+/// solver appends what it knows of the trouble to the summary's message.
+[[nodiscard]] bool IsFailure(TerminationReason reason);
+
+/// Closes `summary` (its `solver` already set): reason, message "<solver>: <what>", followed
+/// by " (<details>)" when `details` is not empty, and the wall time.
+void FinishSummary(SolverSummary& summary, TerminationReason reason, const std::string& what,
+                   const std::string& details, double wall_time_s);
+
+/// Adds the time from its construction to its destruction to `total` [s].
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// Index of the first NaN or Inf in `values`, −1 when all are finite.
+[[nodiscard]] std::ptrdiff_t FirstNonFinite(std::span<const double> values);
 
 /// Why an ODE-form integrator named `solver` cannot take `system`; empty when it can.
 [[nodiscard]] std::string OdeFormRefusal(const DaeSystem& system, const std::string& solver);

@@ -3,28 +3,20 @@
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
-#include <sunlinsol/sunlinsol_klu.h>
-#include <sunmatrix/sunmatrix_sparse.h>
 
-#include <algorithm>
-#include <cstdlib>
-#include <stdexcept>
-#include <type_traits>
-#include <vector>
+#include <string>
 
 #include "solvers/common/ode_callbacks.h"
 #include "solvers/common/solver_support.h"
 #include "solvers/common/sundials_handles.h"
+#include "solvers/common/sundials_support.h"
 
 namespace shotdyn {
 namespace {
 
-static_assert(std::is_same_v<sunindextype, CscPattern::Index>, "sunindextype must be 64-bit (see NOTES.md)");
-static_assert(std::is_same_v<sunrealtype, double>, "SUNDIALS must be built in double precision");
-
 using ode_callbacks::CallbackData;
-using ode_callbacks::ConstView;
-using ode_callbacks::View;
+using sundials::ConstView;
+using sundials::View;
 using solver_support::FormatDouble;
 
 struct CvodeMemoryDeleter {
@@ -32,12 +24,7 @@ struct CvodeMemoryDeleter {
 };
 using CvodeMemory = sundials::UniqueHandle<void*, CvodeMemoryDeleter>;
 
-std::string FlagName(int flag) {
-  char* name = CVodeGetReturnFlagName(flag);  // malloc'd by SUNDIALS
-  std::string result = name != nullptr ? name : ("flag " + std::to_string(flag));
-  std::free(name);
-  return result;
-}
+std::string FlagName(int flag) { return sundials::FlagName(CVodeGetReturnFlagName, flag); }
 
 TerminationReason ReasonFor(int flag) {
   switch (flag) {
@@ -112,12 +99,9 @@ SolverSummary CvodeSolver::Solve(const DaeSystem& system, double t0, std::span<c
   CvodeMemory cvode;
 
   const auto finish = [&](TerminationReason reason, const std::string& what) {
-    summary.reason = reason;
     if (cvode) CollectStatistics(cvode.Get(), summary);
-    const bool failed = reason != TerminationReason::kSuccess && reason != TerminationReason::kStoppedByObserver;
-    const std::string details = failed ? ode_callbacks::Diagnostics(data) : std::string();
-    summary.message = Name() + ": " + what + (details.empty() ? "" : " (" + details + ")");
-    summary.wall_time_s = limits.ElapsedSeconds();
+    const std::string details = solver_support::IsFailure(reason) ? data.diagnostics.Text() : std::string();
+    solver_support::FinishSummary(summary, reason, what, details, limits.ElapsedSeconds());
     return summary;
   };
 
@@ -125,29 +109,20 @@ SolverSummary CvodeSolver::Solve(const DaeSystem& system, double t0, std::span<c
     using sundials::Check;
     using sundials::CheckCreated;
     context = sundials::MakeContext();
-    y = sundials::MakeSerialVector(n, context);
+    y = sundials::MakeSerialVector(y0, context);
     yp = sundials::MakeSerialVector(n, context);
-    std::copy(y0.begin(), y0.end(), View(y.Get(), size).begin());
 
     cvode = CheckCreated(CvodeMemory(CVodeCreate(CV_BDF, context.Get())), "CVodeCreate");
-    Check(CVodeSetErrHandlerFn(cvode.Get(), ode_callbacks::ErrorHandlerCallback<CV_WARNING>, &data),
+    Check(CVodeSetErrHandlerFn(cvode.Get(), sundials::ErrorHandlerCallback<CV_WARNING>, &data.diagnostics),
           "CVodeSetErrHandlerFn");
     Check(CVodeInit(cvode.Get(), ode_callbacks::RhsCallback, t0, y.Get()), "CVodeInit");
     Check(CVodeSetUserData(cvode.Get(), &data), "CVodeSetUserData");
 
-    const sundials::Vector atol = sundials::MakeSerialVector(n, context);
-    const std::vector<double> atol_values = solver_support::AbsoluteTolerances(system, options_, 1.0);
-    std::copy(atol_values.begin(), atol_values.end(), View(atol.Get(), size).begin());
+    const sundials::Vector atol = sundials::MakeToleranceVector(system, options_, 1.0, context);
     Check(CVodeSVtolerances(cvode.Get(), options_.rtol, atol.Get()), "CVodeSVtolerances");  // CVODE keeps a copy
 
-    matrix = CheckCreated(sundials::Matrix(SUNSparseMatrix(n, n, pattern.NonZeros(), CSC_MAT, context.Get())),
-                          "SUNSparseMatrix");
-    std::copy(pattern.ColumnPointers().begin(), pattern.ColumnPointers().end(),
-              SUNSparseMatrix_IndexPointers(matrix.Get()));
-    std::copy(pattern.RowIndices().begin(), pattern.RowIndices().end(), SUNSparseMatrix_IndexValues(matrix.Get()));
-    linear_solver = CheckCreated(sundials::LinearSolver(SUNLinSol_KLU(y.Get(), matrix.Get(), context.Get())),
-                                 "SUNLinSol_KLU");
-    Check(SUNLinSol_KLUSetOrdering(linear_solver.Get(), options_.klu_ordering), "SUNLinSol_KLUSetOrdering");
+    matrix = sundials::MakeSparseMatrix(pattern, context);
+    linear_solver = sundials::MakeKluSolver(y.Get(), matrix, options_.klu_ordering, context);
     Check(CVodeSetLinearSolver(cvode.Get(), linear_solver.Get(), matrix.Get()), "CVodeSetLinearSolver");
     Check(CVodeSetJacFn(cvode.Get(), ode_callbacks::JacobianCallback), "CVodeSetJacFn");
 
@@ -164,7 +139,7 @@ SolverSummary CvodeSolver::Solve(const DaeSystem& system, double t0, std::span<c
   if (ode.Rhs(t0, ConstView(y.Get(), size), View(yp.Get(), size)) != EvalStatus::kOk)
     return finish(TerminationReason::kResidualFailure, "the right-hand side failed at t0 = " + FormatDouble(t0) + " s");
   if (!observer(t0, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
-    return finish(TerminationReason::kStoppedByObserver, "stopped by the observer at t = " + FormatDouble(t0) + " s");
+    return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t0));
 
   for (const double t_out : output_times) {
     // Never step past an output: models need not be defined beyond the last one.
@@ -178,9 +153,7 @@ SolverSummary CvodeSolver::Solve(const DaeSystem& system, double t0, std::span<c
       long steps = 0;
       CVodeGetNumSteps(cvode.Get(), &steps);
       if (steps >= options_.max_steps)
-        return finish(TerminationReason::kTooMuchWork, "the budget of " + std::to_string(options_.max_steps) +
-                                                           " steps was used up at t = " +
-                                                           FormatDouble(summary.t_reached_s) + " s");
+        return finish(TerminationReason::kTooMuchWork, solver_support::StepBudgetMessage(options_, summary.t_reached_s));
       sunrealtype t_returned = summary.t_reached_s;
       const int flag = CVode(cvode.Get(), t_out, y.Get(), &t_returned, CV_ONE_STEP);
       if (flag < 0)
@@ -192,9 +165,9 @@ SolverSummary CvodeSolver::Solve(const DaeSystem& system, double t0, std::span<c
     if (const int flag = CVodeGetDky(cvode.Get(), t_out, 1, yp.Get()); flag != CV_SUCCESS)
       return finish(TerminationReason::kSetupFailure, "CVodeGetDky returned " + FlagName(flag));
     if (!observer(t_out, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
-      return finish(TerminationReason::kStoppedByObserver, "stopped by the observer at t = " + FormatDouble(t_out) + " s");
+      return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t_out));
   }
-  return finish(TerminationReason::kSuccess, "reached t = " + FormatDouble(summary.t_reached_s) + " s");
+  return finish(TerminationReason::kSuccess, solver_support::ReachedMessage(summary.t_reached_s));
 }
 
 }  // namespace shotdyn

@@ -1,28 +1,24 @@
 #include "solvers/genalpha/genalpha_solver.h"
 
 #include <nvector/nvector_serial.h>
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <memory>
 #include <stdexcept>
-#include <type_traits>
 #include <vector>
 
 #include "solvers/common/solver_support.h"
 #include "solvers/common/sundials_handles.h"
+#include "solvers/common/sundials_support.h"
 
 namespace shotdyn {
 namespace {
 
-static_assert(std::is_same_v<sunindextype, CscPattern::Index>, "sunindextype must be 64-bit (see NOTES.md)");
-static_assert(std::is_same_v<sunrealtype, double>, "SUNDIALS must be built in double precision");
-
 using solver_support::FormatDouble;
+using solver_support::ScopedTimer;
 
 // As in IdaSolver: multipliers have no common unit; a large atol keeps the Newton
 // convergence test driven by the differential components.
@@ -77,19 +73,6 @@ double WrmsNorm(std::span<const double> v, std::span<const double> weights, doub
   return std::sqrt(sum / static_cast<double>(v.size()));
 }
 
-/// Adds the time from construction to destruction to `total`.
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
-  ScopedTimer(const ScopedTimer&) = delete;
-  ScopedTimer& operator=(const ScopedTimer&) = delete;
-
- private:
-  double& total_;
-  std::chrono::steady_clock::time_point start_;
-};
-
 bool AllFinite(std::span<const double> values) {
   return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
 }
@@ -98,20 +81,13 @@ bool AllFinite(std::span<const double> values) {
 class KluSystem {
  public:
   KluSystem(const CscPattern& pattern, const sundials::Context& context, int ordering) {
-    using sundials::CheckCreated;
     const sunindextype n = pattern.Rows();
     rhs_ = sundials::MakeSerialVector(n, context);
     solution_ = sundials::MakeSerialVector(n, context);
-    matrix_ = CheckCreated(sundials::Matrix(SUNSparseMatrix(n, n, pattern.NonZeros(), CSC_MAT, context.Get())),
-                           "SUNSparseMatrix");
-    // Written once: nothing here zeroes the matrix, and KLU's symbolic analysis on the
-    // first factorisation is reused by every later one.
-    std::copy(pattern.ColumnPointers().begin(), pattern.ColumnPointers().end(),
-              SUNSparseMatrix_IndexPointers(matrix_.Get()));
-    std::copy(pattern.RowIndices().begin(), pattern.RowIndices().end(), SUNSparseMatrix_IndexValues(matrix_.Get()));
-    solver_ = CheckCreated(sundials::LinearSolver(SUNLinSol_KLU(rhs_.Get(), matrix_.Get(), context.Get())),
-                           "SUNLinSol_KLU");
-    sundials::Check(SUNLinSol_KLUSetOrdering(solver_.Get(), ordering), "SUNLinSol_KLUSetOrdering");
+    // The pattern is written once: nothing here zeroes the matrix, and KLU's symbolic
+    // analysis on the first factorisation is reused by every later one.
+    matrix_ = sundials::MakeSparseMatrix(pattern, context);
+    solver_ = sundials::MakeKluSolver(rhs_.Get(), matrix_, ordering, context);
     sundials::Check(SUNLinSolInitialize(solver_.Get()), "SUNLinSolInitialize");
     size_ = static_cast<size_t>(n);
     nnz_ = static_cast<size_t>(pattern.NonZeros());
@@ -195,10 +171,9 @@ SolverSummary GenAlphaSolver::Solve(const DaeSystem& system, double t0, std::spa
   std::string failure_detail;
 
   const auto finish = [&](TerminationReason reason, const std::string& what) {
-    summary.reason = reason;
-    const bool failed = reason != TerminationReason::kSuccess && reason != TerminationReason::kStoppedByObserver;
-    summary.message = Name() + ": " + what + (failed && !failure_detail.empty() ? " (" + failure_detail + ")" : "");
-    summary.wall_time_s = limits.ElapsedSeconds();
+    solver_support::FinishSummary(summary, reason, what,
+                                  solver_support::IsFailure(reason) ? failure_detail : std::string(),
+                                  limits.ElapsedSeconds());
     return summary;
   };
 
@@ -306,7 +281,7 @@ SolverSummary GenAlphaSolver::Solve(const DaeSystem& system, double t0, std::spa
   }
 
   if (!observer(t0, y, yp))
-    return finish(TerminationReason::kStoppedByObserver, "stopped by the observer at t = " + FormatDouble(t0) + " s");
+    return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t0));
 
   // One step of size h from (t, y, y'), result in (y_new, yp_new).
   const auto attempt_step = [&](double t, double h, bool& used_fresh_jacobian) -> Attempt {
@@ -388,8 +363,7 @@ SolverSummary GenAlphaSolver::Solve(const DaeSystem& system, double t0, std::spa
   while (next_output < output_times.size()) {
     if (const auto stop = limits.Exceeded()) return finish(*stop, solver_support::LimitMessage(*stop, options_, t));
     if (summary.steps >= options_.max_steps)
-      return finish(TerminationReason::kTooMuchWork, "the budget of " + std::to_string(options_.max_steps) +
-                                                         " steps was used up at t = " + FormatDouble(t) + " s");
+      return finish(TerminationReason::kTooMuchWork, solver_support::StepBudgetMessage(options_, t));
     // Never step past the last output (models need not be defined beyond it); a step within
     // 1e-6 h of it is stretched to it.
     const bool lands = t + h_try >= t_end - 1e-6 * h_try;
@@ -445,10 +419,10 @@ SolverSummary GenAlphaSolver::Solve(const DaeSystem& system, double t0, std::spa
       }
       ++next_output;
       if (!observer(t_k, y_out, yp_out))
-        return finish(TerminationReason::kStoppedByObserver, "stopped by the observer at t = " + FormatDouble(t_k) + " s");
+        return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t_k));
     }
   }
-  return finish(TerminationReason::kSuccess, "reached t = " + FormatDouble(summary.t_reached_s) + " s");
+  return finish(TerminationReason::kSuccess, solver_support::ReachedMessage(summary.t_reached_s));
 }
 
 }  // namespace shotdyn

@@ -4,31 +4,27 @@
 #include <ida/ida_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <exception>
-#include <limits>
-#include <stdexcept>
-#include <type_traits>
 #include <vector>
 
+#include "solvers/common/solver_support.h"
 #include "solvers/common/sundials_handles.h"
+#include "solvers/common/sundials_support.h"
 #include "solvers/common/timed_linear_solver.h"
 
 namespace shotdyn {
 namespace {
 
-// CscPattern's arrays are copied straight into SUNDIALS' sparse matrix, and
-// N_Vector data is viewed as double: both need the types to agree exactly.
-static_assert(std::is_same_v<sunindextype, CscPattern::Index>, "sunindextype must be 64-bit (see NOTES.md)");
-static_assert(std::is_same_v<sunrealtype, double>, "SUNDIALS must be built in double precision");
+using solver_support::FirstNonFinite;
+using solver_support::FormatDouble;
+using sundials::ConstView;
+using sundials::View;
 
 struct IdaMemoryDeleter {
   void operator()(void* memory) const noexcept { IDAFree(&memory); }
@@ -41,17 +37,14 @@ using IdaMemory = sundials::UniqueHandle<void*, IdaMemoryDeleter>;
 // by the differential components, whose accuracy the multipliers only serve.
 constexpr double kMultiplierAtol = 1e6;
 
-/// Shared with the C callbacks through IDA's user_data / eh_data pointers.
+/// Shared with the C callbacks through IDA's user_data pointer (`diagnostics`: eh_data).
 struct CallbackData {
   const DaeSystem* system = nullptr;
   const CscPattern* pattern = nullptr;
   size_t n = 0;
   IdaLinearSolverKind kind = IdaLinearSolverKind::kKlu;
   std::vector<double> jacobian_values;  // dense variant: pattern values before scattering
-  // Failure-path diagnostics (assigned only when something went wrong).
-  std::string callback_error;      // exception text from the residual or Jacobian
-  std::string sundials_error;      // last error message IDA sent to the error handler
-  std::string nonfinite;           // where a NaN/Inf was last produced
+  sundials::CallbackDiagnostics diagnostics;  // assigned only when something went wrong
   double residual_s = 0.0;         // time in the residual callback
   double jacobian_s = 0.0;         // time in the Jacobian callback (evaluation and copy into IDA's matrix)
   // Stopping on request (SolverOptions::interrupt, max_wall_time_s): polled at every
@@ -64,23 +57,6 @@ struct CallbackData {
   TerminationReason stop = TerminationReason::kSuccess;
 };
 
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-/// Adds the time from construction to destruction to `total`.
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() { total_ += SecondsSince(start_); }
-  ScopedTimer(const ScopedTimer&) = delete;
-  ScopedTimer& operator=(const ScopedTimer&) = delete;
-
- private:
-  double& total_;
-  std::chrono::steady_clock::time_point start_;
-};
-
 /// True (and `data.stop` set) once an interrupt is flagged or the wall-clock budget is spent.
 bool StopRequested(CallbackData& data) noexcept {
   if (data.stop != TerminationReason::kSuccess) return true;
@@ -91,36 +67,7 @@ bool StopRequested(CallbackData& data) noexcept {
   return data.stop != TerminationReason::kSuccess;
 }
 
-std::string FormatDouble(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", value);
-  return buffer;
-}
-
-std::string FlagName(int flag) {
-  char* name = IDAGetReturnFlagName(flag);  // malloc'd by SUNDIALS
-  std::string result = name != nullptr ? name : ("flag " + std::to_string(flag));
-  std::free(name);
-  return result;
-}
-
-std::span<const double> ConstView(N_Vector v, size_t n) { return {N_VGetArrayPointer(v), n}; }
-std::span<double> View(N_Vector v, size_t n) { return {N_VGetArrayPointer(v), n}; }
-
-/// SUNDIALS' callback convention: 0 ok, > 0 recoverable (step is cut), < 0 fatal.
-int ToSundials(EvalStatus status) {
-  switch (status) {
-    case EvalStatus::kOk: return 0;
-    case EvalStatus::kRecoverable: return 1;
-    case EvalStatus::kFatal: return -1;
-  }
-  return -1;
-}
-
-std::ptrdiff_t FirstNonFinite(std::span<const double> values) {
-  const auto it = std::find_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); });
-  return it == values.end() ? -1 : it - values.begin();
-}
+std::string FlagName(int flag) { return sundials::FlagName(IDAGetReturnFlagName, flag); }
 
 // The recorders run only on failure paths; they must not let bad_alloc escape into C.
 void RecordException(std::string& out, const char* where, double t, const char* what) noexcept {
@@ -133,8 +80,8 @@ void RecordException(std::string& out, const char* where, double t, const char* 
 // `what` names the entry in model terms (DaeSystem::ComponentName), e.g. "row of rod.node[5].vy".
 void RecordNonFinite(CallbackData& data, const char* where, double t, const std::string& what) noexcept {
   try {
-    data.nonfinite = std::string(where) + " produced a non-finite value at t = " + FormatDouble(t) + " s (" + what +
-                     ")";
+    data.diagnostics.nonfinite =
+        std::string(where) + " produced a non-finite value at t = " + FormatDouble(t) + " s (" + what + ")";
   } catch (...) {
   }
 }
@@ -156,11 +103,11 @@ std::string JacobianEntryLabel(const DaeSystem& system, const CscPattern& patter
 int ResidualCallback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* user_data) noexcept {
   auto& data = *static_cast<CallbackData*>(user_data);
   if (StopRequested(data)) return -1;
-  const ScopedTimer timer(data.residual_s);
+  const solver_support::ScopedTimer timer(data.residual_s);
   try {
     const std::span<double> residual = View(r, data.n);
     const EvalStatus status = data.system->Residual(t, ConstView(y, data.n), ConstView(yp, data.n), residual);
-    if (status != EvalStatus::kOk) return ToSundials(status);
+    if (status != EvalStatus::kOk) return sundials::ToSundials(status);
     // A NaN residual would otherwise poison the Newton iteration; let IDA cut the step.
     if (const auto bad = FirstNonFinite(residual); bad >= 0) {
       RecordNonFinite(data, "residual", t, "entry " + std::to_string(bad) + ": row of " + ComponentLabel(*data.system, bad));
@@ -168,9 +115,9 @@ int ResidualCallback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* u
     }
     return 0;
   } catch (const std::exception& e) {
-    RecordException(data.callback_error, "residual", t, e.what());
+    RecordException(data.diagnostics.callback_error, "residual", t, e.what());
   } catch (...) {
-    RecordException(data.callback_error, "residual", t, "unknown exception");
+    RecordException(data.diagnostics.callback_error, "residual", t, "unknown exception");
   }
   return -1;
 }
@@ -179,7 +126,7 @@ int ResidualCallback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* u
 int JacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector /*r*/, SUNMatrix jac,
                      void* user_data, N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/) noexcept {
   auto& data = *static_cast<CallbackData*>(user_data);
-  const ScopedTimer timer(data.jacobian_s);
+  const solver_support::ScopedTimer timer(data.jacobian_s);
   try {
     const CscPattern& pattern = *data.pattern;
     const auto nnz = static_cast<size_t>(pattern.NonZeros());
@@ -187,15 +134,13 @@ int JacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_V
     if (data.kind == IdaLinearSolverKind::kKlu) {
       // IDA calls SUNMatZero before this, which for a sparse matrix clears the column
       // pointers and row indices too: restore the whole pattern every time.
-      std::copy(pattern.ColumnPointers().begin(), pattern.ColumnPointers().end(),
-                SUNSparseMatrix_IndexPointers(jac));
-      std::copy(pattern.RowIndices().begin(), pattern.RowIndices().end(), SUNSparseMatrix_IndexValues(jac));
+      sundials::WritePattern(pattern, jac);
       values = {SUNSparseMatrix_Data(jac), nnz};
     } else {
       values = data.jacobian_values;
     }
     const EvalStatus status = data.system->Jacobian(t, ConstView(y, data.n), ConstView(yp, data.n), cj, values);
-    if (status != EvalStatus::kOk) return ToSundials(status);
+    if (status != EvalStatus::kOk) return sundials::ToSundials(status);
     if (const auto bad = FirstNonFinite(values); bad >= 0) {
       RecordNonFinite(data, "Jacobian", t, JacobianEntryLabel(*data.system, pattern, bad));
       return 1;
@@ -211,23 +156,11 @@ int JacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_V
     }
     return 0;
   } catch (const std::exception& e) {
-    RecordException(data.callback_error, "Jacobian", t, e.what());
+    RecordException(data.diagnostics.callback_error, "Jacobian", t, e.what());
   } catch (...) {
-    RecordException(data.callback_error, "Jacobian", t, "unknown exception");
+    RecordException(data.diagnostics.callback_error, "Jacobian", t, "unknown exception");
   }
   return -1;
-}
-
-// Replaces SUNDIALS' own printing to stderr; the message ends up in SolverSummary::message.
-void ErrorHandlerCallback(int error_code, const char* module, const char* function, char* msg,
-                          void* eh_data) noexcept {
-  if (error_code == IDA_WARNING) return;
-  auto& data = *static_cast<CallbackData*>(eh_data);
-  try {
-    data.sundials_error = std::string(module != nullptr ? module : "IDA") + "/" +
-                          (function != nullptr ? function : "?") + ": " + (msg != nullptr ? msg : "");
-  } catch (...) {
-  }
 }
 
 TerminationReason ReasonFor(int flag) {
@@ -303,78 +236,18 @@ std::string LikelyCause(int flag, void* ida, const DaeSystem& system, const sund
   }
 }
 
-std::string Diagnostics(const CallbackData& data) {
-  std::string text;
-  for (const std::string* part : {&data.sundials_error, &data.callback_error, &data.nonfinite})
-    if (!part->empty()) text += (text.empty() ? "" : "; ") + *part;
-  return text;
-}
-
-void RequirePositive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value))
-    throw std::invalid_argument(std::string("SolverOptions::") + name + " = " + FormatDouble(value) +
-                                ": expected a finite value > 0");
-}
-
-void RequireNonNegative(double value, const char* name) {
-  if (!(value >= 0.0) || !std::isfinite(value))
-    throw std::invalid_argument(std::string("SolverOptions::") + name + " = " + FormatDouble(value) +
-                                ": expected a finite value >= 0");
-}
-
-void ValidateProblem(const DaeSystem& system, double t0, std::span<const double> y0, std::span<const double> yp0,
-                     std::span<const double> output_times) {
-  const int n = system.Size();
-  if (n <= 0) throw std::invalid_argument("DaeSystem::Size() = " + std::to_string(n) + ": expected > 0");
-  const auto size = static_cast<size_t>(n);
-  if (system.Kinds().size() != size)
-    throw std::invalid_argument("DaeSystem::Kinds() has " + std::to_string(system.Kinds().size()) +
-                                " entries, expected Size() = " + std::to_string(n));
-  const CscPattern& pattern = system.JacobianPattern();
-  if (pattern.Rows() != n || pattern.ColumnPointers().size() != size + 1 || pattern.NonZeros() <= 0)
-    throw std::invalid_argument("DaeSystem::JacobianPattern() is " + std::to_string(pattern.Rows()) + " x " +
-                                std::to_string(pattern.Cols()) + " with " + std::to_string(pattern.NonZeros()) +
-                                " non-zeros, expected " + std::to_string(n) + " x " + std::to_string(n) +
-                                " with at least one");
-  if (y0.size() != size || yp0.size() != size)
-    throw std::invalid_argument("initial state has " + std::to_string(y0.size()) + " values and " +
-                                std::to_string(yp0.size()) + " derivatives, expected " + std::to_string(n));
-  if (!std::isfinite(t0)) throw std::invalid_argument("t0 = " + FormatDouble(t0) + ": expected a finite time");
-  if (output_times.empty()) throw std::invalid_argument("output_times is empty: expected at least one time > t0");
-  double previous = t0;
-  for (size_t i = 0; i < output_times.size(); ++i) {
-    if (!(output_times[i] > previous) || !std::isfinite(output_times[i]))
-      throw std::invalid_argument("output_times[" + std::to_string(i) + "] = " + FormatDouble(output_times[i]) +
-                                  ": expected finite, strictly increasing times after t0 = " + FormatDouble(t0));
-    previous = output_times[i];
-  }
-}
-
 }  // namespace
 
 IdaSolver::IdaSolver(IdaLinearSolverKind kind, const SolverOptions& options)
     : kind_(kind), options_(options), name_(kind == IdaLinearSolverKind::kKlu ? "ida-klu" : "ida-dense") {
-  RequirePositive(options.rtol, "rtol");
-  RequirePositive(options.atol_position_m, "atol_position_m");
-  RequirePositive(options.atol_velocity_m_s, "atol_velocity_m_s");
-  RequirePositive(options.atol_orientation, "atol_orientation");
-  RequirePositive(options.atol_angular_velocity_rad_s, "atol_angular_velocity_rad_s");
-  RequireNonNegative(options.initial_step_s, "initial_step_s");
-  RequireNonNegative(options.max_step_s, "max_step_s");
-  RequireNonNegative(options.max_wall_time_s, "max_wall_time_s");
-  if (options.max_order < 1 || options.max_order > 5)
-    throw std::invalid_argument("SolverOptions::max_order = " + std::to_string(options.max_order) +
-                                ": expected 1..5 (BDF orders IDA supports)");
-  if (options.max_steps <= 0)
-    throw std::invalid_argument("SolverOptions::max_steps = " + std::to_string(options.max_steps) +
-                                ": expected > 0");
+  solver_support::ValidateCommonOptions(options);
 }
 
 SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<const double> y0,
                                std::span<const double> yp0, std::span<const double> output_times,
                                const OutputObserver& observer) {
   const auto wall_start = std::chrono::steady_clock::now();
-  ValidateProblem(system, t0, y0, yp0, output_times);
+  solver_support::ValidateProblem(system, t0, y0, yp0, output_times);
 
   SolverSummary summary;
   summary.solver = name_;
@@ -415,15 +288,14 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
            " at t = " + FormatDouble(t) + " s";
   };
   const auto finish = [&](TerminationReason reason, const std::string& what) {
-    summary.reason = reason;
     if (ida) CollectStatistics(ida.Get(), summary);
     // Diagnostics of recovered trouble (a cut step after a NaN) would only confuse a success,
     // and a requested stop is not trouble (IDA reports it as a failed residual).
-    const bool failed = reason != TerminationReason::kSuccess && reason != TerminationReason::kStoppedByObserver &&
-                        reason != TerminationReason::kWallClockLimit && reason != TerminationReason::kInterrupted;
-    const std::string details = failed ? Diagnostics(data) : std::string();
-    summary.message = name_ + ": " + what + (details.empty() ? "" : " (" + details + ")");
-    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const bool failed = solver_support::IsFailure(reason) && reason != TerminationReason::kWallClockLimit &&
+                        reason != TerminationReason::kInterrupted;
+    solver_support::FinishSummary(
+        summary, reason, what, failed ? data.diagnostics.Text() : std::string(),
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
     summary.residual_time_s = data.residual_s;
     summary.jacobian_time_s = data.jacobian_s;
     summary.factorisation_time_s = linear_timings.setup_s;
@@ -435,41 +307,23 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     using sundials::Check;
     using sundials::CheckCreated;
     context = sundials::MakeContext();
-    y = sundials::MakeSerialVector(n, context);
-    yp = sundials::MakeSerialVector(n, context);
-    std::copy(y0.begin(), y0.end(), View(y.Get(), size).begin());
-    std::copy(yp0.begin(), yp0.end(), View(yp.Get(), size).begin());
+    y = sundials::MakeSerialVector(y0, context);
+    yp = sundials::MakeSerialVector(yp0, context);
 
     ida = CheckCreated(IdaMemory(IDACreate(context.Get())), "IDACreate");
-    Check(IDASetErrHandlerFn(ida.Get(), ErrorHandlerCallback, &data), "IDASetErrHandlerFn");
+    Check(IDASetErrHandlerFn(ida.Get(), sundials::ErrorHandlerCallback<IDA_WARNING>, &data.diagnostics),
+          "IDASetErrHandlerFn");
     Check(IDAInit(ida.Get(), ResidualCallback, t0, y.Get(), yp.Get()), "IDAInit");
     Check(IDASetUserData(ida.Get(), &data), "IDASetUserData");
 
-    const sundials::Vector atol = sundials::MakeSerialVector(n, context);
-    const std::span<double> atol_values = View(atol.Get(), size);
-    const auto& kinds = system.Kinds();
-    for (size_t i = 0; i < size; ++i) {
-      switch (kinds[i]) {
-        case ComponentKind::kPosition: atol_values[i] = options_.atol_position_m; break;
-        case ComponentKind::kVelocity: atol_values[i] = options_.atol_velocity_m_s; break;
-        case ComponentKind::kOrientation: atol_values[i] = options_.atol_orientation; break;
-        case ComponentKind::kAngularVelocity: atol_values[i] = options_.atol_angular_velocity_rad_s; break;
-        case ComponentKind::kMultiplier: atol_values[i] = kMultiplierAtol; break;
-      }
-    }
+    const sundials::Vector atol = sundials::MakeToleranceVector(system, options_, kMultiplierAtol, context);
     Check(IDASVtolerances(ida.Get(), options_.rtol, atol.Get()), "IDASVtolerances");  // IDA keeps a copy
 
     if (kind_ == IdaLinearSolverKind::kKlu) {
-      matrix = CheckCreated(sundials::Matrix(SUNSparseMatrix(n, n, pattern.NonZeros(), CSC_MAT, context.Get())),
-                            "SUNSparseMatrix");
       // KLU's symbolic analysis runs on the first setup and is reused by every later
       // refactorisation: this pattern must hold for the whole run.
-      std::copy(pattern.ColumnPointers().begin(), pattern.ColumnPointers().end(),
-                SUNSparseMatrix_IndexPointers(matrix.Get()));
-      std::copy(pattern.RowIndices().begin(), pattern.RowIndices().end(), SUNSparseMatrix_IndexValues(matrix.Get()));
-      linear_solver = CheckCreated(sundials::LinearSolver(SUNLinSol_KLU(y.Get(), matrix.Get(), context.Get())),
-                                   "SUNLinSol_KLU");
-      Check(SUNLinSol_KLUSetOrdering(linear_solver.Get(), options_.klu_ordering), "SUNLinSol_KLUSetOrdering");
+      matrix = sundials::MakeSparseMatrix(pattern, context);
+      linear_solver = sundials::MakeKluSolver(y.Get(), matrix, options_.klu_ordering, context);
     } else {
       matrix = CheckCreated(sundials::Matrix(SUNDenseMatrix(n, n, context.Get())), "SUNDenseMatrix");
       linear_solver = CheckCreated(sundials::LinearSolver(SUNLinSol_Dense(y.Get(), matrix.Get(), context.Get())),
@@ -514,7 +368,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   }
 
   if (!observer(t0, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
-    return finish(TerminationReason::kStoppedByObserver, "stopped by the observer at t = " + FormatDouble(t0) + " s");
+    return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t0));
 
   for (const double t_out : output_times) {
     // Also between outputs: IDA may reach t_out by interpolation, with no residual call.
@@ -524,9 +378,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     IDAGetNumSteps(ida.Get(), &steps_taken);
     const long remaining = options_.max_steps - steps_taken;
     if (remaining <= 0)  // IDASetMaxNumSteps(0) would restore IDA's default of 500
-      return finish(TerminationReason::kTooMuchWork, "the budget of " + std::to_string(options_.max_steps) +
-                                                         " steps was used up at t = " +
-                                                         FormatDouble(summary.t_reached_s) + " s");
+      return finish(TerminationReason::kTooMuchWork, solver_support::StepBudgetMessage(options_, summary.t_reached_s));
     IDASetMaxNumSteps(ida.Get(), remaining);
 
     sunrealtype t_returned = summary.t_reached_s;
@@ -541,10 +393,9 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
       return finish(ReasonFor(flag), what);
     }
     if (!observer(t_returned, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
-      return finish(TerminationReason::kStoppedByObserver,
-                    "stopped by the observer at t = " + FormatDouble(t_returned) + " s");
+      return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t_returned));
   }
-  return finish(TerminationReason::kSuccess, "reached t = " + FormatDouble(summary.t_reached_s) + " s");
+  return finish(TerminationReason::kSuccess, solver_support::ReachedMessage(summary.t_reached_s));
 }
 
 }  // namespace shotdyn

@@ -17,8 +17,9 @@ enum class IdaLinearSolverKind { kKlu, kDense };
 class IdaSolver final : public Solver {
  public:
   /// Throws std::invalid_argument if an option is out of range (rtol ≤ 0, an
-  /// absolute tolerance ≤ 0, max_order outside 1..5, max_steps ≤ 0, negative steps or
-  /// a negative max_wall_time_s).
+  /// absolute tolerance ≤ 0, max_order outside 1..5, klu_ordering outside 0..2,
+  /// max_steps ≤ 0, negative steps or a negative max_wall_time_s): the checks every
+  /// solver makes, solver_support::ValidateCommonOptions.
   IdaSolver(IdaLinearSolverKind kind, const SolverOptions& options);
 
   /// "ida-klu" or "ida-dense".
