@@ -5,6 +5,7 @@ add_library(shotdyn_solvers
   ida/ida_solver.cpp
   common/solver_support.cpp
   common/sundials_support.cpp
+  common/ode_form_run.cpp
   cvode/cvode_solver.cpp
   arkode/arkode_solver.cpp
   genalpha/genalpha_solver.cpp

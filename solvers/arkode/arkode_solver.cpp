@@ -7,17 +7,13 @@
 #include <string>
 
 #include "solvers/common/ode_callbacks.h"
+#include "solvers/common/ode_form_run.h"
 #include "solvers/common/solver_support.h"
 #include "solvers/common/sundials_handles.h"
 #include "solvers/common/sundials_support.h"
 
 namespace shotdyn {
 namespace {
-
-using ode_callbacks::CallbackData;
-using sundials::ConstView;
-using sundials::View;
-using solver_support::FormatDouble;
 
 struct ErkStepMemoryDeleter {
   void operator()(void* memory) const noexcept { ERKStepFree(&memory); }
@@ -26,8 +22,6 @@ using ErkStepMemory = sundials::UniqueHandle<void*, ErkStepMemoryDeleter>;
 
 // Dormand–Prince 5(4): the solution is propagated with the 5th-order weights.
 constexpr int kMethodOrder = 5;
-
-std::string FlagName(int flag) { return sundials::FlagName(ERKStepGetReturnFlagName, flag); }
 
 TerminationReason ReasonFor(int flag) {
   switch (flag) {
@@ -54,6 +48,21 @@ void CollectStatistics(void* erk, SolverSummary& summary) {
   summary.order_last = kMethodOrder;
 }
 
+const ode_form_run::OneStepCalls kErkStepCalls{
+    .set_stop_time = ERKStepSetStopTime,
+    .set_stop_time_name = "ERKStepSetStopTime",
+    .get_num_steps = ERKStepGetNumSteps,
+    .step = ERKStepEvolve,
+    .step_name = "ERKStepEvolve",
+    .one_step = ARK_ONE_STEP,
+    .tstop_return = ARK_TSTOP_RETURN,
+    .get_dky = ERKStepGetDky,
+    .get_dky_name = "ERKStepGetDky",
+    .get_return_flag_name = ERKStepGetReturnFlagName,
+    .reason_for = ReasonFor,
+    .collect_statistics = CollectStatistics,
+};
+
 }  // namespace
 
 const std::string& ArkodeSolver::Name() {
@@ -72,89 +81,34 @@ std::string ArkodeSolver::Refusal(const DaeSystem& system) const {
 SolverSummary ArkodeSolver::Solve(const DaeSystem& system, double t0, std::span<const double> y0,
                                   std::span<const double> /*yp0*/, std::span<const double> output_times,
                                   const OutputObserver& observer) {
-  const solver_support::RunLimits limits(options_);
-  solver_support::ValidateProblem(system, t0, y0, y0, output_times);
-  const solver_support::OdeForm ode(system, Name());  // throws if refused
+  ode_form_run::OdeFormRun run(kErkStepCalls, Name(), options_, system, t0, y0, output_times);  // throws if refused
 
-  SolverSummary summary;
-  summary.solver = Name();
-  summary.t_reached_s = t0;
-
-  const auto n = static_cast<sunindextype>(system.Size());
-  const auto size = static_cast<size_t>(n);
-  CallbackData data;
-  data.ode = &ode;
-  data.n = size;
-
-  // Declaration order is release order reversed: ERKStep memory first, the context last.
-  sundials::Context context;
-  sundials::Vector y;
-  sundials::Vector yp;
+  // Declared after the run (its vectors and context): released first.
   ErkStepMemory erk;
-
-  const auto finish = [&](TerminationReason reason, const std::string& what) {
-    if (erk) CollectStatistics(erk.Get(), summary);
-    const std::string details = solver_support::IsFailure(reason) ? data.diagnostics.Text() : std::string();
-    solver_support::FinishSummary(summary, reason, what, details, limits.ElapsedSeconds());
-    return summary;
-  };
 
   try {
     using sundials::Check;
     using sundials::CheckCreated;
-    context = sundials::MakeContext();
-    y = sundials::MakeSerialVector(y0, context);
-    yp = sundials::MakeSerialVector(n, context);
-
-    erk = CheckCreated(ErkStepMemory(ERKStepCreate(ode_callbacks::RhsCallback, t0, y.Get(), context.Get())),
+    run.CreateVectors();
+    erk = CheckCreated(ErkStepMemory(ERKStepCreate(ode_callbacks::RhsCallback, t0, run.Y(), run.Context().Get())),
                        "ERKStepCreate");
-    Check(ERKStepSetErrHandlerFn(erk.Get(), sundials::ErrorHandlerCallback<ARK_WARNING>, &data.diagnostics),
+    Check(ERKStepSetErrHandlerFn(erk.Get(), sundials::ErrorHandlerCallback<ARK_WARNING>, run.Diagnostics()),
           "ERKStepSetErrHandlerFn");
-    Check(ERKStepSetUserData(erk.Get(), &data), "ERKStepSetUserData");
+    Check(ERKStepSetUserData(erk.Get(), run.CallbackData()), "ERKStepSetUserData");
     Check(ERKStepSetTableNum(erk.Get(), ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
 
-    const sundials::Vector atol = sundials::MakeToleranceVector(system, options_, 1.0, context);
+    const sundials::Vector atol = run.MakeToleranceVector();
     Check(ERKStepSVtolerances(erk.Get(), options_.rtol, atol.Get()), "ERKStepSVtolerances");  // ARKODE keeps a copy
 
     if (options_.initial_step_s > 0.0) Check(ERKStepSetInitStep(erk.Get(), options_.initial_step_s), "ERKStepSetInitStep");
     if (options_.max_step_s > 0.0) Check(ERKStepSetMaxStep(erk.Get(), options_.max_step_s), "ERKStepSetMaxStep");
-    // One step per ERKStepEvolve call (below), so ARKODE's per-call limit never binds; max_steps is ours.
+    // One step per ERKStepEvolve call (OdeFormRun::Integrate), so ARKODE's per-call limit
+    // never binds; max_steps is ours.
     Check(ERKStepSetMaxNumSteps(erk.Get(), 1000), "ERKStepSetMaxNumSteps");
   } catch (const sundials::SundialsError& e) {
-    return finish(TerminationReason::kSetupFailure, std::string("set-up failed: ") + e.what());
+    return run.Finish(TerminationReason::kSetupFailure, std::string("set-up failed: ") + e.what(), erk.Get());
   }
-
-  if (ode.Rhs(t0, ConstView(y.Get(), size), View(yp.Get(), size)) != EvalStatus::kOk)
-    return finish(TerminationReason::kResidualFailure, "the right-hand side failed at t0 = " + FormatDouble(t0) + " s");
-  if (!observer(t0, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
-    return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t0));
-
-  for (const double t_out : output_times) {
-    if (const int flag = ERKStepSetStopTime(erk.Get(), t_out); flag != ARK_SUCCESS)
-      return finish(TerminationReason::kSetupFailure, "ERKStepSetStopTime returned " + FlagName(flag));
-    for (;;) {
-      // One internal step per call: the step budget, wall clock and interrupt are checked every step.
-      if (const auto stop = limits.Exceeded())
-        return finish(*stop, solver_support::LimitMessage(*stop, options_, summary.t_reached_s));
-      long steps = 0;
-      ERKStepGetNumSteps(erk.Get(), &steps);
-      if (steps >= options_.max_steps)
-        return finish(TerminationReason::kTooMuchWork, solver_support::StepBudgetMessage(options_, summary.t_reached_s));
-      sunrealtype t_returned = summary.t_reached_s;
-      const int flag = ERKStepEvolve(erk.Get(), t_out, y.Get(), &t_returned, ARK_ONE_STEP);
-      if (flag < 0)
-        return finish(ReasonFor(flag),
-                      "ERKStepEvolve returned " + FlagName(flag) + " at t = " + FormatDouble(t_returned) + " s");
-      summary.t_reached_s = t_returned;
-      if (flag == ARK_TSTOP_RETURN || t_returned >= t_out) break;
-    }
-    summary.t_reached_s = t_out;
-    if (const int flag = ERKStepGetDky(erk.Get(), t_out, 1, yp.Get()); flag != ARK_SUCCESS)
-      return finish(TerminationReason::kSetupFailure, "ERKStepGetDky returned " + FlagName(flag));
-    if (!observer(t_out, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
-      return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t_out));
-  }
-  return finish(TerminationReason::kSuccess, solver_support::ReachedMessage(summary.t_reached_s));
+  return run.Integrate(erk.Get(), observer);
 }
 
 }  // namespace shotdyn

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "solvers/common/ode_callbacks.h"
+#include "solvers/common/ode_form_run.h"
 #include "solvers/common/solver_support.h"
 #include "solvers/common/sundials_handles.h"
 #include "solvers/common/sundials_support.h"
@@ -14,17 +15,10 @@
 namespace shotdyn {
 namespace {
 
-using ode_callbacks::CallbackData;
-using sundials::ConstView;
-using sundials::View;
-using solver_support::FormatDouble;
-
 struct CvodeMemoryDeleter {
   void operator()(void* memory) const noexcept { CVodeFree(&memory); }
 };
 using CvodeMemory = sundials::UniqueHandle<void*, CvodeMemoryDeleter>;
-
-std::string FlagName(int flag) { return sundials::FlagName(CVodeGetReturnFlagName, flag); }
 
 TerminationReason ReasonFor(int flag) {
   switch (flag) {
@@ -57,6 +51,21 @@ void CollectStatistics(void* cvode, SolverSummary& summary) {
   CVodeGetLastStep(cvode, &summary.step_last_s);
 }
 
+const ode_form_run::OneStepCalls kCvodeCalls{
+    .set_stop_time = CVodeSetStopTime,
+    .set_stop_time_name = "CVodeSetStopTime",
+    .get_num_steps = CVodeGetNumSteps,
+    .step = CVode,
+    .step_name = "CVode",
+    .one_step = CV_ONE_STEP,
+    .tstop_return = CV_TSTOP_RETURN,
+    .get_dky = CVodeGetDky,
+    .get_dky_name = "CVodeGetDky",
+    .get_return_flag_name = CVodeGetReturnFlagName,
+    .reason_for = ReasonFor,
+    .collect_statistics = CollectStatistics,
+};
+
 }  // namespace
 
 const std::string& CvodeSolver::Name() {
@@ -75,99 +84,42 @@ std::string CvodeSolver::Refusal(const DaeSystem& system) const {
 SolverSummary CvodeSolver::Solve(const DaeSystem& system, double t0, std::span<const double> y0,
                                  std::span<const double> /*yp0*/, std::span<const double> output_times,
                                  const OutputObserver& observer) {
-  const solver_support::RunLimits limits(options_);
-  solver_support::ValidateProblem(system, t0, y0, y0, output_times);
-  const solver_support::OdeForm ode(system, Name());  // throws if refused
+  ode_form_run::OdeFormRun run(kCvodeCalls, Name(), options_, system, t0, y0, output_times);  // throws if refused
 
-  SolverSummary summary;
-  summary.solver = Name();
-  summary.t_reached_s = t0;
-
-  const CscPattern& pattern = system.JacobianPattern();
-  const auto n = static_cast<sunindextype>(system.Size());
-  const auto size = static_cast<size_t>(n);
-  CallbackData data;
-  data.ode = &ode;
-  data.n = size;
-
-  // Declaration order is release order reversed: CVODE memory first, the context last.
-  sundials::Context context;
-  sundials::Vector y;
-  sundials::Vector yp;
+  // Declared after the run (its vectors and context): released first, CVODE memory first.
   sundials::Matrix matrix;
   sundials::LinearSolver linear_solver;
   CvodeMemory cvode;
 
-  const auto finish = [&](TerminationReason reason, const std::string& what) {
-    if (cvode) CollectStatistics(cvode.Get(), summary);
-    const std::string details = solver_support::IsFailure(reason) ? data.diagnostics.Text() : std::string();
-    solver_support::FinishSummary(summary, reason, what, details, limits.ElapsedSeconds());
-    return summary;
-  };
-
   try {
     using sundials::Check;
     using sundials::CheckCreated;
-    context = sundials::MakeContext();
-    y = sundials::MakeSerialVector(y0, context);
-    yp = sundials::MakeSerialVector(n, context);
-
-    cvode = CheckCreated(CvodeMemory(CVodeCreate(CV_BDF, context.Get())), "CVodeCreate");
-    Check(CVodeSetErrHandlerFn(cvode.Get(), sundials::ErrorHandlerCallback<CV_WARNING>, &data.diagnostics),
+    run.CreateVectors();
+    cvode = CheckCreated(CvodeMemory(CVodeCreate(CV_BDF, run.Context().Get())), "CVodeCreate");
+    Check(CVodeSetErrHandlerFn(cvode.Get(), sundials::ErrorHandlerCallback<CV_WARNING>, run.Diagnostics()),
           "CVodeSetErrHandlerFn");
-    Check(CVodeInit(cvode.Get(), ode_callbacks::RhsCallback, t0, y.Get()), "CVodeInit");
-    Check(CVodeSetUserData(cvode.Get(), &data), "CVodeSetUserData");
+    Check(CVodeInit(cvode.Get(), ode_callbacks::RhsCallback, t0, run.Y()), "CVodeInit");
+    Check(CVodeSetUserData(cvode.Get(), run.CallbackData()), "CVodeSetUserData");
 
-    const sundials::Vector atol = sundials::MakeToleranceVector(system, options_, 1.0, context);
+    const sundials::Vector atol = run.MakeToleranceVector();
     Check(CVodeSVtolerances(cvode.Get(), options_.rtol, atol.Get()), "CVodeSVtolerances");  // CVODE keeps a copy
 
-    matrix = sundials::MakeSparseMatrix(pattern, context);
-    linear_solver = sundials::MakeKluSolver(y.Get(), matrix, options_.klu_ordering, context);
+    // Newton with the exact Jacobian −D⁻¹ ∂F/∂y on the DAE's pattern, KLU.
+    matrix = sundials::MakeSparseMatrix(system.JacobianPattern(), run.Context());
+    linear_solver = sundials::MakeKluSolver(run.Y(), matrix, options_.klu_ordering, run.Context());
     Check(CVodeSetLinearSolver(cvode.Get(), linear_solver.Get(), matrix.Get()), "CVodeSetLinearSolver");
     Check(CVodeSetJacFn(cvode.Get(), ode_callbacks::JacobianCallback), "CVodeSetJacFn");
 
     Check(CVodeSetMaxOrd(cvode.Get(), options_.max_order), "CVodeSetMaxOrd");
     if (options_.initial_step_s > 0.0) Check(CVodeSetInitStep(cvode.Get(), options_.initial_step_s), "CVodeSetInitStep");
     if (options_.max_step_s > 0.0) Check(CVodeSetMaxStep(cvode.Get(), options_.max_step_s), "CVodeSetMaxStep");
-    // One step per CVode call (below), so CVODE's per-call limit never binds; max_steps is ours.
+    // One step per CVode call (OdeFormRun::Integrate), so CVODE's per-call limit never binds;
+    // max_steps is ours.
     Check(CVodeSetMaxNumSteps(cvode.Get(), 1000), "CVodeSetMaxNumSteps");
   } catch (const sundials::SundialsError& e) {
-    return finish(TerminationReason::kSetupFailure, std::string("set-up failed: ") + e.what());
+    return run.Finish(TerminationReason::kSetupFailure, std::string("set-up failed: ") + e.what(), cvode.Get());
   }
-
-  // The observer sees the consistent y' of the ODE form, f(t0, y0).
-  if (ode.Rhs(t0, ConstView(y.Get(), size), View(yp.Get(), size)) != EvalStatus::kOk)
-    return finish(TerminationReason::kResidualFailure, "the right-hand side failed at t0 = " + FormatDouble(t0) + " s");
-  if (!observer(t0, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
-    return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t0));
-
-  for (const double t_out : output_times) {
-    // Never step past an output: models need not be defined beyond the last one.
-    if (const int flag = CVodeSetStopTime(cvode.Get(), t_out); flag != CV_SUCCESS)
-      return finish(TerminationReason::kSetupFailure, "CVodeSetStopTime returned " + FlagName(flag));
-    for (;;) {
-      // One internal step per call, so the step budget, the wall clock and the interrupt
-      // are checked once per step.
-      if (const auto stop = limits.Exceeded())
-        return finish(*stop, solver_support::LimitMessage(*stop, options_, summary.t_reached_s));
-      long steps = 0;
-      CVodeGetNumSteps(cvode.Get(), &steps);
-      if (steps >= options_.max_steps)
-        return finish(TerminationReason::kTooMuchWork, solver_support::StepBudgetMessage(options_, summary.t_reached_s));
-      sunrealtype t_returned = summary.t_reached_s;
-      const int flag = CVode(cvode.Get(), t_out, y.Get(), &t_returned, CV_ONE_STEP);
-      if (flag < 0)
-        return finish(ReasonFor(flag), "CVode returned " + FlagName(flag) + " at t = " + FormatDouble(t_returned) + " s");
-      summary.t_reached_s = t_returned;
-      if (flag == CV_TSTOP_RETURN || t_returned >= t_out) break;
-    }
-    summary.t_reached_s = t_out;
-    if (const int flag = CVodeGetDky(cvode.Get(), t_out, 1, yp.Get()); flag != CV_SUCCESS)
-      return finish(TerminationReason::kSetupFailure, "CVodeGetDky returned " + FlagName(flag));
-    if (!observer(t_out, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
-      return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t_out));
-  }
-  return finish(TerminationReason::kSuccess, solver_support::ReachedMessage(summary.t_reached_s));
+  return run.Integrate(cvode.Get(), observer);
 }
 
 }  // namespace shotdyn
