@@ -1,14 +1,14 @@
 #pragma once
 // Validation harness: load a validation case, run it through the library (model,
-// IDA solver, recorder) in memory, linearise a model for its natural
-// frequencies, and report pass/fail lines. Used by every validation/<case>/check_*.cpp.
+// IDA solver, recorder) in memory, and report pass/fail lines. Used by every
+// validation/<case>/check_*.cpp. Checks that need natural frequencies take them from the
+// library's modal analysis (models/analysis/modal.h, as `shotdyn info` does) and compare
+// them with their own analytic references.
 
 #include <functional>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "lib/io/case_spec.h"
 #include "lib/solve/solver.h"
@@ -37,23 +37,24 @@ SolverSummary Simulate(const CaseSpec& spec, const ShotModel& model, double inte
 /// Runs `jobs` on up to `threads` threads (each job builds its own model and solver).
 void RunParallel(std::vector<std::function<void()>> jobs, int threads = 2);
 
-/// Natural frequencies [Hz] (sorted, ascending, > `min_hz`) of the model linearised
-/// about state (y, yp), with pinned components eliminated. Dense: small models only.
-[[nodiscard]] std::vector<double> NaturalFrequenciesHz(const ShotModel& model, std::span<const double> y,
-                                                       std::span<const double> yp, double min_hz = 1e-3);
-
-/// As NaturalFrequenciesHz, but by shift-invert about a real shift σ = 2π shift_hz:
-/// eigenvalues μ = 1/(s − σ) of −(B + σA)⁻¹A, so the lowest modes are the largest
-/// eigenvalues and keep full relative accuracy. NaturalFrequenciesHz works on −A⁻¹B,
-/// whose norm is set by the stiffest (rotary-inertia, ~1e5-1e6 Hz) modes; its lowest
-/// frequencies then carry absolute errors ~1e-3 Hz (the y/z pairs split by up to 3e-4
-/// relative). Use this one for convergence studies of the low modes.
-[[nodiscard]] std::vector<double> LowNaturalFrequenciesHz(const ShotModel& model, std::span<const double> y,
-                                                          std::span<const double> yp, double min_hz = 1e-3,
-                                                          double shift_hz = 1.0);
-
-/// Collapses frequencies that agree within rel_tol (the y and z planes of a round rod).
-[[nodiscard]] std::vector<double> DistinctFrequencies(const std::vector<double>& f, double rel_tol = 1e-6);
+/// Where the peak of a sweep lies: samples ordered by x, the vertex of the parabola through
+/// the sample of largest y and its two neighbours (that sample's x when it is the first or the
+/// last, or when the three do not curve downwards). E.g. the speed of a whirl resonance,
+/// ParabolicPeak(runs, &Run::speed_hz, &Run::max_amp_m).
+template <typename Sample, typename X, typename Y>
+[[nodiscard]] double ParabolicPeak(const std::vector<Sample>& samples, X x, Y y) {
+  const auto x_of = [&](size_t i) -> double { return std::invoke(x, samples[i]); };
+  const auto y_of = [&](size_t i) -> double { return std::invoke(y, samples[i]); };
+  size_t k = 0;
+  for (size_t i = 1; i < samples.size(); ++i)
+    if (y_of(i) > y_of(k)) k = i;
+  if (k == 0 || k + 1 == samples.size()) return x_of(k);
+  const double x0 = x_of(k - 1), x1 = x_of(k), x2 = x_of(k + 1);
+  const double y0 = y_of(k - 1), y1 = y_of(k), y2 = y_of(k + 1);
+  const double d0 = (y1 - y0) / (x1 - x0), d1 = (y2 - y1) / (x2 - x1), a = (d1 - d0) / (x2 - x0);
+  if (a >= 0) return x1;
+  return 0.5 * (x0 + x1) - d0 / (2 * a);
+}
 
 /// Prints a PASS/FAIL line and records the outcome.
 class Report {
