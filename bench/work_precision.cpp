@@ -4,7 +4,8 @@
 // python3-matplotlib, work_precision.png.
 //
 //   build/bench/work_precision [--case FILE] [--elements N] [--t-end S] [--out DIR]
-//                              [--solvers a,b,...] [--constraint-pins] [--genalpha-rtol R] [--no-plot]
+//                              [--solvers a,b,...] [--constraint-pins] [--genalpha-rtol R] [--max-order Q]
+//                              [--no-plot]
 //
 // Defaults: the whirl rod (cases/whirl_rod_free.toml) with its pins as penalties so the
 // ODE-form solvers can take it, 50 elements, t_end = 0.01 s, all solvers, out/bench/.
@@ -62,7 +63,9 @@ int Main(int argc, char** argv) {
   if (solvers.empty()) solvers = SolverNames();
   std::filesystem::create_directories(out);
 
-  const CaseSpec spec = LoadCase(case_path, elements, penalty, t_end);
+  CaseSpec spec = LoadCase(case_path, elements, penalty, t_end);
+  // --max-order Q: the largest BDF order of the IDA / CVODE runs (the reference keeps 5).
+  if (const std::string q = Arg(argc, argv, "--max-order", ""); !q.empty()) spec.solver.max_order = std::stoi(q);
   const ShotModel model(spec);
   const std::vector<EndQuantity> quantities = QuantitiesFor(spec);
   std::fprintf(stderr, "work_precision: %s, %d elements, %s pins, %d unknowns (%d multipliers), t_end %g s\n",
@@ -140,10 +143,10 @@ int main(int argc, char** argv) {
   try {
     const char* usage =
         "usage: work_precision [--case FILE] [--elements N] [--t-end S] [--out DIR] [--solvers a,b,...]\n"
-        "                      [--constraint-pins] [--genalpha-rtol R] [--no-plot]\n"
+        "                      [--constraint-pins] [--genalpha-rtol R] [--max-order Q] [--no-plot]\n"
         "(see the comment at the top of bench/work_precision.cpp for what each does)\n";
     if (!shotdyn::bench::CheckArgs(argc, argv, usage,
-                                   {"--case", "--elements", "--t-end", "--out", "--solvers", "--genalpha-rtol"},
+                                   {"--case", "--elements", "--t-end", "--out", "--solvers", "--genalpha-rtol", "--max-order"},
                                    {"--constraint-pins", "--no-plot"}))
       return 0;
     return shotdyn::bench::Main(argc, argv);
