@@ -320,7 +320,6 @@ int SweepCommand(const SweepCommandOptions& options) {
       if (received > passed_on) {
         const bool kill = received >= 2;
         const size_t n = children.SignalAll(kill ? SIGKILL : SIGTERM);
-        if (passed_on == 0 && options.interrupt_signal != nullptr) first_signal = options.interrupt_signal();
         passed_on = received;
         std::lock_guard lock(progress_mutex);
         progress.Clear();
@@ -339,6 +338,9 @@ int SweepCommand(const SweepCommandOptions& options) {
   for (auto& t : workers) t.join();
   workers_finished.store(true);
   monitor.join();
+  // Read here, not in the monitor: a signal between two runs can end the workers before
+  // the monitor's next poll sees it.
+  if (stop_requested() && options.interrupt_signal != nullptr) first_signal = options.interrupt_signal();
   progress.Clear();
   const double wall_s = progress.Elapsed_s() - started;
 
