@@ -37,6 +37,17 @@ Eigen::Matrix<S, 4, 4> RightMatrix(const Quat<S>& b) {
   return m;
 }
 
+/// ∂x/∂q of x = QuatUnitXAxis(q) (3×4).
+template <class S>
+Eigen::Matrix<S, 3, 4> UnitXAxisJacobian(const Quat<S>& q) {
+  const S w = q(0), x = q(1), y = q(2), z = q(3);
+  Eigen::Matrix<S, 3, 4> jx;
+  jx << S(0), S(0), S(-4) * y, S(-4) * z,
+        S(2) * z, S(2) * y, S(2) * x, S(2) * w,
+        S(-2) * y, S(2) * z, S(-2) * w, S(2) * x;
+  return jx;
+}
+
 /// Adjoint of u = r / |r| given u and 1/|r|: r̄ = (ū − u (u·ū)) / |r|.
 template <class S, int N>
 Eigen::Matrix<S, N, 1> NormalizeAdjoint(const Eigen::Matrix<S, N, 1>& u, const S& inv_norm,
@@ -110,14 +121,7 @@ Eigen::Matrix<S, kReducedStateSize, 1> GeneralisedElasticForce(
   // xc = chord / |chord|, length = |chord|.
   const V chord_bar = NormalizeAdjoint<S, 3>(xc, il, xc_bar) + xc * length_bar;
   // xm = UnitX(qm).
-  {
-    const S w = qm(0), x = qm(1), y = qm(2), zz = qm(3);
-    Eigen::Matrix<S, 3, 4> jx;
-    jx << S(0), S(0), S(-4) * y, S(-4) * zz,
-          S(2) * zz, S(2) * y, S(2) * x, S(2) * w,
-          S(-2) * y, S(2) * zz, S(-2) * w, S(2) * x;
-    qm_bar += jx.transpose() * xm_bar;
-  }
+  qm_bar += UnitXAxisJacobian<S>(qm).transpose() * xm_bar;
   const Q m_bar = NormalizeAdjoint<S, 4>(qm, im, qm_bar);
   ea_bar += m_bar;
   eb_bar += m_bar;
