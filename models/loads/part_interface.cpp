@@ -4,63 +4,17 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "models/loads/part_interface_deformation.h"
 #include "models/loads/smooth.h"
 #include "models/shot/shot_model.h"
 
 namespace shotdyn {
-namespace {
 
-// Reduced variables of a link: z = [p_i − p_a (3), c = p_b − p_a (3), q_i, q_a, q_b (12)].
-// The deformations depend on the positions only through these differences (translation
-// invariance), so ∂/∂p_i = ∂/∂z₀, ∂/∂p_b = ∂/∂z₁, ∂/∂p_a = −∂/∂z₀ − ∂/∂z₁: Σ forces = 0 by construction.
-constexpr int kZ = 18;
-
-inline double Value(double x) { return x; }
-template <class D>
-double Value(const Eigen::AutoDiffScalar<D>& x) {
-  return Value(x.value());
-}
-
-/// Outer material point at ξ relative to node a, p_O − p_a: the cubic Hermite curve through
-/// the two nodes with end tangents along their x_L axes scaled by the chord length |c|,
-///   p_O − p_a = h₀₁ c + |c| (h₁₀ t_a + h₁₁ t_b),
-/// the beam element's own cubic shape (exactly linear when t_a = t_b = ĉ); linear
-/// interpolation instead locks a stiff interface on non-matching meshes (docs/theory.md).
-template <class T>
-Vec3<T> OuterPoint(double xi, const Vec3<T>& c, const Quat<T>& qa_unit, const Quat<T>& qb_unit) {
-  using std::sqrt;
-  const double x2 = xi * xi, x3 = x2 * xi;
-  const double h01 = 3 * x2 - 2 * x3, h10 = x3 - 2 * x2 + xi, h11 = x3 - x2;
-  const T lc = sqrt(c.squaredNorm());
-  return c * T(h01) + (QuatUnitXAxis<T>(qa_unit) * T(h10) + QuatUnitXAxis<T>(qb_unit) * T(h11)) * lc;
-}
-
-/// Outer frame at ξ: q_O = nlerp(q_a, q_b; ξ) of the unit quaternions, q_b's sign aligned.
-/// nlerp commutes with a rigid rotation Q ⊗ (·), so q_O turns with the outer part.
-template <class T>
-Quat<T> OuterFrame(double xi, const Quat<T>& qa_unit, Quat<T> qb_unit) {
-  if (Value(qa_unit.dot(qb_unit)) < 0.0) qb_unit = -qb_unit;  // q and −q are one rotation: the short way
-  return QuatNormalized<T>(qa_unit * T(1.0 - xi) + qb_unit * T(xi));
-}
-
-/// [Δ_x, Δ_y, Δ_z, φ] of the link (header, and docs/theory.md "Part interfaces").
-template <class T>
-Eigen::Matrix<T, 4, 1> LinkDeformation(const InterfaceLinkData& data, const Vec3<T>& d_ia, const Vec3<T>& c,
-                                       const Quat<T>& q_i, const Quat<T>& q_a, const Quat<T>& q_b) {
-  const Quat<T> qa = QuatNormalized<T>(q_a), qb = QuatNormalized<T>(q_b);
-  const Quat<T> q_o = OuterFrame<T>(data.xi, qa, qb);
-  Eigen::Matrix<T, 4, 1> out;
-  out.template head<3>() = QuatToMatrix<T>(q_o).transpose() * (d_ia - OuterPoint<T>(data.xi, c, qa, qb)) - data.d0_L.cast<T>();
-  // Relative rotation of the inner node from its reference, in the outer's current axes:
-  // identity at the reference and under any common rigid rotation.
-  Quat<T> rho = QuatMultiply<T>(QuatConjugate<T>(q_o), QuatMultiply<T>(QuatNormalized<T>(q_i), data.c_i.cast<T>()));
-  if (Value(rho(0)) < 0.0) rho = -rho;
-  using std::atan2;
-  out(3) = T(2.0) * atan2(rho(1), rho(0));  // swing–twist: the twist about x_O
-  return out;
-}
-
-}  // namespace
+using part_interface::LinkDeformation;
+using part_interface::OuterFrame;
+using part_interface::OuterPoint;
+using part_interface::Value;
+constexpr int kZ = part_interface::kReducedSize;
 
 template <class S>
 void PartInterfaceLink::Compute(double /*t*/, const std::array<NodeKinematics<S>, 3>& x,

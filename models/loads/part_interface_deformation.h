@@ -1,0 +1,124 @@
+#pragma once
+// The deformation map of one part-interface link, δ(z) = [Δ_x, Δ_y, Δ_z, φ] of the reduced
+// variables z (docs/theory.md, "Part interfaces"), templated on the scalar so it can be
+// evaluated in double, along one direction with a dual number (the deformation rate), or
+// with full forward-mode AD (the reference B = ∂δ/∂z of the tests). Its hand-written reverse
+// mode is models/loads/part_interface_adjoint.h.
+
+#include <array>
+#include <cmath>
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "lib/math/rotation.h"
+#include "models/loads/load.h"
+#include "models/loads/part_interface.h"
+
+namespace shotdyn::part_interface {
+
+// Reduced variables of a link: z = [p_i − p_a (3), c = p_b − p_a (3), q_i, q_a, q_b (12)].
+// The deformations depend on the positions only through these differences (translation
+// invariance), so ∂/∂p_i = ∂/∂z₀, ∂/∂p_b = ∂/∂z₁, ∂/∂p_a = −∂/∂z₀ − ∂/∂z₁: Σ forces = 0 by construction.
+inline constexpr int kReducedSize = 18;
+template <class S>
+using Reduced = Eigen::Matrix<S, kReducedSize, 1>;
+template <class S>
+using Deformations = Eigen::Matrix<S, 4, 1>;
+
+/// The double value of a scalar, through any nesting of AutoDiffScalar (branch decisions).
+inline double Value(double x) { return x; }
+template <class D>
+double Value(const Eigen::AutoDiffScalar<D>& x) {
+  return Value(x.value());
+}
+
+/// z of the link's nodes [inner, outer a, outer b].
+template <class S>
+Reduced<S> ReducedState(const std::array<NodeKinematics<S>, 3>& x) {
+  Reduced<S> z;
+  z.template segment<3>(0) = x[0].p_GN_G - x[1].p_GN_G;
+  z.template segment<3>(3) = x[2].p_GN_G - x[1].p_GN_G;
+  for (size_t n = 0; n < 3; ++n) z.template segment<4>(6 + 4 * static_cast<int>(n)) = x[n].q_GL;
+  return z;
+}
+
+/// ż = [v_i − v_a, v_b − v_a, ½ Ξ(q_k) ω_k].
+template <class S>
+Reduced<S> ReducedRate(const std::array<NodeKinematics<S>, 3>& x) {
+  Reduced<S> zdot;
+  zdot.template segment<3>(0) = x[0].v_GN_G - x[1].v_GN_G;
+  zdot.template segment<3>(3) = x[2].v_GN_G - x[1].v_GN_G;
+  for (size_t n = 0; n < 3; ++n)
+    zdot.template segment<4>(6 + 4 * static_cast<int>(n)) = QuatRateMatrix<S>(x[n].q_GL) * x[n].w_GN_L * S(0.5);
+  return zdot;
+}
+
+/// Hermite shape coefficients at ξ: p_O − p_a = h₀₁ c + |c| (h₁₀ t_a + h₁₁ t_b).
+struct HermiteWeights {
+  double h01, h10, h11;
+};
+inline HermiteWeights OuterPointWeights(double xi) {
+  const double x2 = xi * xi, x3 = x2 * xi;
+  return {3 * x2 - 2 * x3, x3 - 2 * x2 + xi, x3 - x2};
+}
+
+/// Outer material point at ξ relative to node a, p_O − p_a: the cubic Hermite curve through
+/// the two nodes with end tangents along their x_L axes scaled by the chord length |c|,
+///   p_O − p_a = h₀₁ c + |c| (h₁₀ t_a + h₁₁ t_b),
+/// the beam element's own cubic shape (exactly linear when t_a = t_b = ĉ); linear
+/// interpolation instead locks a stiff interface on non-matching meshes (docs/theory.md).
+template <class T>
+Vec3<T> OuterPoint(double xi, const Vec3<T>& c, const Quat<T>& qa_unit, const Quat<T>& qb_unit) {
+  using std::sqrt;
+  const HermiteWeights h = OuterPointWeights(xi);
+  const T lc = sqrt(c.squaredNorm());
+  return c * T(h.h01) + (QuatUnitXAxis<T>(qa_unit) * T(h.h10) + QuatUnitXAxis<T>(qb_unit) * T(h.h11)) * lc;
+}
+
+/// Outer frame at ξ: q_O = nlerp(q_a, q_b; ξ) of the unit quaternions, q_b's sign aligned.
+/// nlerp commutes with a rigid rotation Q ⊗ (·), so q_O turns with the outer part.
+template <class T>
+Quat<T> OuterFrame(double xi, const Quat<T>& qa_unit, Quat<T> qb_unit) {
+  if (Value(qa_unit.dot(qb_unit)) < 0.0) qb_unit = -qb_unit;  // q and −q are one rotation: the short way
+  return QuatNormalized<T>(qa_unit * T(1.0 - xi) + qb_unit * T(xi));
+}
+
+/// [Δ_x, Δ_y, Δ_z, φ] of the link (part_interface.h, and docs/theory.md "Part interfaces").
+template <class T>
+Deformations<T> LinkDeformation(const InterfaceLinkData& data, const Vec3<T>& d_ia, const Vec3<T>& c,
+                                const Quat<T>& q_i, const Quat<T>& q_a, const Quat<T>& q_b) {
+  const Quat<T> qa = QuatNormalized<T>(q_a), qb = QuatNormalized<T>(q_b);
+  const Quat<T> q_o = OuterFrame<T>(data.xi, qa, qb);
+  Deformations<T> out;
+  out.template head<3>() =
+      QuatToMatrix<T>(q_o).transpose() * (d_ia - OuterPoint<T>(data.xi, c, qa, qb)) - data.d0_L.cast<T>();
+  // Relative rotation of the inner node from its reference, in the outer's current axes:
+  // identity at the reference and under any common rigid rotation.
+  Quat<T> rho = QuatMultiply<T>(QuatConjugate<T>(q_o), QuatMultiply<T>(QuatNormalized<T>(q_i), data.c_i.cast<T>()));
+  if (Value(rho(0)) < 0.0) rho = -rho;
+  using std::atan2;
+  out(3) = T(2.0) * atan2(rho(1), rho(0));  // swing–twist: the twist about x_O
+  return out;
+}
+
+template <class T>
+Deformations<T> LinkDeformation(const InterfaceLinkData& data, const Reduced<T>& z) {
+  return LinkDeformation<T>(data, Vec3<T>(z.template segment<3>(0)), Vec3<T>(z.template segment<3>(3)),
+                            Quat<T>(z.template segment<4>(6)), Quat<T>(z.template segment<4>(10)),
+                            Quat<T>(z.template segment<4>(14)));
+}
+
+/// δ̇ = B ż as one directional derivative of δ(z) along ż (a dual number, not the 18 columns of B).
+template <class S>
+Deformations<S> DeformationRate(const InterfaceLinkData& data, const Reduced<S>& z, const Reduced<S>& zdot) {
+  using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<S, 1, 1>>;
+  Reduced<Dual> z_dual;
+  for (int j = 0; j < kReducedSize; ++j) z_dual(j) = Dual(z(j), Eigen::Matrix<S, 1, 1>(zdot(j)));
+  const Deformations<Dual> d = LinkDeformation<Dual>(data, z_dual);
+  Deformations<S> rate;
+  for (int k = 0; k < 4; ++k) rate(k) = d(k).derivatives()(0);
+  return rate;
+}
+
+}  // namespace shotdyn::part_interface
