@@ -4,55 +4,30 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "models/loads/part_interface_adjoint.h"
 #include "models/loads/part_interface_deformation.h"
 #include "models/loads/smooth.h"
 #include "models/shot/shot_model.h"
 
 namespace shotdyn {
 
-using part_interface::LinkDeformation;
 using part_interface::OuterFrame;
 using part_interface::OuterPoint;
 using part_interface::Value;
-constexpr int kZ = part_interface::kReducedSize;
 
 template <class S>
 void PartInterfaceLink::Compute(double /*t*/, const std::array<NodeKinematics<S>, 3>& x,
                                 std::array<NodeWrench<S>, 3>& out) const {
-  using T = Eigen::AutoDiffScalar<Eigen::Matrix<S, kZ, 1>>;
-  Eigen::Matrix<S, kZ, 1> z;
-  z.template segment<3>(0) = x[0].p_GN_G - x[1].p_GN_G;
-  z.template segment<3>(3) = x[2].p_GN_G - x[1].p_GN_G;
-  for (size_t n = 0; n < 3; ++n) z.template segment<4>(6 + 4 * static_cast<int>(n)) = x[n].q_GL;
+  // δ by the forward sweep of the adjoint's tape; g = Bᵀ s by its backward sweep below, never
+  // the 18 columns of B (which, nested inside the Jacobian's AD, cost ~19× a value evaluation).
+  const part_interface::Reduced<S> z = part_interface::ReducedState<S>(x);
+  const adjoint::LinkDeformationTape<S> tape(data_, z);
+  const part_interface::Deformations<S>& del = tape.Deformation();
 
-  // B = ∂δ/∂z by a forward-AD sweep in T (nested inside S when the Jacobian is wanted).
-  Eigen::Matrix<T, kZ, 1> zt;
-  for (int j = 0; j < kZ; ++j) {
-    zt(j).value() = z(j);
-    zt(j).derivatives().setConstant(S(0.0));
-    zt(j).derivatives()(j) = S(1.0);
-  }
-  const Eigen::Matrix<T, 4, 1> dt =
-      LinkDeformation<T>(data_, Vec3<T>(zt.template segment<3>(0)), Vec3<T>(zt.template segment<3>(3)),
-                         Quat<T>(zt.template segment<4>(6)), Quat<T>(zt.template segment<4>(10)), Quat<T>(zt.template segment<4>(14)));
-  Eigen::Matrix<S, 4, 1> del;
-  Eigen::Matrix<S, 4, kZ> b;
-  for (int k = 0; k < 4; ++k) {
-    del(k) = dt(k).value();
-    b.row(k) = dt(k).derivatives().transpose();
-  }
-
-  // Deformation rates δ̇ = B ż, ż = [v_i − v_a, v_b − v_a, ½ Ξ(q_k) ω_k].
+  // Deformation rates δ̇ = B ż: one directional derivative along ż.
   const double tau = data_.damping_time_s;
-  Eigen::Matrix<S, 4, 1> rate = Eigen::Matrix<S, 4, 1>::Zero();
-  if (tau > 0.0) {
-    Eigen::Matrix<S, kZ, 1> zdot;
-    zdot.template segment<3>(0) = x[0].v_GN_G - x[1].v_GN_G;
-    zdot.template segment<3>(3) = x[2].v_GN_G - x[1].v_GN_G;
-    for (size_t n = 0; n < 3; ++n)
-      zdot.template segment<4>(6 + 4 * static_cast<int>(n)) = QuatRateMatrix<S>(x[n].q_GL) * x[n].w_GN_L * S(0.5);
-    rate = b * zdot;
-  }
+  part_interface::Deformations<S> rate = part_interface::Deformations<S>::Zero();
+  if (tau > 0.0) rate = part_interface::DeformationRate<S>(data_, z, part_interface::ReducedRate<S>(x));
 
   // s = ∂U/∂δ + τ (∂²U/∂δ²) δ̇: Kelvin–Voigt, F = F_s + τ dF_s/dt.
   const double l = data_.length_m;
@@ -78,7 +53,7 @@ void PartInterfaceLink::Compute(double /*t*/, const std::array<NodeKinematics<S>
   }
 
   // Generalised forces g = Bᵀ s; loads −∂U/∂p on the positions, −½ Ξ(q)ᵀ ∂U/∂q on the rotations.
-  const Eigen::Matrix<S, kZ, 1> gz = b.transpose() * s;
+  const part_interface::Reduced<S> gz = tape.GeneralisedForce(s);
   const Vec3<S> g_ia = gz.template segment<3>(0), g_c = gz.template segment<3>(3);
   out[0].f_G = -g_ia;
   out[1].f_G = g_ia + g_c;
@@ -93,8 +68,8 @@ template void PartInterfaceLink::Compute<PartInterfaceLink::Ad>(double, const st
                                                                 std::array<NodeWrench<Ad>, 3>&) const;
 
 Eigen::Vector4d PartInterfaceLink::Deformation(std::span<const NodeKinematics<double>> x) const {
-  return LinkDeformation<double>(data_, x[0].p_GN_G - x[1].p_GN_G, x[2].p_GN_G - x[1].p_GN_G, x[0].q_GL, x[1].q_GL,
-                                 x[2].q_GL);
+  return part_interface::LinkDeformation<double>(data_, x[0].p_GN_G - x[1].p_GN_G, x[2].p_GN_G - x[1].p_GN_G, x[0].q_GL,
+                                                 x[1].q_GL, x[2].q_GL);
 }
 
 double PartInterfaceLink::PotentialEnergy(std::span<const NodeKinematics<double>> x) const {

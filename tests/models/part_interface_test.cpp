@@ -6,11 +6,14 @@
 #include "models/loads/part_interface.h"
 
 #include <cmath>
+#include <iostream>
 #include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "models/loads/part_interface_adjoint.h"
+#include "models/loads/part_interface_deformation.h"
 #include "models/shot/diagnostics.h"
 #include "models/shot/shot_model.h"
 #include "solvers/solver_factory.h"
@@ -199,6 +202,132 @@ INSTANTIATE_TEST_SUITE_P(Laws, InterfaceJacobian,
                          ::testing::Values(JacCase{"linear", 1.0, 0.0, 0.0}, JacCase{"linear_damped", 1.0, 1e-4, 0.0},
                                            JacCase{"power_damped", 1.5, 1e-4, 0.0}, JacCase{"power3_bowed", 3.0, 1e-4, 2e-3}),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// The reference for the adjoint: B = ∂δ/∂z by a forward-AD sweep in 18 directions over the
+// deformation map (what PartInterfaceLink::Compute did before the adjoint).
+using Ad18 = Eigen::AutoDiffScalar<Eigen::Matrix<double, part_interface::kReducedSize, 1>>;
+Eigen::Matrix<double, 4, part_interface::kReducedSize> ForwardAdB(const InterfaceLinkData& data,
+                                                                  const part_interface::Reduced<double>& z,
+                                                                  Eigen::Vector4d& del) {
+  part_interface::Reduced<Ad18> zt;
+  for (int j = 0; j < part_interface::kReducedSize; ++j) zt(j) = Ad18(z(j), part_interface::kReducedSize, j);
+  const part_interface::Deformations<Ad18> d = part_interface::LinkDeformation<Ad18>(data, zt);
+  Eigen::Matrix<double, 4, part_interface::kReducedSize> b;
+  for (int k = 0; k < 4; ++k) {
+    del(k) = d(k).value();
+    b.row(k) = d(k).derivatives().transpose();
+  }
+  return b;
+}
+
+/// A rotation by `angle` about a random axis.
+Quat<double> RandomRotation(double angle, std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  const Vec3<double> axis = Vec3<double>(n(rng), n(rng), n(rng)).normalized();
+  return QuatFromRotationVector(angle * axis);
+}
+
+TEST(PartInterface, AdjointMatchesForwardAd) {
+  // g = Bᵀ s from the hand-written backward sweep against B from forward AD, and δ̇ from one
+  // directional derivative against B ż, on: the small random states of the Jacobian tests (under
+  // a large common rotation, quaternions off unit by ~1e-3); large relative rotations (up to
+  // ~3 rad, inner twisted through most of a turn) with quaternions off unit by up to 30 %; each
+  // node's quaternion negated (the q_b sign alignment and the ρ hemisphere flip taken the other
+  // way: same rotations, so δ unchanged); and states 1e-6 from either branch (q_a·q_b ≈ ±5e-7 and
+  // ρ_w ≈ ±5e-7, i.e. relative rotations of π ∓ 1e-6).
+  // Tolerance: both are sums of the same products in a different order, so they agree to a few
+  // ε of |B| |s| (|B| ~ 1 to 10, ~100 operations deep): 1e-12 relative leaves a margin of ~100.
+  std::mt19937 rng(23);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  std::uniform_real_distribution<double> scale(0.7, 1.3);
+  int checked = 0, flipped_b = 0, flipped_rho = 0;
+  double worst_g = 0.0, worst_rate = 0.0, worst_delta = 0.0;
+  for (const double bow : {0.0, 2e-3}) {
+    const ShotModel m(TwoPieceCase(1.5, 1e-4, bow));
+    for (const auto* link : Links(m)) {
+      const InterfaceLinkData& data = link->Data();
+      std::vector<std::array<Kin, 3>> states;
+      for (int r = 0; r < 3; ++r) states.push_back(RandomState(m, *link, rng));
+      for (int r = 0; r < 3; ++r) {  // large relative rotations, far from unit quaternions
+        std::array<Kin, 3> x = RandomState(m, *link, rng);
+        x[0].p_GN_G += Vec3<double>(nd(rng), nd(rng), nd(rng)) * 1e-2;
+        x[0].q_GL = QuatMultiply<double>(x[0].q_GL, RandomRotation(3.0 * (r + 1) / 3.0, rng)) * scale(rng);
+        x[1].q_GL = QuatMultiply<double>(RandomRotation(0.5, rng), x[1].q_GL) * scale(rng);
+        x[2].q_GL = QuatMultiply<double>(RandomRotation(1.0, rng), x[2].q_GL) * scale(rng);
+        states.push_back(x);
+      }
+      for (int k = 0; k < 3; ++k) {  // the same states, one quaternion negated
+        std::array<Kin, 3> x = states[static_cast<size_t>(3 + k)];
+        x[static_cast<size_t>(k)].q_GL = -x[static_cast<size_t>(k)].q_GL;
+        states.push_back(x);
+      }
+      for (const double eps : {1e-6, -1e-6}) {
+        std::array<Kin, 3> x = RandomState(m, *link, rng);
+        // q_b turned by π − ε relative to q_a (then q̂_a·q̂_b = ±sin(ε/2)), and the inner node turned
+        // in its own axes by π − ε from the reference, about an axis near x_L (then ρ_w ≈ sin(ε/2)).
+        const Quat<double> qa = QuatNormalized<double>(x[1].q_GL);
+        x[2].q_GL = QuatMultiply<double>(RandomRotation(std::numbers::pi - eps, rng), qa) * scale(rng);
+        const Vec3<double> axis = Vec3<double>(1.0, 0.1 * nd(rng), 0.1 * nd(rng)).normalized();
+        x[0].q_GL = QuatMultiply<double>(m.Node(link->Nodes()[0]).q0_GL, QuatFromRotationVector((std::numbers::pi - eps) * axis));
+        states.push_back(x);
+      }
+      for (const auto& x : states) {
+        const part_interface::Reduced<double> z = part_interface::ReducedState<double>(x);
+        const part_interface::Reduced<double> zdot = part_interface::ReducedRate<double>(x);
+        Eigen::Vector4d del_ref;
+        const Eigen::Matrix<double, 4, part_interface::kReducedSize> b = ForwardAdB(data, z, del_ref);
+        const adjoint::LinkDeformationTape<double> tape(data, z);
+        const Eigen::Vector4d s(1e6 * nd(rng), 1e6 * nd(rng), 1e6 * nd(rng), 1e3 * nd(rng));
+        const part_interface::Reduced<double> g = tape.GeneralisedForce(s);
+        const part_interface::Reduced<double> g_ref = b.transpose() * s;
+        const double g_scale = b.norm() * s.norm();
+        worst_g = std::max(worst_g, (g - g_ref).norm() / g_scale);
+        EXPECT_LT((g - g_ref).norm(), 1e-12 * g_scale) << link->Name();
+        const Eigen::Vector4d rate = part_interface::DeformationRate<double>(data, z, zdot);
+        const double rate_scale = b.norm() * zdot.norm();
+        worst_rate = std::max(worst_rate, (rate - b * zdot).norm() / rate_scale);
+        EXPECT_LT((rate - b * zdot).norm(), 1e-12 * rate_scale) << link->Name();
+        // δ: the same operations on doubles (to rounding: Eigen may sum the products in another order).
+        worst_delta = std::max(worst_delta, (tape.Deformation() - del_ref).norm() / (1.0 + del_ref.norm()));
+        EXPECT_LT((tape.Deformation() - del_ref).norm(), 1e-14 * (1.0 + del_ref.norm())) << link->Name();
+        const Quat<double> qa = QuatNormalized<double>(x[1].q_GL), qb = QuatNormalized<double>(x[2].q_GL);
+        flipped_b += qa.dot(qb) < 0.0;
+        const Quat<double> q_o = part_interface::OuterFrame<double>(data.xi, qa, qb);
+        const Quat<double> rho = QuatMultiply<double>(QuatConjugate<double>(q_o),
+                                                      QuatMultiply<double>(QuatNormalized<double>(x[0].q_GL), data.c_i));
+        flipped_rho += rho(0) < 0.0;
+        ++checked;
+      }
+    }
+  }
+  // Both branches of both sign choices were exercised.
+  EXPECT_GT(flipped_b, checked / 10);
+  EXPECT_LT(flipped_b, checked - checked / 10);
+  EXPECT_GT(flipped_rho, checked / 10);
+  EXPECT_LT(flipped_rho, checked - checked / 10);
+  std::cout << "adjoint vs forward AD over " << checked << " states (" << flipped_b << " with q_b flipped, " << flipped_rho
+            << " with rho flipped): worst g " << worst_g << ", rate " << worst_rate << ", delta " << worst_delta << " relative\n";
+}
+
+TEST(PartInterface, NegatedQuaternionsGiveTheSameLoads) {
+  // q and −q are one rotation: δ and the forces are unchanged, the moments too (Ξ(−q)ᵀ ∂U/∂(−q)
+  // = Ξ(q)ᵀ ∂U/∂q), whichever branch the sign alignment and the hemisphere flip take.
+  const ShotModel m(TwoPieceCase(1.5, 1e-4, 2e-3));
+  std::mt19937 rng(5);
+  for (const auto* link : Links(m)) {
+    const std::array<Kin, 3> x = RandomState(m, *link, rng);
+    const auto w = Eval(*link, x);
+    for (size_t k = 0; k < 3; ++k) {
+      std::array<Kin, 3> xn = x;
+      xn[k].q_GL = -xn[k].q_GL;
+      const auto wn = Eval(*link, xn);
+      for (size_t j = 0; j < 3; ++j) {
+        EXPECT_LT((wn[j].f_G - w[j].f_G).norm(), 1e-12 * (1.0 + w[j].f_G.norm())) << link->Name();
+        EXPECT_LT((wn[j].m_L - w[j].m_L).norm(), 1e-12 * (1.0 + w[j].m_L.norm())) << link->Name();
+      }
+    }
+  }
+}
 
 TEST(PartInterface, NoLoadUnderARigidMotionOfBothParts) {
   // The outer tube bowed, the inner rod straight: the stress-free reference has an offset d0.
