@@ -4,101 +4,30 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "models/loads/part_interface_adjoint.h"
+#include "models/loads/part_interface_deformation.h"
 #include "models/loads/smooth.h"
 #include "models/shot/shot_model.h"
 
 namespace shotdyn {
-namespace {
 
-// Reduced variables of a link: z = [p_i − p_a (3), c = p_b − p_a (3), q_i, q_a, q_b (12)].
-// The deformations depend on the positions only through these differences (translation
-// invariance), so ∂/∂p_i = ∂/∂z₀, ∂/∂p_b = ∂/∂z₁, ∂/∂p_a = −∂/∂z₀ − ∂/∂z₁: Σ forces = 0 by construction.
-constexpr int kZ = 18;
-
-inline double Value(double x) { return x; }
-template <class D>
-double Value(const Eigen::AutoDiffScalar<D>& x) {
-  return Value(x.value());
-}
-
-/// Outer material point at ξ relative to node a, p_O − p_a: the cubic Hermite curve through
-/// the two nodes with end tangents along their x_L axes scaled by the chord length |c|,
-///   p_O − p_a = h₀₁ c + |c| (h₁₀ t_a + h₁₁ t_b),
-/// the beam element's own cubic shape (exactly linear when t_a = t_b = ĉ); linear
-/// interpolation instead locks a stiff interface on non-matching meshes (docs/theory.md).
-template <class T>
-Vec3<T> OuterPoint(double xi, const Vec3<T>& c, const Quat<T>& qa_unit, const Quat<T>& qb_unit) {
-  using std::sqrt;
-  const double x2 = xi * xi, x3 = x2 * xi;
-  const double h01 = 3 * x2 - 2 * x3, h10 = x3 - 2 * x2 + xi, h11 = x3 - x2;
-  const T lc = sqrt(c.squaredNorm());
-  return c * T(h01) + (QuatUnitXAxis<T>(qa_unit) * T(h10) + QuatUnitXAxis<T>(qb_unit) * T(h11)) * lc;
-}
-
-/// Outer frame at ξ: q_O = nlerp(q_a, q_b; ξ) of the unit quaternions, q_b's sign aligned.
-/// nlerp commutes with a rigid rotation Q ⊗ (·), so q_O turns with the outer part.
-template <class T>
-Quat<T> OuterFrame(double xi, const Quat<T>& qa_unit, Quat<T> qb_unit) {
-  if (Value(qa_unit.dot(qb_unit)) < 0.0) qb_unit = -qb_unit;  // q and −q are one rotation: the short way
-  return QuatNormalized<T>(qa_unit * T(1.0 - xi) + qb_unit * T(xi));
-}
-
-/// [Δ_x, Δ_y, Δ_z, φ] of the link (header, and docs/theory.md "Part interfaces").
-template <class T>
-Eigen::Matrix<T, 4, 1> LinkDeformation(const InterfaceLinkData& data, const Vec3<T>& d_ia, const Vec3<T>& c,
-                                       const Quat<T>& q_i, const Quat<T>& q_a, const Quat<T>& q_b) {
-  const Quat<T> qa = QuatNormalized<T>(q_a), qb = QuatNormalized<T>(q_b);
-  const Quat<T> q_o = OuterFrame<T>(data.xi, qa, qb);
-  Eigen::Matrix<T, 4, 1> out;
-  out.template head<3>() = QuatToMatrix<T>(q_o).transpose() * (d_ia - OuterPoint<T>(data.xi, c, qa, qb)) - data.d0_L.cast<T>();
-  // Relative rotation of the inner node from its reference, in the outer's current axes:
-  // identity at the reference and under any common rigid rotation.
-  Quat<T> rho = QuatMultiply<T>(QuatConjugate<T>(q_o), QuatMultiply<T>(QuatNormalized<T>(q_i), data.c_i.cast<T>()));
-  if (Value(rho(0)) < 0.0) rho = -rho;
-  using std::atan2;
-  out(3) = T(2.0) * atan2(rho(1), rho(0));  // swing–twist: the twist about x_O
-  return out;
-}
-
-}  // namespace
+using part_interface::OuterFrame;
+using part_interface::OuterPoint;
+using part_interface::Value;
 
 template <class S>
 void PartInterfaceLink::Compute(double /*t*/, const std::array<NodeKinematics<S>, 3>& x,
                                 std::array<NodeWrench<S>, 3>& out) const {
-  using T = Eigen::AutoDiffScalar<Eigen::Matrix<S, kZ, 1>>;
-  Eigen::Matrix<S, kZ, 1> z;
-  z.template segment<3>(0) = x[0].p_GN_G - x[1].p_GN_G;
-  z.template segment<3>(3) = x[2].p_GN_G - x[1].p_GN_G;
-  for (size_t n = 0; n < 3; ++n) z.template segment<4>(6 + 4 * static_cast<int>(n)) = x[n].q_GL;
+  // δ by the forward sweep of the adjoint's tape; g = Bᵀ s by its backward sweep below, never
+  // the 18 columns of B (which, nested inside the Jacobian's AD, cost ~19× a value evaluation).
+  const part_interface::Reduced<S> z = part_interface::ReducedState<S>(x);
+  const adjoint::LinkDeformationTape<S> tape(data_, z);
+  const part_interface::Deformations<S>& del = tape.Deformation();
 
-  // B = ∂δ/∂z by a forward-AD sweep in T (nested inside S when the Jacobian is wanted).
-  Eigen::Matrix<T, kZ, 1> zt;
-  for (int j = 0; j < kZ; ++j) {
-    zt(j).value() = z(j);
-    zt(j).derivatives().setConstant(S(0.0));
-    zt(j).derivatives()(j) = S(1.0);
-  }
-  const Eigen::Matrix<T, 4, 1> dt =
-      LinkDeformation<T>(data_, Vec3<T>(zt.template segment<3>(0)), Vec3<T>(zt.template segment<3>(3)),
-                         Quat<T>(zt.template segment<4>(6)), Quat<T>(zt.template segment<4>(10)), Quat<T>(zt.template segment<4>(14)));
-  Eigen::Matrix<S, 4, 1> del;
-  Eigen::Matrix<S, 4, kZ> b;
-  for (int k = 0; k < 4; ++k) {
-    del(k) = dt(k).value();
-    b.row(k) = dt(k).derivatives().transpose();
-  }
-
-  // Deformation rates δ̇ = B ż, ż = [v_i − v_a, v_b − v_a, ½ Ξ(q_k) ω_k].
+  // Deformation rates δ̇ = B ż: one directional derivative along ż.
   const double tau = data_.damping_time_s;
-  Eigen::Matrix<S, 4, 1> rate = Eigen::Matrix<S, 4, 1>::Zero();
-  if (tau > 0.0) {
-    Eigen::Matrix<S, kZ, 1> zdot;
-    zdot.template segment<3>(0) = x[0].v_GN_G - x[1].v_GN_G;
-    zdot.template segment<3>(3) = x[2].v_GN_G - x[1].v_GN_G;
-    for (size_t n = 0; n < 3; ++n)
-      zdot.template segment<4>(6 + 4 * static_cast<int>(n)) = QuatRateMatrix<S>(x[n].q_GL) * x[n].w_GN_L * S(0.5);
-    rate = b * zdot;
-  }
+  part_interface::Deformations<S> rate = part_interface::Deformations<S>::Zero();
+  if (tau > 0.0) rate = part_interface::DeformationRate<S>(data_, z, part_interface::ReducedRate<S>(x));
 
   // s = ∂U/∂δ + τ (∂²U/∂δ²) δ̇: Kelvin–Voigt, F = F_s + τ dF_s/dt.
   const double l = data_.length_m;
@@ -124,7 +53,7 @@ void PartInterfaceLink::Compute(double /*t*/, const std::array<NodeKinematics<S>
   }
 
   // Generalised forces g = Bᵀ s; loads −∂U/∂p on the positions, −½ Ξ(q)ᵀ ∂U/∂q on the rotations.
-  const Eigen::Matrix<S, kZ, 1> gz = b.transpose() * s;
+  const part_interface::Reduced<S> gz = tape.GeneralisedForce(s);
   const Vec3<S> g_ia = gz.template segment<3>(0), g_c = gz.template segment<3>(3);
   out[0].f_G = -g_ia;
   out[1].f_G = g_ia + g_c;
@@ -139,8 +68,8 @@ template void PartInterfaceLink::Compute<PartInterfaceLink::Ad>(double, const st
                                                                 std::array<NodeWrench<Ad>, 3>&) const;
 
 Eigen::Vector4d PartInterfaceLink::Deformation(std::span<const NodeKinematics<double>> x) const {
-  return LinkDeformation<double>(data_, x[0].p_GN_G - x[1].p_GN_G, x[2].p_GN_G - x[1].p_GN_G, x[0].q_GL, x[1].q_GL,
-                                 x[2].q_GL);
+  return part_interface::LinkDeformation<double>(data_, x[0].p_GN_G - x[1].p_GN_G, x[2].p_GN_G - x[1].p_GN_G, x[0].q_GL,
+                                                 x[1].q_GL, x[2].q_GL);
 }
 
 double PartInterfaceLink::PotentialEnergy(std::span<const NodeKinematics<double>> x) const {
