@@ -273,7 +273,10 @@ int SweepCommand(const SweepCommandOptions& options) {
         } else {
           const bool stopped = stop_requested() && *code >= kExitSignalBase;
           summary = *code == kExitOk || *code == kExitSolverFailure || stopped ? ReadSummary(dir) : std::nullopt;
-          if (*code != kExitOk) {
+          // A run whose complete outputs were already in place when the stop reached it (it
+          // was exiting) is complete: a rerun would skip it, so it is reported as such.
+          const bool finished = stopped && summary && summary->value("complete", false);
+          if (*code != kExitOk && !finished) {
             o.status = stopped ? "interrupted" : *code == kExitSolverFailure ? "failed" : "error";
             std::string message = summary ? JsonField(*summary, "/solver_summary/message") : "";
             if (message.empty()) message = LastLine(log);
