@@ -118,18 +118,6 @@ inline RunResult RunToEnd(const ShotModel& model, double t_end_s, const std::str
   return result;
 }
 
-/// Scales every tolerance of `base` by rtol / base.rtol, so the absolute tolerances keep
-/// their ratio to the relative one.
-inline SolverOptions WithTolerance(const SolverOptions& base, double rtol) {
-  SolverOptions o = base;
-  const double f = rtol / base.rtol;
-  o.rtol = rtol;
-  o.atol_position_m *= f;
-  o.atol_velocity_m_s *= f;
-  o.atol_orientation *= f;
-  o.atol_angular_velocity_rad_s *= f;
-  return o;
-}
 
 /// Peak resident set size of this process [MB] (getrusage; Linux reports kB).
 inline double PeakRssMb() {

@@ -72,10 +72,10 @@ int Main(int argc, char** argv) {
                case_path.c_str(), spec.parts.front().elements, penalty ? "penalty" : "constraint", model.Size(),
                model.MultiplierCount(), t_end);
 
-  SolverOptions reference_options = WithTolerance(spec.solver, 1e-10);
+  SolverOptions reference_options = WithRtol(spec.solver, 1e-10);
   reference_options.max_order = 5;
   const RunResult reference = RunToEnd(model, t_end, "ida-klu", reference_options);
-  const RunResult check = RunToEnd(model, t_end, "ida-klu", WithTolerance(reference_options, 1e-11));
+  const RunResult check = RunToEnd(model, t_end, "ida-klu", WithRtol(reference_options, 1e-11));
   if (!reference.summary.Succeeded() || !check.summary.Succeeded()) {
     std::fprintf(stderr, "reference failed: %s / %s\n", reference.summary.message.c_str(), check.summary.message.c_str());
     return 1;
@@ -115,10 +115,10 @@ int Main(int argc, char** argv) {
     for (double value : sweep.values) {
       SolverOptions options = spec.solver;
       if (sweep.solver == "genalpha") {
-        options = WithTolerance(spec.solver, genalpha_rtol);  // Newton only; accuracy is set by the step
+        options = WithRtol(spec.solver, genalpha_rtol);  // Newton only; accuracy is set by the step
         options.fixed_step_s = value;
       } else {
-        options = WithTolerance(spec.solver, value);
+        options = WithRtol(spec.solver, value);
       }
       // No run is allowed more than 120 s: a stability-bound explicit run on a fine mesh is
       // reported as stopped at the wall-clock limit, not waited for.

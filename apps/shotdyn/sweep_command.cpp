@@ -128,7 +128,7 @@ std::string LastLine(const fs::path& file) {
 // terminal then reaches only the sweep, which passes it on as one SIGTERM (a child that
 // got both the terminal's SIGINT and the sweep's SIGTERM would be killed by the second
 // before writing its outputs). A run is only started while no stop has been requested,
-// checked under the same lock that StopAll takes, so no child misses the request.
+// checked under the same lock that SignalAll takes, so no child misses the request.
 class RunningChildren {
  public:
   explicit RunningChildren(const std::atomic<bool>* stop) : stop_(stop) {}
@@ -273,17 +273,19 @@ int SweepCommand(const SweepCommandOptions& options) {
         } else {
           const bool stopped = stop_requested() && *code >= kExitSignalBase;
           summary = *code == kExitOk || *code == kExitSolverFailure || stopped ? ReadSummary(dir) : std::nullopt;
-          // A run whose complete outputs were already in place when the stop reached it (it
-          // was exiting) is complete: a rerun would skip it, so it is reported as such.
-          const bool finished = stopped && summary && summary->value("complete", false);
-          if (*code != kExitOk && !finished) {
-            o.status = stopped ? "interrupted" : *code == kExitSolverFailure ? "failed" : "error";
-            std::string message = summary ? JsonField(*summary, "/solver_summary/message") : "";
-            if (message.empty()) message = LastLine(log);
-            if (message.empty() || stopped)
-              message = stopped ? "stopped by the sweep's interruption (exit code " + std::to_string(*code) + ")"
-                                : "shotdyn run exited with code " + std::to_string(*code);
-            o.row = message;
+          // The outputs decide, as they do for resuming: a run whose complete outputs were in
+          // place when the stop reached it (it was exiting) is complete.
+          const bool complete = summary && summary->value("complete", false);
+          if (*code != kExitOk && !complete) {
+            if (stopped) {
+              o.status = "interrupted";
+              o.row = "stopped by the sweep's interruption (exit code " + std::to_string(*code) + ")";
+            } else {
+              o.status = *code == kExitSolverFailure ? "failed" : "error";
+              o.row = summary ? JsonField(*summary, "/solver_summary/message") : "";
+              if (o.row.empty()) o.row = LastLine(log);
+              if (o.row.empty()) o.row = "shotdyn run exited with code " + std::to_string(*code);
+            }
           }
         }
       }
@@ -313,7 +315,6 @@ int SweepCommand(const SweepCommandOptions& options) {
   // Passes a stop request on to the running children: the first signal as SIGTERM (each
   // stops at its next step and writes its outputs), a second one as SIGKILL.
   std::atomic<bool> workers_finished{false};
-  int first_signal = 0;
   std::thread monitor([&] {
     int passed_on = 0;
     while (!workers_finished.load()) {
@@ -343,7 +344,7 @@ int SweepCommand(const SweepCommandOptions& options) {
   monitor.join();
   // Read here, not in the monitor: a signal between two runs can end the workers before
   // the monitor's next poll sees it.
-  if (stop_requested() && options.interrupt_signal != nullptr) first_signal = options.interrupt_signal();
+  const int first_signal = stop_requested() && options.interrupt_signal != nullptr ? options.interrupt_signal() : 0;
   progress.Clear();
   const double wall_s = progress.Elapsed_s() - started;
 

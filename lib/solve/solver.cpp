@@ -17,6 +17,17 @@ std::string ToString(TerminationReason reason) {
   return "unknown";
 }
 
+SolverOptions WithRtol(const SolverOptions& options, double rtol) {
+  SolverOptions o = options;
+  const double scale = rtol / options.rtol;
+  o.rtol = rtol;
+  o.atol_position_m *= scale;
+  o.atol_velocity_m_s *= scale;
+  o.atol_orientation *= scale;
+  o.atol_angular_velocity_rad_s *= scale;
+  return o;
+}
+
 std::string Solver::Refusal(const DaeSystem& /*system*/) const { return {}; }
 
 }  // namespace shotdyn

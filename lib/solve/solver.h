@@ -53,6 +53,10 @@ struct SolverOptions {
   int klu_ordering = 0;
 };
 
+/// `options` with rtol set to `rtol` and every absolute tolerance scaled by the same factor,
+/// so each keeps its ratio to the relative one (tolerance sweeps, tighter validation runs).
+[[nodiscard]] SolverOptions WithRtol(const SolverOptions& options, double rtol);
+
 enum class TerminationReason { kSuccess, kTooMuchWork, kErrorTestFailures, kConvergenceFailures,
                                kResidualFailure, kSetupFailure, kStoppedByObserver,
                                kWallClockLimit, kInterrupted };

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "models/shot/diagnostics.h"
 #include "validation/common/harness.h"
@@ -51,15 +52,8 @@ Drift Run(const CaseSpec& c, double interval) {
   return d;
 }
 
-// Scales rtol and every atol by the same factor, so that rtol becomes `rtol`.
-void SetRtol(CaseSpec& c, double rtol) {
-  const double scale = rtol / c.solver.rtol;
-  c.solver.rtol *= scale;
-  c.solver.atol_position_m *= scale;
-  c.solver.atol_velocity_m_s *= scale;
-  c.solver.atol_orientation *= scale;
-  c.solver.atol_angular_velocity_rad_s *= scale;
-}
+const std::vector<std::string> kHistoryColumns = {"t", "energy_drift_rel", "linear_momentum_drift_rel",
+                                                  "angular_momentum_drift_rel", "energy_j", "max_quaternion_drift"};
 
 void Print(const char* what, const CaseSpec& c, double rev_s, const Drift& d, double wall_s) {
   std::printf("%s: %s, %.0f revolutions (%.3g s), ", what, c.run.solver.c_str(), c.run.t_end_s / rev_s, c.run.t_end_s);
@@ -97,7 +91,7 @@ int main(int argc, char** argv) {
   if (const char* s = std::getenv("CONS_RHO")) c.solver.rho_infinity = std::atof(s);
   if (const char* s = std::getenv("CONS_REVS")) c.run.t_end_s = std::atof(s) * rev_s;
   if (const char* s = std::getenv("CONS_ORDER")) c.solver.max_order = std::atoi(s);
-  if (const char* s = std::getenv("CONS_RTOL")) SetRtol(c, std::atof(s));
+  if (const char* s = std::getenv("CONS_RTOL")) c.solver = WithRtol(c.solver, std::atof(s));
   if (c.solver.fixed_step_s > 0)  // a fixed-step run of 1000 revolutions takes 1e6 steps
     c.solver.max_steps = std::max(c.solver.max_steps, static_cast<long>(2 * c.run.t_end_s / c.solver.fixed_step_s));
   {
@@ -115,8 +109,7 @@ int main(int argc, char** argv) {
   const Drift d = Run(c, c.output.interval_s);
   Print("checked", c, rev_s, d, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   WriteCsv(args.out_dir + "/history.csv",
-           {"t", "energy_drift_rel", "linear_momentum_drift_rel", "angular_momentum_drift_rel", "energy_j",
-            "max_quaternion_drift"},
+           kHistoryColumns,
            d.history);
 
   // Contrast, reported and plotted but not checked: IDA's BDF2 at a tight tolerance, whose
@@ -126,14 +119,13 @@ int main(int argc, char** argv) {
   CaseSpec bdf = c;
   bdf.run.solver = "ida-klu";
   bdf.run.t_end_s = (args.quick ? 10 : 100) * rev_s;
-  SetRtol(bdf, args.quick ? 1e-8 : 1e-10);
+  bdf.solver = WithRtol(bdf.solver, args.quick ? 1e-8 : 1e-10);
   bdf.solver.max_steps = 5'000'000;
   t0 = std::chrono::steady_clock::now();
   const Drift b = Run(bdf, c.output.interval_s);
   Print("contrast", bdf, rev_s, b, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   WriteCsv(args.out_dir + "/history_bdf.csv",
-           {"t", "energy_drift_rel", "linear_momentum_drift_rel", "angular_momentum_drift_rel", "energy_j",
-            "max_quaternion_drift"},
+           kHistoryColumns,
            b.history);
 
   report.CheckTrue("run finished", d.summary.Succeeded(), d.summary.message);

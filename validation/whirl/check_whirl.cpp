@@ -43,12 +43,7 @@ RunOut RunOne(const CaseSpec& base, int elements, double speed_hz, bool driven, 
   } else {
     c.drives.clear();
     // Tighter tolerances for the conservation check (BDF2's error, not the model's, is what drifts).
-    const double scale = free_rtol / c.solver.rtol;
-    c.solver.rtol = free_rtol;
-    c.solver.atol_position_m *= scale;
-    c.solver.atol_velocity_m_s *= scale;
-    c.solver.atol_orientation *= scale;
-    c.solver.atol_angular_velocity_rad_s *= scale;
+    c.solver = WithRtol(c.solver, free_rtol);
   }
   c.output.history_nodes.clear();
   const ShotModel model(c);
