@@ -73,9 +73,9 @@ shotdyn::RunSpec MakeRun() {
   shotdyn::RunSpec run;
   run.t_end_s = kEndTime_s;
   run.solver = "ida-klu";  // recorded only; the example picks its solvers itself
-  // Reader default: spin reference = first part, node of its first spin drive, else 0.
+  // Reader default: spin reference = first part; the model takes the node of its first
+  // spin drive, else 0 (spin_reference_node / spin_reference_x_m left unset).
   run.spin_reference_part = kPartName;
-  run.spin_reference_node = 0;
   run.stop_at_shot_exit = true;  // reader default with a bore
   run.after_exit_s = 0.0;        // reader default
   run.shot_model = shotdyn::RunSpec::ShotModel::kFlexible;
@@ -397,6 +397,7 @@ void CheckRecorderFields(Report& report, const shotdyn::CaseSpec& file, const sh
                         (file.output.snapshot_times_s != code.output.snapshot_times_s) +
                         (file.run.spin_reference_part != code.run.spin_reference_part) +
                         (file.run.spin_reference_node != code.run.spin_reference_node) +
+                        (file.run.spin_reference_x_m != code.run.spin_reference_x_m) +
                         (file.run.stop_at_shot_exit != code.run.stop_at_shot_exit) +
                         (file.run.after_exit_s != code.run.after_exit_s);
   report.Check(differing == 0, "file vs code: recorder-only fields that differ", differing, 0);

@@ -379,12 +379,6 @@ std::string StationRange(double lo, double hi, char open, char close) {
   return std::string(1, open) + Station(lo) + ", " + Station(hi) + std::string(1, close);
 }
 
-/// Nearest node of the uniform mesh to station `x_m`.
-int NearestNode(const PartSpec& part, double x_m) {
-  const double position = std::round(x_m / PartLength(part) * part.elements);
-  return std::clamp(static_cast<int>(position), 0, part.elements);
-}
-
 /// The part called `name`, given at `key`; fails with a did-you-mean when there is none.
 const PartSpec& PartCalled(const Table& t, std::string_view key, const std::string& name,
                            const std::vector<PartSpec>& parts) {
@@ -440,8 +434,7 @@ NodeRef ReadNodeRef(const Table& t, const std::vector<PartSpec>& parts) {
     const double slack = kStationTolerance * length_m;
     const double x_m =
         t.Number("x", x_expectation, [&](double v) { return v >= -slack && v <= length_m + slack; });
-    ref.x_m = x_m;
-    ref.node = NearestNode(*part, x_m);
+    ref.x_m = x_m;  // resolved to a node by the model, which meshes a node there
   }
   return ref;
 }
@@ -1151,11 +1144,9 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
     const NodeRef ref = ReadNodeRef(*reference, spec.parts);
     spec.run.spin_reference_part = ref.part;
     spec.run.spin_reference_node = ref.node;
+    spec.run.spin_reference_x_m = ref.x_m;
   } else {
-    spec.run.spin_reference_part = spec.parts.front().name;
-    const auto drive = std::find_if(spec.drives.begin(), spec.drives.end(),
-                                    [&](const SpinDriveSpec& d) { return d.at.part == spec.run.spin_reference_part; });
-    spec.run.spin_reference_node = drive != spec.drives.end() ? *drive->at.node : 0;
+    spec.run.spin_reference_part = spec.parts.front().name;  // the model takes a drive's node there, else node 0
   }
 
   spec.initial = ReadInitial(root.TableOrEmpty("initial", {"spin_rate", "velocity", "angular_velocity", "seated"}));

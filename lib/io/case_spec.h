@@ -72,7 +72,7 @@ struct PartSpec {
 struct NodeRef {
   std::string part;               ///< `part` (may be omitted when there is one part)
   std::optional<int> node;        ///< `node`: index 0..N (0 = rear end)
-  std::optional<double> x_m;      ///< `x` [m]: axial station from the part's rear end, nearest node
+  std::optional<double> x_m;      ///< `x` [m]: axial station from the part's rear end; the mesh puts a node there
 };
 
 struct PinSpec {
@@ -234,6 +234,7 @@ struct RunSpec {
   std::string solver = "ida-klu";          ///< `solver`, one of SolverNames()
   std::string spin_reference_part;         ///< `spin_reference` part (default: first part)
   std::optional<int> spin_reference_node;  ///< node index of the spin reference (default: a drive's node, else 0)
+  std::optional<double> spin_reference_x_m;  ///< or its station `x` [m] from the part's rear end (nearest node)
   /// `stop_at_shot_exit` (default true when there is a bore): end the run once the shot's
   /// base passes the muzzle plus `after_exit` [s] ≥ 0; t_end is then an upper limit.
   bool stop_at_shot_exit = true;

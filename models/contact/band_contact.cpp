@@ -9,7 +9,7 @@
 namespace shotdyn {
 
 BandContact::BandContact(BandContactParams params, std::shared_ptr<const Bore> bore)
-    : p_(std::move(params)), bore_(std::move(bore)), node_{p_.node} {}
+    : p_(std::move(params)), bore_(std::move(bore)) {}
 
 std::string BandContact::ChannelName(int i) const {
   static const char* kNames[] = {"normal_force_N", "penetration_m", "friction_torque_N_m"};
@@ -17,9 +17,10 @@ std::string BandContact::ChannelName(int i) const {
 }
 
 template <class S>
-BandContact::Detail<S> BandContact::Evaluate(double t, const NodeKinematics<S>& x, NodeWrench<S>& out) const {
+BandContact::Detail<S> BandContact::Evaluate(double t, const std::array<NodeKinematics<S>, 2>& x,
+                                             std::array<NodeWrench<S>, 2>& out) const {
   using std::sqrt;
-  const BodyPoint<S> pt = PointOnNode<S>(x, p_.offset_L);
+  const BodyPoint<S> pt = MaterialPointKinematics<S>(p_.point, x[0], x[1]);
   const double x0 = ValueOf(pt.r_G(0));
   const BoreSample b = bore_->Centreline(t, x0);
   // Offset from the centreline, with the centreline followed along x to first order.
@@ -44,7 +45,7 @@ BandContact::Detail<S> BandContact::Evaluate(double t, const NodeKinematics<S>& 
   const S approach = uy * edy + uz * edz;
   const S near_touch = in_contact, far_touch = SmoothStep<S>(-e - p_.clearance_m, eps);
   const double c_side = p_.clearance_m < 0.0 ? 0.5 * p_.damping_n_s_m : p_.damping_n_s_m;
-  auto side = [&](const S& f_el, const S& f_damp) {
+  auto side = [&](const S& f_el, const S& f_damp) -> S {  // -> S: an AD expression would outlive its operands
     return f_el * SmoothRamp<S>(S(1) + f_damp / (f_el + S(1e-30)), 0.05);
   };
   const S f_side_near = side(f_near, c_side * near_touch * approach);
@@ -63,24 +64,24 @@ BandContact::Detail<S> BandContact::Evaluate(double t, const NodeKinematics<S>& 
     const Vec3<double> tangent = Vec3<double>(1.0, b.slope(0), b.slope(1)).normalized();
     m_G += (p_.tilt_stiffness_n_m_rad * in_contact * on) * a_G.cross(tangent.cast<S>());
   }
-  out = NodeWrench<S>{};
-  AddAtPoint<S>(out, pt, p_.offset_L, f_G, m_G);
+  out = {};
+  AddAtMaterialPoint<S>(out, p_.point, x[0], x[1], pt, f_G, m_G);
   return {radial, (e - p_.clearance_m), torque};
 }
 
 template <class S>
-void BandContact::Compute(double t, const std::array<NodeKinematics<S>, 1>& x, std::array<NodeWrench<S>, 1>& out) const {
-  (void)Evaluate<S>(t, x[0], out[0]);
+void BandContact::Compute(double t, const std::array<NodeKinematics<S>, 2>& x, std::array<NodeWrench<S>, 2>& out) const {
+  (void)Evaluate<S>(t, x, out);
 }
 
-template void BandContact::Compute<double>(double, const std::array<NodeKinematics<double>, 1>&,
-                                           std::array<NodeWrench<double>, 1>&) const;
-template void BandContact::Compute<BandContact::Ad>(double, const std::array<NodeKinematics<BandContact::Ad>, 1>&,
-                                                    std::array<NodeWrench<BandContact::Ad>, 1>&) const;
+template void BandContact::Compute<double>(double, const std::array<NodeKinematics<double>, 2>&,
+                                           std::array<NodeWrench<double>, 2>&) const;
+template void BandContact::Compute<BandContact::Ad>(double, const std::array<NodeKinematics<BandContact::Ad>, 2>&,
+                                                    std::array<NodeWrench<BandContact::Ad>, 2>&) const;
 
 void BandContact::Channels(double t, std::span<const NodeKinematics<double>> x, std::span<double> out) const {
-  NodeWrench<double> w;
-  const Detail<double> d = Evaluate<double>(t, x[0], w);
+  std::array<NodeWrench<double>, 2> w;
+  const Detail<double> d = Evaluate<double>(t, {x[0], x[1]}, w);
   out[0] = d.normal;
   out[1] = d.penetration;
   out[2] = d.torque;

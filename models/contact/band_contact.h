@@ -2,8 +2,8 @@
 // BandContact: one band (driving band, front band / bourrelet, obturator) of a part
 // against the bore (docs/firing.md §3).
 //
-// The band centre c is a material point of its node (offset along and off the
-// principal axis). Its radial offset from the bore centreline e = |c⊥ − b(x)| gives the
+// The band centre c is a material point of its part at the band's station (offset off the
+// principal axis), carried by the element under it (models/loads/material_point.h). Its radial offset from the bore centreline e = |c⊥ − b(x)| gives the
 // normal force of a two-sided power law smoothed at contact onset,
 //     F(e) = k [h(e − c)ⁿ − h(−e − c)ⁿ],   h(s) = ε ln(1 + e^{s/ε}) ≈ max(s, 0),
 // which is the near-side law k (e − c)ⁿ beyond a clearance c > 0, and for an interference
@@ -23,13 +23,13 @@
 #include "models/contact/bore.h"
 #include "models/contact/rifling.h"
 #include "models/loads/autodiff_load.h"
+#include "models/loads/material_point.h"
 
 namespace shotdyn {
 
 struct BandContactParams {
   std::string name;
-  int node = 0;
-  Vec3<double> offset_L = Vec3<double>::Zero();  ///< band centre from the node, local axes [m]
+  MaterialPoint point;                           ///< the band centre on the mesh
   Vec3<double> axis_L = Vec3<double>::UnitX();   ///< band axis in local axes (unit; tilted)
   double clearance_m = 0.0, stiffness = 0.0, exponent = 1.0, damping_n_s_m = 0.0;
   double tilt_stiffness_n_m_rad = 0.0, width_m = 0.0, radius_m = 0.0;
@@ -39,11 +39,11 @@ struct BandContactParams {
   TwistLaw twist;
 };
 
-class BandContact final : public AutoDiffLoad<BandContact, 1> {
+class BandContact final : public AutoDiffLoad<BandContact, 2> {
  public:
   BandContact(BandContactParams params, std::shared_ptr<const Bore> bore);
   [[nodiscard]] std::string Name() const override { return "band '" + p_.name + "'"; }
-  [[nodiscard]] std::span<const int> Nodes() const override { return node_; }
+  [[nodiscard]] std::span<const int> Nodes() const override { return p_.point.nodes; }
   [[nodiscard]] int ChannelCount() const override { return 3; }
   [[nodiscard]] std::string ChannelName(int i) const override;
   /// normal force [N], radial offset e − c beyond the clearance [m], friction torque about x_G [N m].
@@ -51,7 +51,7 @@ class BandContact final : public AutoDiffLoad<BandContact, 1> {
   [[nodiscard]] const BandContactParams& Params() const { return p_; }
 
   template <class S>
-  void Compute(double t, const std::array<NodeKinematics<S>, 1>& x, std::array<NodeWrench<S>, 1>& out) const;
+  void Compute(double t, const std::array<NodeKinematics<S>, 2>& x, std::array<NodeWrench<S>, 2>& out) const;
 
  private:
   template <class S>
@@ -59,11 +59,10 @@ class BandContact final : public AutoDiffLoad<BandContact, 1> {
     S normal, penetration, torque;
   };
   template <class S>
-  Detail<S> Evaluate(double t, const NodeKinematics<S>& x, NodeWrench<S>& out) const;
+  Detail<S> Evaluate(double t, const std::array<NodeKinematics<S>, 2>& x, std::array<NodeWrench<S>, 2>& out) const;
 
   BandContactParams p_;
   std::shared_ptr<const Bore> bore_;
-  std::array<int, 1> node_;
 };
 
 }  // namespace shotdyn

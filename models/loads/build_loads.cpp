@@ -28,11 +28,9 @@ void AddBands(const CaseSpec& spec, const ShotModel& model, std::vector<std::uni
   if (!model.GetBore()) throw std::invalid_argument("key 'band': bands need a [bore]");
   const TwistLaw twist = TwistLaw::FromSpec(spec.rifling, spec.bore);
   for (const BandSpec& b : spec.bands) {
-    const ShotModel::Attachment at = model.Attach(b.part, b.station_m, b.offset_y_m, b.offset_z_m);
     BandContactParams p;
     p.name = b.name;
-    p.node = at.node;
-    p.offset_L = at.offset_L;
+    p.point = model.PointAt(b.part, b.station_m, b.offset_y_m, b.offset_z_m);
     p.axis_L = TiltedAxis(b.tilt_y_rad, b.tilt_z_rad);
     p.clearance_m = b.clearance_m;
     p.stiffness = b.stiffness;
@@ -55,10 +53,10 @@ void AddBands(const CaseSpec& spec, const ShotModel& model, std::vector<std::uni
     for (const BandSpec& b : spec.bands)
       if (b.name == spec.rifling.band) band = &b;
     if (band == nullptr) throw std::invalid_argument("key 'bore.rifling.band': no band named '" + spec.rifling.band + "'");
-    const ShotModel::Attachment at = model.Attach(band->part, band->station_m, band->offset_y_m, band->offset_z_m);
     const double c = model.PolarInertia_kg_m2() / spec.rifling.coupling_time_s;
-    loads.push_back(std::make_unique<RiflingCoupling>(band->name, at.node, at.offset_L, twist, c, spec.bore.muzzle_x_m,
-                                                      band->width_m));
+    loads.push_back(std::make_unique<RiflingCoupling>(
+        band->name, model.PointAt(band->part, band->station_m, band->offset_y_m, band->offset_z_m), twist, c,
+        spec.bore.muzzle_x_m, band->width_m));
   }
 }
 

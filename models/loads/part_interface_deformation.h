@@ -12,6 +12,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "lib/math/rotation.h"
+#include "models/beam/element_curve.h"
 #include "models/loads/load.h"
 #include "models/loads/part_interface.h"
 
@@ -27,10 +28,10 @@ template <class S>
 using Deformations = Eigen::Matrix<S, 4, 1>;
 
 /// The double value of a scalar, through any nesting of AutoDiffScalar (branch decisions).
-inline double Value(double x) { return x; }
-template <class D>
-double Value(const Eigen::AutoDiffScalar<D>& x) {
-  return Value(x.value());
+using shotdyn::ScalarValue;
+template <class T>
+double Value(const T& x) {
+  return ScalarValue(x);
 }
 
 /// z of the link's nodes [inner, outer a, outer b].
@@ -54,34 +55,18 @@ Reduced<S> ReducedRate(const std::array<NodeKinematics<S>, 3>& x) {
   return zdot;
 }
 
-/// Hermite shape coefficients at ξ: p_O − p_a = h₀₁ c + |c| (h₁₀ t_a + h₁₁ t_b).
-struct HermiteWeights {
-  double h01, h10, h11;
-};
-inline HermiteWeights OuterPointWeights(double xi) {
-  const double x2 = xi * xi, x3 = x2 * xi;
-  return {3 * x2 - 2 * x3, x3 - 2 * x2 + xi, x3 - x2};
-}
-
-/// Outer material point at ξ relative to node a, p_O − p_a: the cubic Hermite curve through
-/// the two nodes with end tangents along their x_L axes scaled by the chord length |c|,
-///   p_O − p_a = h₀₁ c + |c| (h₁₀ t_a + h₁₁ t_b),
-/// the beam element's own cubic shape (exactly linear when t_a = t_b = ĉ); linear
-/// interpolation instead locks a stiff interface on non-matching meshes (docs/theory.md).
+// The outer part's material point and frame at the link's ξ: its element's centreline
+// (models/beam/element_curve.h); linear interpolation instead locks a stiff interface on
+// non-matching meshes (docs/theory.md).
+using shotdyn::HermiteWeights;
+inline HermiteWeights OuterPointWeights(double xi) { return ElementCurveWeights(xi); }
 template <class T>
 Vec3<T> OuterPoint(double xi, const Vec3<T>& c, const Quat<T>& qa_unit, const Quat<T>& qb_unit) {
-  using std::sqrt;
-  const HermiteWeights h = OuterPointWeights(xi);
-  const T lc = sqrt(c.squaredNorm());
-  return c * T(h.h01) + (QuatUnitXAxis<T>(qa_unit) * T(h.h10) + QuatUnitXAxis<T>(qb_unit) * T(h.h11)) * lc;
+  return ElementCurvePoint<T>(xi, c, qa_unit, qb_unit);
 }
-
-/// Outer frame at ξ: q_O = nlerp(q_a, q_b; ξ) of the unit quaternions, q_b's sign aligned.
-/// nlerp commutes with a rigid rotation Q ⊗ (·), so q_O turns with the outer part.
 template <class T>
-Quat<T> OuterFrame(double xi, const Quat<T>& qa_unit, Quat<T> qb_unit) {
-  if (Value(qa_unit.dot(qb_unit)) < 0.0) qb_unit = -qb_unit;  // q and −q are one rotation: the short way
-  return QuatNormalized<T>(qa_unit * T(1.0 - xi) + qb_unit * T(xi));
+Quat<T> OuterFrame(double xi, const Quat<T>& qa_unit, const Quat<T>& qb_unit) {
+  return ElementCurveFrame<T>(xi, qa_unit, qb_unit);
 }
 
 /// [Δ_x, Δ_y, Δ_z, φ] of the link (part_interface.h, and docs/theory.md "Part interfaces").

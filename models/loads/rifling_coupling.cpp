@@ -7,34 +7,37 @@
 
 namespace shotdyn {
 
-RiflingCoupling::RiflingCoupling(std::string band, int node, const Vec3<double>& offset_L, TwistLaw twist,
+RiflingCoupling::RiflingCoupling(std::string band, const MaterialPoint& point, TwistLaw twist,
                                  double coefficient_n_m_s, double muzzle_x_m, double width_m)
-    : band_(std::move(band)), node_{node}, offset_L_(offset_L), twist_(twist), c_(coefficient_n_m_s),
+    : band_(std::move(band)), point_(point), twist_(twist), c_(coefficient_n_m_s),
       muzzle_x_m_(muzzle_x_m), width_m_(width_m) {}
 
 template <class S>
-void RiflingCoupling::Compute(double /*t*/, const std::array<NodeKinematics<S>, 1>& x,
-                              std::array<NodeWrench<S>, 1>& out) const {
-  const BodyPoint<S> pt = PointOnNode<S>(x[0], offset_L_);
-  const S k = twist_.Rate<S>(pt.r_G(0));
+S RiflingCoupling::Torque(const BodyPoint<S>& pt, const S& k) const {
   const S on = SmoothStep<S>(S(muzzle_x_m_) - pt.r_G(0), std::max(0.125 * width_m_, 1e-6));
-  const S slip = pt.w_G(0) - k * pt.v_G(0);
-  const S torque = -c_ * slip * on;
-  out[0] = NodeWrench<S>{};
-  AddAtPoint<S>(out[0], pt, offset_L_, Vec3<S>(-torque * k, S(0), S(0)), Vec3<S>(torque, S(0), S(0)));
+  return -c_ * (pt.w_G(0) - k * pt.v_G(0)) * on;  // T = −(J/τ) s, slip s = ω_x − k(x) v_x
 }
 
-template void RiflingCoupling::Compute<double>(double, const std::array<NodeKinematics<double>, 1>&,
-                                               std::array<NodeWrench<double>, 1>&) const;
-template void RiflingCoupling::Compute<RiflingCoupling::Ad>(double,
-                                                            const std::array<NodeKinematics<RiflingCoupling::Ad>, 1>&,
-                                                            std::array<NodeWrench<RiflingCoupling::Ad>, 1>&) const;
+template <class S>
+void RiflingCoupling::Compute(double /*t*/, const std::array<NodeKinematics<S>, 2>& x,
+                              std::array<NodeWrench<S>, 2>& out) const {
+  const BodyPoint<S> pt = MaterialPointKinematics<S>(point_, x[0], x[1]);
+  const S k = twist_.Rate<S>(pt.r_G(0));
+  const S torque = Torque<S>(pt, k);
+  out = {};
+  AddAtMaterialPoint<S>(out, point_, x[0], x[1], pt, Vec3<S>(-torque * k, S(0), S(0)), Vec3<S>(torque, S(0), S(0)));
+}
 
-void RiflingCoupling::Channels(double t, std::span<const NodeKinematics<double>> x, std::span<double> out) const {
-  std::array<NodeKinematics<double>, 1> xs{x[0]};
-  std::array<NodeWrench<double>, 1> w;
-  Compute<double>(t, xs, w);
-  out[0] = (QuatToMatrix<double>(x[0].q_GL) * w[0].m_L)(0);
+template void RiflingCoupling::Compute<double>(double, const std::array<NodeKinematics<double>, 2>&,
+                                               std::array<NodeWrench<double>, 2>&) const;
+template void RiflingCoupling::Compute<RiflingCoupling::Ad>(double,
+                                                            const std::array<NodeKinematics<RiflingCoupling::Ad>, 2>&,
+                                                            std::array<NodeWrench<RiflingCoupling::Ad>, 2>&) const;
+
+void RiflingCoupling::Channels(double /*t*/, std::span<const NodeKinematics<double>> x, std::span<double> out) const {
+  const std::array<NodeKinematics<double>, 2> xs{x[0], x[1]};
+  const BodyPoint<double> pt = MaterialPointKinematics<double>(point_, xs[0], xs[1]);
+  out[0] = Torque<double>(pt, twist_.Rate<double>(pt.r_G(0)));
 }
 
 }  // namespace shotdyn

@@ -11,26 +11,30 @@
 
 #include "models/contact/rifling.h"
 #include "models/loads/autodiff_load.h"
+#include "models/loads/material_point.h"
 
 namespace shotdyn {
 
-class RiflingCoupling final : public AutoDiffLoad<RiflingCoupling, 1> {
+class RiflingCoupling final : public AutoDiffLoad<RiflingCoupling, 2> {
  public:
-  RiflingCoupling(std::string band, int node, const Vec3<double>& offset_L, TwistLaw twist, double coefficient_n_m_s,
+  RiflingCoupling(std::string band, const MaterialPoint& point, TwistLaw twist, double coefficient_n_m_s,
                   double muzzle_x_m, double width_m);
   [[nodiscard]] std::string Name() const override { return "rifling at band '" + band_ + "'"; }
-  [[nodiscard]] std::span<const int> Nodes() const override { return node_; }
+  [[nodiscard]] std::span<const int> Nodes() const override { return point_.nodes; }
   [[nodiscard]] int ChannelCount() const override { return 1; }
   [[nodiscard]] std::string ChannelName(int) const override { return "rifling_torque_N_m"; }
   void Channels(double t, std::span<const NodeKinematics<double>> x, std::span<double> out) const override;
 
   template <class S>
-  void Compute(double t, const std::array<NodeKinematics<S>, 1>& x, std::array<NodeWrench<S>, 1>& out) const;
+  void Compute(double t, const std::array<NodeKinematics<S>, 2>& x, std::array<NodeWrench<S>, 2>& out) const;
 
  private:
+  /// The grooves' torque about x_G on the band, faded out past the muzzle.
+  template <class S>
+  S Torque(const BodyPoint<S>& pt, const S& k) const;
+
   std::string band_;
-  std::array<int, 1> node_;
-  Vec3<double> offset_L_;
+  MaterialPoint point_;
   TwistLaw twist_;
   double c_, muzzle_x_m_, width_m_;
 };

@@ -81,31 +81,57 @@ PartMesh CollapseToRigid(std::span<const PartMesh> meshes, const std::string& na
   return rigid;
 }
 
-PartMesh BuildPartMesh(const PartSpec& spec) {
+PartMesh BuildPartMesh(const PartSpec& spec, std::span<const double> required_m) {
   PartMesh mesh;
   mesh.name = spec.name;
   mesh.damping = spec.damping;
-  for (const auto& s : spec.sections) mesh.length_m += s.length_m;
+  for (const auto& sec : spec.sections) mesh.length_m += sec.length_m;
 
-  // Elements per section: proportional to length, ≥ 1, summing to N.
-  const size_t n_sec = spec.sections.size();
-  std::vector<int> per(n_sec, 1);
-  int assigned = static_cast<int>(n_sec);
-  const int n_total = std::max(spec.elements, static_cast<int>(n_sec));
-  while (assigned < n_total) {  // give the next element to the section with the longest elements
+  // Intervals: each section, split at the required stations inside it (a station within
+  // kStationMergeFraction of the length of a section change or another station is that one).
+  struct Interval {
+    double length_m;
+    size_t section;
+  };
+  std::vector<double> required(required_m.begin(), required_m.end());
+  std::sort(required.begin(), required.end());
+  const double merge = kStationMergeFraction * mesh.length_m;
+  std::vector<Interval> intervals;
+  double section_start = 0.0;
+  for (size_t k = 0; k < spec.sections.size(); ++k) {
+    const double section_length = spec.sections[k].length_m;
+    double local = 0.0;  // start of the current sub-interval, from the section's start
+    for (double s : required) {
+      const double u = s - section_start;
+      if (u > local + merge && u < section_length - merge) {
+        intervals.push_back({u - local, k});
+        local = u;
+      }
+    }
+    intervals.push_back({local == 0.0 ? section_length : section_length - local, k});
+    section_start += section_length;
+  }
+
+  // Elements per interval: proportional to length, ≥ 1, summing to N (give the next
+  // element to the interval with the longest elements).
+  const size_t n_int = intervals.size();
+  std::vector<int> per(n_int, 1);
+  int assigned = static_cast<int>(n_int);
+  const int n_total = std::max(spec.elements, static_cast<int>(n_int));
+  while (assigned < n_total) {
     size_t best = 0;
-    for (size_t i = 1; i < n_sec; ++i)
-      if (spec.sections[i].length_m / per[i] > spec.sections[best].length_m / per[best]) best = i;
+    for (size_t i = 1; i < n_int; ++i)
+      if (intervals[i].length_m / per[i] > intervals[best].length_m / per[best]) best = i;
     ++per[best];
     ++assigned;
   }
 
   std::vector<double> stations{0.0};
-  for (size_t i = 0; i < n_sec; ++i) {
+  for (size_t i = 0; i < n_int; ++i) {
     const double s0 = stations.back();
-    for (int k = 1; k <= per[i]; ++k) stations.push_back(s0 + spec.sections[i].length_m * k / per[i]);
-    for (int k = 0; k < per[i]; ++k)
-      mesh.element_sections.push_back({spec.sections[i].outer_diameter_m, spec.sections[i].inner_diameter_m});
+    for (int k = 1; k <= per[i]; ++k) stations.push_back(s0 + intervals[i].length_m * k / per[i]);
+    const auto& sec = spec.sections[intervals[i].section];
+    for (int k = 0; k < per[i]; ++k) mesh.element_sections.push_back({sec.outer_diameter_m, sec.inner_diameter_m});
   }
   stations.back() = mesh.length_m;
 

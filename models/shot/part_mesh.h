@@ -41,9 +41,14 @@ struct PartMesh {
   [[nodiscard]] double TotalMass_kg() const;
 };
 
-/// Elements are shared among the sections in proportion to their length (at
-/// least one each) and are uniform within a section, so section changes fall on nodes.
-[[nodiscard]] PartMesh BuildPartMesh(const PartSpec& spec);
+/// Stations closer than this fraction of the part's length are one node.
+inline constexpr double kStationMergeFraction = 1e-9;
+
+/// The part's stations that must be nodes: its section changes and `required_m` (where a
+/// pin, a spin drive, a point force or an interface end acts; docs/theory.md "Loads between
+/// nodes"). The intervals between them share the part's elements in proportion to their
+/// length (at least one each) and are meshed uniformly, so every such station is a node.
+[[nodiscard]] PartMesh BuildPartMesh(const PartSpec& spec, std::span<const double> required_m = {});
 
 /// The rigid body with the mass, centre of gravity and inertias of one or more flexible
 /// meshes (parallel-axis sums over their lumped nodes), its axes those of the bore

@@ -42,6 +42,34 @@ Eigen::Matrix<double, 3, 4> BoreAxisInLocalJacobian(const Quat<double>& q) {
   return jac;
 }
 
+/// The stations of part `part` that must be nodes (BuildPartMesh): where a pin, a spin
+/// drive or a point force is given by x, and where an interface's range ends on the inner
+/// part. Loads between nodes (bands, rifling) need none: they act through the element under
+/// them (models/loads/material_point.h). Outputs (history nodes, the spin reference) take
+/// the nearest node and never change the mesh.
+std::vector<double> RequiredStations(const CaseSpec& spec, const PartSpec& part) {
+  std::vector<double> out;
+  auto add = [&](const NodeRef& r) {
+    const bool mine = r.part == part.name || (r.part.empty() && &part == &spec.parts.front());
+    if (mine && r.x_m) out.push_back(*r.x_m);
+  };
+  for (const PinSpec& p : spec.pins) add(p.at);
+  for (const SpinDriveSpec& d : spec.drives) add(d.at);
+  for (const NodalForceSpec& f : spec.forces) add(f.at);
+  for (const InterfaceSpec& i : spec.interfaces) {
+    if (i.inner != part.name) continue;
+    double from = i.from_x_m, to = i.to_x_m;
+    if (!(to > from)) {  // not given: the parts' overlap (as BuildPartInterface takes it)
+      const auto outer = std::find_if(spec.parts.begin(), spec.parts.end(), [&](const PartSpec& p) { return p.name == i.outer; });
+      if (outer == spec.parts.end()) continue;  // BuildPartInterface reports it
+      from = std::max(outer->base_x_m, part.base_x_m);
+      to = std::min(outer->base_x_m + PartLength(*outer), part.base_x_m + PartLength(part));
+    }
+    for (double x_G : {from, to}) out.push_back(x_G - part.base_x_m);
+  }
+  return out;
+}
+
 }  // namespace
 
 struct ShotModel::Impl {
@@ -153,6 +181,30 @@ ShotModel::Attachment ShotModel::Attach(const std::string& part_name, double sta
           Vec3<double>(station_m - mesh.nodes[static_cast<size_t>(local)].station_m, y_L, z_L)};
 }
 
+MaterialPoint ShotModel::PointAt(const std::string& part_name, double station_m, double y_L, double z_L) const {
+  const int part = PartIndex(part_name);
+  const PartMesh& mesh = parts_[static_cast<size_t>(part)];
+  if (FusedRigid() || mesh.rigid) {
+    const Attachment at = Attach(part_name, station_m, y_L, z_L);
+    return {{at.node, at.node}, 0.0, false, at.offset_L};
+  }
+  // The element whose span holds the station (the last one at the front end).
+  int e = 0;
+  while (e + 1 < mesh.ElementCount() && station_m > mesh.nodes[static_cast<size_t>(e) + 1].station_m) ++e;
+  const double sa = mesh.nodes[static_cast<size_t>(e)].station_m, sb = mesh.nodes[static_cast<size_t>(e) + 1].station_m;
+  MaterialPoint mp;
+  mp.nodes = {GlobalNode(part, e), GlobalNode(part, e + 1)};
+  mp.xi = std::clamp((station_m - sa) / (sb - sa), 0.0, 1.0);
+  mp.on_element = true;
+  mp.offset_L = Vec3<double>(0.0, y_L, z_L);
+  return mp;
+}
+
+NodeKinematics<double> ShotModel::ReferenceKinematics(int global_node) const {
+  const MeshNode& n = Node(global_node);
+  return {n.p0_GN_G, Vec3<double>::Zero(), n.q0_GL, Vec3<double>::Zero()};
+}
+
 double ShotModel::PolarInertia_kg_m2() const {
   double j = 0.0;
   for (const Vec3<double>& i : impl_->inertia) j += i(0);
@@ -183,7 +235,7 @@ ShotModel::ShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> ex
   if (spec.run.shot_model == RunSpec::ShotModel::kRigid) {
     std::vector<PartMesh> flexible;
     for (const PartSpec& ps : spec.parts) {
-      flexible.push_back(BuildPartMesh(ps));
+      flexible.push_back(BuildPartMesh(ps, RequiredStations(spec, ps)));
       fused_part_names_.push_back(ps.name);
       fused_part_base_G_.push_back(flexible.back().nodes.front().p0_GN_G);
     }
@@ -193,7 +245,7 @@ ShotModel::ShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> ex
   } else {
     for (const PartSpec& ps : spec.parts) {
       part_first_node_.push_back(node_count_);
-      PartMesh mesh = BuildPartMesh(ps);
+      PartMesh mesh = BuildPartMesh(ps, RequiredStations(spec, ps));
       parts_.push_back(ps.model == PartSpec::Model::kRigid ? CollapseToRigid(std::span(&mesh, 1), ps.name) : std::move(mesh));
       node_count_ += parts_.back().NodeCount();
     }
@@ -275,14 +327,21 @@ ShotModel::ShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> ex
       if (n < 0 || n >= node_count_) throw std::invalid_argument(slot.load->Name() + " refers to node " + std::to_string(n) + ", outside the model");
   }
 
-  // Spin reference: explicit, else the first drive's node, else node 0 of the first part.
-  if (spec.run.spin_reference_node) {
-    NodeRef ref;
-    ref.part = spec.run.spin_reference_part;
-    ref.node = spec.run.spin_reference_node;
-    spin_reference_node_ = ResolveNode(ref);
-  } else if (!im.drives.empty()) {
-    spin_reference_node_ = im.drives.front().node;
+  // Spin reference: explicit (by node or x), else the first drive on the reference part,
+  // else that part's rear node.
+  const std::string& reference_part =
+      spec.run.spin_reference_part.empty() ? spec.parts.front().name : spec.run.spin_reference_part;
+  if (spec.run.spin_reference_node || spec.run.spin_reference_x_m) {
+    spin_reference_node_ = ResolveNode(NodeRef{reference_part,
+                                               spec.run.spin_reference_x_m ? std::nullopt : spec.run.spin_reference_node,
+                                               spec.run.spin_reference_x_m});
+  } else {
+    const auto drive = std::find_if(spec.drives.begin(), spec.drives.end(), [&](const SpinDriveSpec& d) {
+      return d.at.part == reference_part || (d.at.part.empty() && spec.parts.size() == 1);
+    });
+    spin_reference_node_ = drive != spec.drives.end()
+                               ? im.drives[static_cast<size_t>(drive - spec.drives.begin())].node
+                               : ResolveNode(NodeRef{reference_part, 0, std::nullopt});
   }
 
   kinds_.assign(static_cast<size_t>(size_), ComponentKind::kMultiplier);
@@ -688,8 +747,9 @@ Vec3<double> ShotModel::SeatingShift(double t0) const {
   for (const auto& slot : impl_->loads) {
     const auto* band = dynamic_cast<const BandContact*>(slot.load.get());
     if (band == nullptr || band->Params().clearance_m > 0.0) continue;
-    const MeshNode& node = Node(band->Params().node);
-    const Vec3<double> c = node.p0_GN_G + QuatToMatrix<double>(node.q0_GL) * band->Params().offset_L;
+    const MaterialPoint& mp = band->Params().point;
+    const Vec3<double> c =
+        MaterialPointKinematics<double>(mp, ReferenceKinematics(mp.nodes[0]), ReferenceKinematics(mp.nodes[1])).r_G;
     sum += c.tail<2>() - bore_->Centreline(t0, c(0)).centre_m;
     ++count;
   }

@@ -20,6 +20,7 @@
 #include "lib/sparse/csc_pattern.h"
 #include "models/contact/bore.h"
 #include "models/loads/load.h"
+#include "models/loads/material_point.h"
 #include "models/shot/part_mesh.h"
 
 namespace shotdyn {
@@ -67,9 +68,10 @@ class ShotModel final : public DaeSystem {
 
   /// Index of the part named `name` ("" = the first part); throws std::invalid_argument.
   [[nodiscard]] int PartIndex(const std::string& name) const;
-  /// A material point of a part: the node nearest `station_m` (from the part's rear end)
-  /// and the point's offset from that node in its local axes, (station − node station,
-  /// y_L, z_L). On a rigid part every point attaches to its one node.
+  /// A point of a part as a lever from one node: the node nearest `station_m` (from the
+  /// part's rear end) and the point's offset from that node in its local axes, (station −
+  /// node station, y_L, z_L); exact where the station is a node's (a part's base, a required
+  /// station of BuildPartMesh) and on a rigid part. Loads between nodes use PointAt.
   struct Attachment {
     int node = 0;
     Vec3<double> offset_L = Vec3<double>::Zero();
@@ -77,6 +79,12 @@ class ShotModel final : public DaeSystem {
   /// `part` is a case-file part name ("" = the first); on a fused rigid shot
   /// (run.shot_model = "rigid") the point attaches to the one body at its reference place.
   [[nodiscard]] Attachment Attach(const std::string& part, double station_m, double y_L = 0.0, double z_L = 0.0) const;
+  /// The material point of a part at `station_m` (from the part's rear end), (y_L, z_L) off
+  /// its axis: carried by the element under it on a flexible part, by the body's node on a
+  /// rigid one (models/loads/material_point.h). What every load between nodes attaches to.
+  [[nodiscard]] MaterialPoint PointAt(const std::string& part, double station_m, double y_L = 0.0, double z_L = 0.0) const;
+  /// A node at rest in its reference (stress-free) place.
+  [[nodiscard]] NodeKinematics<double> ReferenceKinematics(int global_node) const;
   /// True when the whole shot is one fused rigid body.
   [[nodiscard]] bool FusedRigid() const { return !fused_part_names_.empty(); }
   /// The bore, or null when the case has none.

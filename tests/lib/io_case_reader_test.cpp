@@ -121,7 +121,7 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
   EXPECT_EQ(spec.pins[0].mode, PinSpec::Mode::kPoint);
   EXPECT_EQ(spec.pins[0].method, PinSpec::Method::kConstraint);
   EXPECT_EQ(spec.pins[1].at.x_m, 0.26);
-  EXPECT_EQ(spec.pins[1].at.node, 21);  // round(0.26 / 0.5 · 40) = round(20.8)
+  EXPECT_FALSE(spec.pins[1].at.node.has_value());  // a station: the model meshes a node there
   EXPECT_EQ(spec.pins[1].mode, PinSpec::Mode::kAxis);
   EXPECT_EQ(spec.pins[1].method, PinSpec::Method::kPenalty);
   EXPECT_EQ(spec.pins[1].stiffness_n_m, 1e8);
@@ -133,7 +133,8 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
   EXPECT_EQ(spec.drives[0].spin_accel_rad_s2, 5e4);
   EXPECT_TRUE(spec.drives[0].table_t_s.empty());
   EXPECT_EQ(spec.drives[1].at.part, "sabot");
-  EXPECT_EQ(spec.drives[1].at.node, 10);  // x = 0.1 = the sabot's front end
+  EXPECT_EQ(spec.drives[1].at.x_m, 0.1);  // the sabot's front end, a node of the mesh
+  EXPECT_FALSE(spec.drives[1].at.node.has_value());
   EXPECT_EQ(spec.drives[1].table_t_s, (std::vector<double>{0.0, 0.005, 0.01}));
   EXPECT_EQ(spec.drives[1].table_rate_rad_s, (std::vector<double>{0.0, 200.0, 250.0}));
 
@@ -157,7 +158,7 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
   EXPECT_EQ(spec.output.history_nodes[2].part, "sabot");
   EXPECT_EQ(spec.output.history_nodes[2].node, 10);
   EXPECT_EQ(spec.output.history_nodes[3].x_m, 0.5);
-  EXPECT_EQ(spec.output.history_nodes[3].node, 40);
+  EXPECT_FALSE(spec.output.history_nodes[3].node.has_value());  // the model's nearest node
 
   EXPECT_TRUE(spec.run.stop_at_shot_exit);
   EXPECT_EQ(spec.run.after_exit_s, 1e-3);
@@ -268,7 +269,7 @@ TEST(CaseReader, OmittedKeysGetTheirDefaults) {
   EXPECT_EQ(spec.title, "");
   EXPECT_EQ(spec.run.solver, "ida-klu");
   EXPECT_EQ(spec.run.spin_reference_part, "rod");
-  EXPECT_EQ(spec.run.spin_reference_node, 0);
+  EXPECT_FALSE(spec.run.spin_reference_node.has_value());  // the model's default (a drive's node, else 0)
   EXPECT_EQ(spec.solver.rtol, defaults.rtol);
   EXPECT_EQ(spec.solver.atol_position_m, defaults.atol_position_m);
   EXPECT_EQ(spec.solver.max_order, defaults.max_order);
@@ -476,11 +477,6 @@ TEST(CaseReader, NodeReferenceWithoutPartUsesTheOnlyPart) {
   EXPECT_EQ(spec.pins.at(0).at.part, "rod");
   EXPECT_EQ(spec.pins.at(0).at.node, 3);
   EXPECT_EQ(spec.pins.at(0).stiffness_n_m, 0.0);  // 0 = chosen by the model
-}
-
-TEST(CaseReader, SpinReferenceDefaultsToTheDrivenNode) {
-  const CaseSpec spec = ReadMinimalWith("[[spin_drive]]\nnode = 9\nspin_rate = 1\n");
-  EXPECT_EQ(spec.run.spin_reference_node, 9);
 }
 
 TEST(CaseReader, IntegersAreAcceptedWhereFloatsAreExpected) {

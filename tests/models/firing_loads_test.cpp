@@ -32,9 +32,18 @@ NodeKinematics<double> At(const Vec3<double>& p, const Vec3<double>& v = Vec3<do
   return {p, v, q, w};
 }
 
+/// The wrench on a node in state x: every node of the load in that state (a band or the
+/// rifling on a rigid lever has its two node slots on the same node), summed.
 NodeWrench<double> Eval(const Load& load, const NodeKinematics<double>& x, double t = 0.0) {
+  const size_t k = load.Nodes().size();
+  std::vector<NodeKinematics<double>> xs(k, x);
+  std::vector<NodeWrench<double>> ws(k);
+  load.Evaluate(t, xs, ws);
   NodeWrench<double> w;
-  load.Evaluate(t, std::span(&x, 1), std::span(&w, 1));
+  for (const auto& wk : ws) {
+    w.f_G += wk.f_G;
+    w.m_L += wk.m_L;
+  }
   return w;
 }
 
@@ -169,7 +178,7 @@ TEST(RiflingCoupling, TorqueOnlyWhileSlippingAndNeverProducesPower) {
   TwistLaw twist;
   twist.k_origin_rad_m = twist.k_muzzle_rad_m = 2 * std::numbers::pi / 3.6;  // 30 calibres per turn of 120 mm
   twist.muzzle_x_m = 5.0;
-  const RiflingCoupling load("driving", 0, Vec3<double>::Zero(), twist, 1e3, 5.0, 0.02);
+  const RiflingCoupling load("driving", MaterialPoint{}, twist, 1e3, 5.0, 0.02);
   const double v = 500.0, k = twist.k_muzzle_rad_m;
   const NodeWrench<double> locked =
       Eval(load, At(Vec3<double>(1, 0, 0), Vec3<double>(v, 0, 0), Quat<double>(1, 0, 0, 0), Vec3<double>(k * v, 0, 0)));
@@ -193,17 +202,28 @@ NodeKinematics<double> Unpack(const Eigen::VectorXd& v) {
   return {v.segment<3>(0), v.segment<3>(3), v.segment<4>(6), v.segment<3>(10)};
 }
 
-void ExpectExactJacobian(const Load& load, const NodeKinematics<double>& x, double t) {
-  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(6, 13);
-  load.Jacobian(t, std::span(&x, 1), jac);
+/// The load's exact Jacobian against central differences, all its nodes in state x_k.
+void ExpectExactJacobian(const Load& load, std::span<const NodeKinematics<double>> x, double t) {
+  const auto k = static_cast<Eigen::Index>(x.size());
+  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(6 * k, 13 * k);
+  load.Jacobian(t, x, jac);
+  Eigen::VectorXd packed(13 * k);
+  for (Eigen::Index n = 0; n < k; ++n) packed.segment(13 * n, 13) = Pack(x[static_cast<size_t>(n)]);
   auto f = [&](const Eigen::VectorXd& s, Eigen::VectorXd& out) {
-    const NodeWrench<double> w = Eval(load, Unpack(s), t);
-    out.resize(6);
-    out << w.f_G, w.m_L;
+    std::vector<NodeKinematics<double>> xs;
+    for (Eigen::Index n = 0; n < k; ++n) xs.push_back(Unpack(s.segment(13 * n, 13)));
+    std::vector<NodeWrench<double>> ws(static_cast<size_t>(k));
+    load.Evaluate(t, xs, ws);
+    out.resize(6 * k);
+    for (Eigen::Index n = 0; n < k; ++n) out.segment(6 * n, 6) << ws[static_cast<size_t>(n)].f_G, ws[static_cast<size_t>(n)].m_L;
   };
   // Relative step 1e-7 of max(|x|, 1) is ≤ 1e-7 m, well inside the 1 µm smoothing and the
   // 0.01 m/s friction regularisation; central differences are then good to ~1e-6 relative.
-  EXPECT_TRUE(testing::CheckJacobian(f, Pack(x), jac, 1e-5, 1e-7)) << load.Name();
+  EXPECT_TRUE(testing::CheckJacobian(f, packed, jac, 1e-5, 1e-7)) << load.Name();
+}
+void ExpectExactJacobian(const Load& load, const NodeKinematics<double>& x, double t) {
+  const std::vector<NodeKinematics<double>> xs(load.Nodes().size(), x);
+  ExpectExactJacobian(load, xs, t);
 }
 
 TEST(FiringLoads, ExactJacobiansAtRandomStates) {
@@ -215,7 +235,7 @@ TEST(FiringLoads, ExactJacobiansAtRandomStates) {
   p.friction_axial = 0.1;
   p.friction_circumferential = 0.15;
   p.seat_force_n = 2e3;
-  p.offset_L = Vec3<double>(0.01, 2e-5, -1e-5);
+  p.point.offset_L = Vec3<double>(0.01, 2e-5, -1e-5);
   p.axis_L = Vec3<double>(1, 1e-3, 0).normalized();
   p.slip_velocity_m_s = 1.0;
   p.smoothing_m = 2e-5;
@@ -244,7 +264,9 @@ TEST(FiringLoads, ExactJacobiansAtRandomStates) {
   ps.table_p_pa = {1e8, 3e8};
   const BasePressure pressure(ps, 0, Vec3<double>(-0.1, 0, 0), 0.0, 5.0);
   TwistLaw twist = p.twist;
-  const RiflingCoupling rifling("driving", 0, Vec3<double>(0.02, 0, 0), twist, 1e2, 5.0, 0.02);
+  MaterialPoint lever;
+  lever.offset_L = Vec3<double>(0.02, 0, 0);
+  const RiflingCoupling rifling("driving", lever, twist, 1e2, 5.0, 0.02);
   for (int trial = 0; trial < 20; ++trial) {
     // Offsets straddling contact (clearance 0.2 mm ± 60 µm), travel in the bore, spinning.
     const double r = 2e-4 + 6e-5 * u(rng), a = 3.0 * u(rng);

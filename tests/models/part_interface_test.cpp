@@ -141,9 +141,15 @@ TEST(PartInterface, RejectsBadReferences) {
   c.interfaces[0].from_x_m = 0.0;  // the tube's node at x = 0 lies outside the rod (0.1..0.9)
   c.interfaces[0].to_x_m = 1.0;
   EXPECT_THROW(ShotModel{c}, std::invalid_argument);
-  c.interfaces[0].from_x_m = 0.55;  // no node of the tube in [0.55, 0.6]
+  // A range between two nodes of the even mesh: the inner part is meshed with nodes at its
+  // ends (BuildPartMesh's required stations), so its links cover exactly [0.55, 0.6].
+  c.interfaces[0].from_x_m = 0.55;
   c.interfaces[0].to_x_m = 0.6;
-  EXPECT_THROW(ShotModel{c}, std::invalid_argument);
+  const ShotModel m{c};
+  double covered = 0.0;
+  for (size_t i = 0; i < m.LoadCount(); ++i)
+    if (const auto* l = dynamic_cast<const PartInterfaceLink*>(&m.LoadAt(i))) covered += l->Data().length_m;
+  EXPECT_NEAR(covered, 0.05, 1e-12);  // tributary lengths sum to to − from (round-off)
 }
 
 struct JacCase {

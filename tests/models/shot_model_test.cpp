@@ -192,6 +192,18 @@ TEST(ShotModel, RejectsADriveInconsistentWithTheInitialSpin) {
   EXPECT_NO_THROW(ShotModel{c});
 }
 
+TEST(ShotModel, SpinReferenceDefaultsToTheDrivenNodeAndTakesAStation) {
+  CaseSpec c = shotdyn::testing::RodCase(10);
+  SpinDriveSpec d;
+  d.at = shotdyn::testing::NodeAt(9);
+  c.drives.push_back(d);
+  c.run.spin_reference_part = "rod";
+  EXPECT_EQ(ShotModel{c}.SpinReferenceNode(), 9);
+  // By station: the nearest node of the mesh as built (one rule with every other reference).
+  c.run.spin_reference_x_m = 0.42;
+  EXPECT_EQ(ShotModel{c}.SpinReferenceNode(), 4);
+}
+
 }  // namespace
 }  // namespace shotdyn
 
