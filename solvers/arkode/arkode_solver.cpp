@@ -4,6 +4,8 @@
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "solvers/common/ode_callbacks.h"
@@ -48,6 +50,29 @@ void CollectStatistics(void* erk, SolverSummary& summary) {
   summary.order_last = kMethodOrder;
 }
 
+// max_i |x_i w_i|, in place of the serial vector's weighted RMS norm (w = 1/(rtol |y_i| + atol_i)).
+//
+// Why: SUNDIALS accepts a step when the WRMS norm of the local error estimate is ≤ 1, so one
+// component may carry an error √N times its tolerance (≈ 28 on the default round's 790
+// unknowns) if the others are small. An implicit BDF method damps such an error in a stiff
+// component within a step or two; an explicit method at its stability bound
+// (|R(hλ)| ≈ 1, where this run's steps sit) does not, and the component keeps its error from
+// step to step. On the default APFSDS round that component is the spin of the driving band's
+// node, coupled to the bore by the regularised Coulomb friction: with atol 1e-2 rad/s its
+// rattle reached the friction's saturation (slip ≫ slip_velocity) and the tanh rectified it
+// into a spurious spin of +0.42 rad/s at exit against +0.018 from ida-klu, cvode-klu and
+// genalpha, and against the round's angular-momentum balance (tests/solvers/
+// solver_agreement_test.cpp). The max norm makes every component meet its own tolerance at a
+// cost of a few per cent more steps there (the steps are stability-bound anyway).
+sunrealtype WeightedMaxNorm(N_Vector x, N_Vector w) {
+  const sunindextype n = N_VGetLength(x);
+  const sunrealtype* xd = N_VGetArrayPointer(x);
+  const sunrealtype* wd = N_VGetArrayPointer(w);
+  sunrealtype norm = 0.0;
+  for (sunindextype i = 0; i < n; ++i) norm = std::max(norm, std::abs(xd[i] * wd[i]));
+  return norm;
+}
+
 const ode_form_run::OneStepCalls kErkStepCalls{
     .set_stop_time = ERKStepSetStopTime,
     .set_stop_time_name = "ERKStepSetStopTime",
@@ -90,6 +115,9 @@ SolverSummary ArkodeSolver::Solve(const DaeSystem& system, double t0, std::span<
     using sundials::Check;
     using sundials::CheckCreated;
     run.CreateVectors();
+    // Before ERKStepCreate, which clones y (with its operations) for the error weights and
+    // the error estimate.
+    run.Y()->ops->nvwrmsnorm = WeightedMaxNorm;
     erk = CheckCreated(ErkStepMemory(ERKStepCreate(ode_callbacks::RhsCallback, t0, run.Y(), run.Context().Get())),
                        "ERKStepCreate");
     Check(ERKStepSetErrHandlerFn(erk.Get(), sundials::ErrorHandlerCallback<ARK_WARNING>, run.Diagnostics()),
