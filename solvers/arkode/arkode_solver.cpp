@@ -50,20 +50,23 @@ void CollectStatistics(void* erk, SolverSummary& summary) {
   summary.order_last = kMethodOrder;
 }
 
-// max_i |x_i w_i|, in place of the serial vector's weighted RMS norm (w = 1/(rtol |y_i| + atol_i)).
+// max_i |x_i w_i|, in place of the serial vector's weighted RMS norm (w = 1/(rtol |y_i| + atol_i)),
+// for ERKStep's error test.
 //
 // Why: SUNDIALS accepts a step when the WRMS norm of the local error estimate is ≤ 1, so one
-// component may carry an error √N times its tolerance (≈ 28 on the default round's 790
-// unknowns) if the others are small. An implicit BDF method damps such an error in a stiff
-// component within a step or two; an explicit method at its stability bound
-// (|R(hλ)| ≈ 1, where this run's steps sit) does not, and the component keeps its error from
-// step to step. On the default APFSDS round that component is the spin of the driving band's
-// node, coupled to the bore by the regularised Coulomb friction: with atol 1e-2 rad/s its
-// rattle reached the friction's saturation (slip ≫ slip_velocity) and the tanh rectified it
-// into a spurious spin of +0.42 rad/s at exit against +0.018 from ida-klu, cvode-klu and
-// genalpha, and against the round's angular-momentum balance (tests/solvers/
-// solver_agreement_test.cpp). The max norm makes every component meet its own tolerance at a
-// cost of a few per cent more steps there (the steps are stability-bound anyway).
+// component may carry √N times its tolerance (26 on the default round's 702 unknowns) while
+// the others are small. An implicit BDF method damps such an error in a stiff component
+// within a step or two; an explicit method at its stability bound (|R(hλ)| ≈ 1, where its
+// steps sit on a shot model) carries it on. On the default APFSDS round (atol 1e-2 rad/s on
+// angular velocities, spin ≈ 0 so atol is the whole tolerance) the spins of the nodes
+// rattled with 0.5-1.6 rad/s rms (ida-klu: 0.001-0.01), the driving band's node among them,
+// and the band's regularised Coulomb friction, a stiff and odd but nonlinear function of
+// that spin, turned the rattle into a net torque: +0.42 rad/s of spin at exit, against
+// +0.018 from ida-klu, cvode-klu and genalpha, unchanged with rtol alone (the error lived in
+// atol), gone at atol 1e-3 rad/s. With the max norm every component meets its own
+// tolerance: +0.0182 rad/s at the case's tolerance, and fewer steps (4829 against 5365, 264
+// rejected against 501), the rattle having cost more than it saved.
+// tests/models/solver_agreement_test.cpp fails with the WRMS norm.
 sunrealtype WeightedMaxNorm(N_Vector x, N_Vector w) {
   const sunindextype n = N_VGetLength(x);
   const sunrealtype* xd = N_VGetArrayPointer(x);

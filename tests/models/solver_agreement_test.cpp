@@ -3,20 +3,21 @@
 // ones, and every launch parameter at shot exit is compared.
 //
 // All solvers integrate the same semi-discrete model, so they may differ only by their
-// time-integration error. Each solver's error is estimated from its own pair of runs,
-//   ε = |v(coarse) − v(fine)|,
-// coarse = the case's [solver] tolerances (genalpha: step h), fine = rtol / 10 with every atol
-// scaled alike (genalpha: h / 2). Then
-//   1. ε ≤ 2 % of the parameter's scale: the tolerance error is inside the GCI target of issue
-//      11 item 3, so the case's tolerance does not limit a converged mesh's answer;
-//   2. any two solvers' coarse runs agree within 2 (ε_a + ε_b) + floor, and their fine runs
-//      within ε_a + ε_b + floor;
-//   3. independently of any solver's error estimate, each coarse run keeps the round's
-//      angular-momentum balance about the bore axis, H_x(t_exit) − H_x(0) = ∫ τ_x dt, with
-//      τ_x the moment about x_G of every load (bands, pressure, gravity, interface).
-// Check 3 is what exposed the arkode-dopri5 spin rate of +0.42 rad/s (against +0.018 from
-// the others): its solution gained angular momentum that no torque put in
-// (solvers/arkode/arkode_solver.cpp, WeightedMaxNorm).
+// time-integration error. Each solver runs at three levels: the case's [solver] tolerances,
+// rtol / 10 and rtol / 100 with every atol scaled alike (genalpha, which has a fixed step:
+// h = 2e-6 s, h/2, h/4), and its error at level L is estimated from its own runs,
+//   ε_L = |v(L) − v(L + 1)|.
+// Checks, on every launch parameter at exit:
+//   1. ε_1 ≤ 2 % of the parameter's scale: at a tenth of the case's tolerance the tolerance
+//      error is inside the GCI target of issue 11 item 3;
+//   2. any two solvers agree within their error estimates at every level;
+//   3. at the case's tolerance (what `shotdyn run` uses) every solver is within the GCI
+//      target of the converged answer, or within twice the default solver's own error there;
+//   4. independently of any solver's error estimate, every run keeps the round's
+//      angular-momentum balance about the bore axis, H_x(t) − H_x(0) = ∫ τ_x dt, with τ_x
+//      the moment about x_G of every load (bands, pressure, gravity, interface).
+// Check 3 fails for arkode-dopri5 with SUNDIALS' WRMS error norm (spin +0.57 rad/s against
+// +0.018; solvers/arkode/arkode_solver.cpp, WeightedMaxNorm).
 //
 // ida-dense is left out: it is IDA with a dense LU instead of KLU (the same integrator, the
 // same steps to round-off), and on this round of 702 unknowns it costs ~14 s a run.
@@ -107,9 +108,12 @@ class WithTorqueImpulse final : public DaeSystem {
  public:
   explicit WithTorqueImpulse(const ShotModel& model) : model_(model), n_(static_cast<size_t>(model.Size())) {
     kinds_ = model.Kinds();
-    // Q [N m s] gets the position tolerance (1e-8 at the case's): 5e-6 rad/s of spin at this
-    // round's I_xx ≈ 2e-3 kg m², far inside the band the balance is held to.
-    kinds_.push_back(ComponentKind::kPosition);
+    // Q must not steer the step: a tight tolerance on it would make the error control watch
+    // the stiff torque and hide what the round's own tolerances let through (it did: with
+    // Q at the position tolerance the WRMS-norm arkode-dopri5 gave the right spin). The
+    // angular-velocity tolerance (≥ 1e-4 here) is ~100 times Q's whole value (~5e-5 N m s),
+    // so Q never limits a step; it is integrated with the stages the round's steps use.
+    kinds_.push_back(ComponentKind::kAngularVelocity);
     const CscPattern& p = model.JacobianPattern();
     PatternBuilder builder(static_cast<CscPattern::Index>(n_ + 1));
     for (size_t col = 0; col < n_; ++col)
@@ -288,7 +292,8 @@ TEST(SolverAgreement, EverySolverGivesTheSameLaunchParametersOnTheDefaultRound) 
     ASSERT_GT(sc, 0.0) << p.name;
     for (const SolverRuns& a : runs) {
       // 1. At a tenth of the case's tolerance every solver's error is inside the target.
-      //    (At the case's own, ida-klu's and cvode-klu's bounce velocity z is not: ~2-3 %.)
+      //    (At the case's own it is not for ida-klu's and cvode-klu's bounce velocities, whose
+      //    ε_0 reaches 2-4 % of scale: rtol 1e-5 is looser than issue 11 item 4 asks.)
       EXPECT_LE(eps(a, 1, p), kTarget * sc) << a.solver << ": " << p.name << " changes by " << eps(a, 1, p)
                                             << " from rtol/10 to rtol/100, over " << kTarget << " of scale " << sc;
       for (const SolverRuns& b : runs) {
@@ -310,8 +315,30 @@ TEST(SolverAgreement, EverySolverGivesTheSameLaunchParametersOnTheDefaultRound) 
     }
   }
 
-  // 3. The angular-momentum balance about x_G, in the spin rate an imbalance ΔH would make
-  //    (ΔH / I_xx), held to the spin error accepted in 1.
+  // 3. At the case's own tolerance, what `shotdyn run` uses: no solver is further from the
+  //    converged answer v* (ida-klu at a hundredth of the tolerance, within ε_1 of every
+  //    solver's by 2.) than the GCI target, or than twice ida-klu's own error there where
+  //    the case's tolerance costs ida-klu more than that (its bounce velocities: 2-4 % of
+  //    scale). The pairwise bands of 2. at this level are
+  //    each solver's own ε_0 and so cannot catch a solver that is far off and does not
+  //    notice (arkode-dopri5 in the WRMS norm: spin +0.57 rad/s here, ε_0 = 0.55 rad/s).
+  const SolverRuns& ida = runs.front();
+  for (const Parameter& p : kParameters) {
+    const double sc = scale.at(p.name);
+    const double v_star = ida.level[2].exit.*p.value;
+    const double ida_error = std::abs(ida.level[0].exit.*p.value - v_star);
+    const double band = std::max(kTarget * sc, 2.0 * ida_error) + kFloor * sc;
+    for (const SolverRuns& s : runs) {
+      const double v = s.level[0].exit.*p.value;
+      EXPECT_LE(std::abs(v - v_star), band) << s.solver << " at the case's tolerance: " << p.name << " " << v
+                                            << ", converged " << v_star << " (ida-klu is off by " << ida_error << ")";
+    }
+  }
+
+  // 4. The angular-momentum balance about x_G, in the spin rate an imbalance ΔH would make
+  //    (ΔH / I_xx), held to the spin error accepted in 1. It holds for every solver, and
+  //    held for the WRMS-norm arkode-dopri5 too (to 3e-9 rad/s): the spurious spin came
+  //    from the loads' torque on the rattling band node, not from a failure to integrate it.
   const double polar_inertia = ShotModel(spec).PolarInertia_kg_m2();
   const double spin_band = kTarget * scale.at("spin rate");
   for (const SolverRuns& s : runs)
