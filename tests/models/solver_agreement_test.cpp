@@ -273,8 +273,7 @@ TEST(SolverAgreement, EverySolverGivesTheSameLaunchParametersOnTheDefaultRound) 
   // between solvers by O(Δt_exit · dv/dt), ≪ 1e-3 of every scale here.
   constexpr double kFloor = 1e-3;
 
-  // ε_L = |v(level L) − v(level L+1)|: the error of level L (tolerance proportionality
-  // makes level L+1's about a tenth of it; genalpha's order 2, a quarter).
+  // ε_L = |v(level L) − v(level L+1)|: about the error of level L (see 2. below).
   auto eps = [](const SolverRuns& s, int level, const Parameter& p) {
     return std::abs(s.level[level].exit.*p.value - s.level[level + 1].exit.*p.value);
   };
@@ -300,9 +299,10 @@ TEST(SolverAgreement, EverySolverGivesTheSameLaunchParametersOnTheDefaultRound) 
         if (&b <= &a) continue;
         for (int level = 0; level < 3; ++level) {
           // 2. Two solvers agree within their error estimates. At levels 0 and 1 each run is
-          //    off by about its ε (the next level's error being ~1/10 of it, ≤ 1/4), so the
-          //    pair by ε_a + ε_b, and a factor 2 allows tolerance proportionality to be off
-          //    by that much. At level 2 each run is off by at most ε_1 whenever level 1's
+          //    off by e_L = ε_L r/(r − 1), r = e_L / e_(L+1) the error's ratio per level:
+          //    ≈ 1.1 ε_L for tolerance-proportional BDF and RK (r ≈ 10), ≈ 1.7 ε_L for
+          //    genalpha, whose observed r per halving of h is 2.2-2.4 on this round and the
+          //    rifled one (order ≈ 1.2, not its nominal 2). The factor 2 covers both. At level 2 each run is off by at most ε_1 whenever level 1's
           //    error is at least twice level 2's (|e_1 − e_2| ≥ |e_2|).
           const int e_level = std::min(level, 1);
           const double band = (level < 2 ? 2.0 : 1.0) * (eps(a, e_level, p) + eps(b, e_level, p)) + kFloor * sc;
