@@ -4,6 +4,8 @@
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "solvers/common/ode_callbacks.h"
@@ -48,6 +50,32 @@ void CollectStatistics(void* erk, SolverSummary& summary) {
   summary.order_last = kMethodOrder;
 }
 
+// max_i |x_i w_i|, in place of the serial vector's weighted RMS norm (w = 1/(rtol |y_i| + atol_i)),
+// for ERKStep's error test.
+//
+// Why: SUNDIALS accepts a step when the WRMS norm of the local error estimate is ≤ 1, so one
+// component may carry √N times its tolerance (26 on the default round's 702 unknowns) while
+// the others are small. An implicit BDF method damps such an error in a stiff component
+// within a step or two; an explicit method at its stability bound (|R(hλ)| ≈ 1, where its
+// steps sit on a shot model) carries it on. On the default APFSDS round (atol 1e-2 rad/s on
+// angular velocities, spin ≈ 0 so atol is the whole tolerance) the spins of the nodes
+// rattled with 0.5-1.6 rad/s rms (ida-klu: 0.001-0.01), the driving band's node among them,
+// and the band's regularised Coulomb friction, a stiff and odd but nonlinear function of
+// that spin, turned the rattle into a net torque: +0.42 rad/s of spin at exit, against
+// +0.018 from ida-klu, cvode-klu and genalpha, unchanged with rtol alone (the error lived in
+// atol), gone at atol 1e-3 rad/s. With the max norm every component meets its own
+// tolerance: +0.0182 rad/s at the case's tolerance, and fewer steps (4829 against 5365, 264
+// rejected against 501), the rattle having cost more than it saved.
+// tests/models/solver_agreement_test.cpp fails with the WRMS norm.
+sunrealtype WeightedMaxNorm(N_Vector x, N_Vector w) {
+  const sunindextype n = N_VGetLength(x);
+  const sunrealtype* xd = N_VGetArrayPointer(x);
+  const sunrealtype* wd = N_VGetArrayPointer(w);
+  sunrealtype norm = 0.0;
+  for (sunindextype i = 0; i < n; ++i) norm = std::max(norm, std::abs(xd[i] * wd[i]));
+  return norm;
+}
+
 const ode_form_run::OneStepCalls kErkStepCalls{
     .set_stop_time = ERKStepSetStopTime,
     .set_stop_time_name = "ERKStepSetStopTime",
@@ -90,6 +118,9 @@ SolverSummary ArkodeSolver::Solve(const DaeSystem& system, double t0, std::span<
     using sundials::Check;
     using sundials::CheckCreated;
     run.CreateVectors();
+    // Before ERKStepCreate, which clones y (with its operations) for the error weights and
+    // the error estimate.
+    run.Y()->ops->nvwrmsnorm = WeightedMaxNorm;
     erk = CheckCreated(ErkStepMemory(ERKStepCreate(ode_callbacks::RhsCallback, t0, run.Y(), run.Context().Get())),
                        "ERKStepCreate");
     Check(ERKStepSetErrHandlerFn(erk.Get(), sundials::ErrorHandlerCallback<ARK_WARNING>, run.Diagnostics()),
