@@ -16,7 +16,7 @@ JOBS="${SHOTDYN_JOBS:-$(nproc)}"
 
 PACKAGES=(cmake ninja-build g++ pkg-config
           libsundials-dev libsuitesparse-dev libeigen3-dev libtomlplusplus-dev libcli11-dev
-          nlohmann-json3-dev libgtest-dev libbenchmark-dev python3 python3-matplotlib
+          nlohmann-json3-dev libgtest-dev libbenchmark-dev python3 python3-matplotlib python3-vtk9
           libopenmpi-dev openmpi-bin)
 
 install_missing() {

@@ -1,6 +1,6 @@
 // shotdyn — in-bore dynamics of spinning, flexible projectiles.
 //
-//   shotdyn run [CASE.toml] [-o DIR] [--solver NAME] [--wall-clock-limit S] [--set KEY=VALUE]... [--quiet]
+//   shotdyn run [CASE.toml] [-o DIR] [--solver NAME] [--wall-clock-limit S] [--set KEY=VALUE]... [--paraview] [--quiet]
 //   shotdyn info [CASE.toml] [--set KEY=VALUE]... [--json] [--modes N]
 //   shotdyn plot DIR [-o OUT]
 //   shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--quiet]
@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   auto* limit = cmd->add_option("--wall-clock-limit", wall_clock_limit_s,
                                 "Wall-clock budget [s], overriding run.wall_clock_limit; the run stops there (exit 4)");
   cmd->add_flag("-q,--quiet", run.quiet, "Print only the result lines");
+  cmd->add_flag("--paraview", run.paraview,
+                "Also write the snapshots for ParaView (paraview/run.pvd); as --set output.paraview=true");
   cmd->add_option("--set", run.overrides, "Override a case key before validation: KEY=VALUE (repeatable), e.g. "
                                            "--set part.penetrator.material.E=400e9 --set band.front.clearance=3e-4")
       ->allow_extra_args(false);

@@ -155,6 +155,7 @@ int RunCommand(const RunCommandOptions& options) {
     const auto names = SolverNames();
     std::vector<CaseOverride> overrides;
     for (const std::string& o : options.overrides) overrides.push_back(ParseOverride(o));
+    if (options.paraview) overrides.push_back(CaseOverride{"output.paraview", "true"});  // validated like the key
     if (options.case_path) {
       spec = ReadCaseFile(*options.case_path, names, overrides);
       std::ifstream in(*options.case_path);
@@ -223,6 +224,10 @@ int RunCommand(const RunCommandOptions& options) {
     ro.stop_at_shot_exit = spec.run.stop_at_shot_exit;
     ro.after_exit_s = spec.run.after_exit_s;
     fs::create_directories(ro.snapshot_dir);
+    if (spec.output.paraview) {
+      ro.paraview_dir = out.Path("paraview");
+      fs::create_directories(ro.paraview_dir);
+    }
     Recorder recorder(*model, ro);
 
     std::vector<double> y0(static_cast<size_t>(model->Size())), yp0(y0.size());
@@ -295,8 +300,9 @@ int RunCommand(const RunCommandOptions& options) {
       std::printf("  energy change max %.3g (relative%s), quaternion drift max %.3g\n", r.max_energy_error_rel,
                   work_done ? "; drives, loads or damping do work" : "; conserved by the model", r.max_quaternion_drift);
     PrintLaunch(*model, r);
-    std::printf("shotdyn: outputs written to %s (summary.json, history.csv, launch.csv, snapshots/)%s\n",
-                out_path.string().c_str(), summary.Succeeded() ? "" : "; incomplete: they end at the time reached");
+    std::printf("shotdyn: outputs written to %s (summary.json, history.csv, launch.csv, snapshots/%s)%s\n",
+                out_path.string().c_str(), spec.output.paraview ? ", paraview/run.pvd" : "",
+                summary.Succeeded() ? "" : "; incomplete: they end at the time reached");
     std::fflush(stdout);  // before the stderr line, so the two read in order when merged
     switch (summary.reason) {
       case TerminationReason::kSuccess: return kExitOk;

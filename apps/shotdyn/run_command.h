@@ -29,6 +29,7 @@ struct RunCommandOptions {
   /// The signal that set `interrupt`, for the exit code; 0 = none (exit 130 then).
   int (*interrupt_signal)() = nullptr;
   bool quiet = false;
+  bool paraview = false;  ///< --paraview: as `--set output.paraview=true`
 };
 
 /// Runs the command and returns the process exit code; prints errors to stderr.

@@ -670,6 +670,10 @@ OutputSpec ReadOutput(const Table& t, const std::vector<PartSpec>& parts, double
     times->erase(std::unique(times->begin(), times->end()), times->end());
     output.snapshot_times_s = std::move(*times);
   }
+  output.paraview = t.OptionalBool("paraview").value_or(false);
+  if (output.paraview && output.snapshot_times_s.empty())
+    t.Fail("paraview", "ParaView frames are written at the snapshot times: expected output.snapshot_times to list "
+                       "at least one time when paraview = true");
 
   const toml::node* nodes = t.Find("nodes");
   if (nodes == nullptr) {
@@ -1159,7 +1163,7 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
   }
 
   spec.initial = ReadInitial(root.TableOrEmpty("initial", {"spin_rate", "velocity", "angular_velocity", "seated"}));
-  spec.output = ReadOutput(root.TableOrEmpty("output", {"interval", "snapshot_times", "nodes"}), spec.parts,
+  spec.output = ReadOutput(root.TableOrEmpty("output", {"interval", "snapshot_times", "nodes", "paraview"}), spec.parts,
                            spec.run.t_end_s);
   return spec;
 }

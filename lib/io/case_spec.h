@@ -227,6 +227,9 @@ struct OutputSpec {
   /// (equivalently [[output.nodes]] tables); default rear, mid, front of each part.
   std::vector<NodeRef> history_nodes;
   std::vector<double> snapshot_times_s;    ///< `snapshot_times` [s], each in [0, t_end]; stored sorted, duplicates removed
+  /// `paraview` (default false): also write each snapshot as VTK XML (paraview/*.vtu, run.pvd);
+  /// needs snapshot_times.
+  bool paraview = false;
 };
 
 struct RunSpec {

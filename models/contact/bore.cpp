@@ -54,4 +54,12 @@ BoreSample RigidBore::Centreline(double t, double x_m) const {
   return s;
 }
 
+std::vector<double> RigidBore::StraightBetween_m() const {
+  std::vector<double> x = {spec_.origin_x_m};
+  for (double xp : spec_.profile_x_m)
+    if (xp > spec_.origin_x_m && xp < spec_.muzzle_x_m) x.push_back(xp);
+  x.push_back(spec_.muzzle_x_m);
+  return x;
+}
+
 }  // namespace shotdyn

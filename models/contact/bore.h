@@ -26,6 +26,9 @@ class Bore {
   [[nodiscard]] virtual double OriginX_m() const = 0;
   [[nodiscard]] virtual double MuzzleX_m() const = 0;
   [[nodiscard]] virtual BoreSample Centreline(double t, double x_m) const = 0;
+  /// Axial stations from OriginX_m to MuzzleX_m, increasing, between which the centreline
+  /// is straight at every time: a polyline through them draws the bore exactly.
+  [[nodiscard]] virtual std::vector<double> StraightBetween_m() const = 0;
 };
 
 /// A rigid bore: straight or following a tabulated centreline (measured straightness),
@@ -37,6 +40,8 @@ class RigidBore final : public Bore {
   [[nodiscard]] double OriginX_m() const override { return spec_.origin_x_m; }
   [[nodiscard]] double MuzzleX_m() const override { return spec_.muzzle_x_m; }
   [[nodiscard]] BoreSample Centreline(double t, double x_m) const override;
+  /// The ends and the profile's rows inside them (a rigid motion keeps lines straight).
+  [[nodiscard]] std::vector<double> StraightBetween_m() const override;
 
  private:
   BoreSpec spec_;

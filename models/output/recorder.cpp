@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <numbers>
 
+#include "lib/io/output_dir.h"
+#include "models/output/vtk_snapshot.h"
+
 namespace shotdyn {
 
 Recorder::Recorder(const ShotModel& model, RecorderOptions options)
@@ -101,7 +104,10 @@ void Recorder::Observe(double t, std::span<const double> y, std::span<const doub
   // Snapshots at requested times (the run puts them on the output grid).
   const double eps = 1e-9 * std::max(1.0, std::abs(t));
   while (next_snapshot_ < options_.snapshot_times_s.size() && options_.snapshot_times_s[next_snapshot_] <= t + eps) {
-    if (std::abs(options_.snapshot_times_s[next_snapshot_] - t) <= eps) WriteSnapshot(t, y, next_snapshot_);
+    if (std::abs(options_.snapshot_times_s[next_snapshot_] - t) <= eps) {
+      WriteSnapshot(t, y, next_snapshot_);
+      WriteParaViewFrame(t, y, next_snapshot_);
+    }
     ++next_snapshot_;
   }
 }
@@ -123,9 +129,24 @@ void Recorder::WriteSnapshot(double t, std::span<const double> y, size_t index) 
   w.Close();
 }
 
+void Recorder::WriteParaViewFrame(double t, std::span<const double> y, size_t index) {
+  if (options_.paraview_dir.empty()) return;
+  char name[64];
+  std::snprintf(name, sizeof name, "shot_%03zu.vtu", index);
+  WriteTextFileAtomically(options_.paraview_dir / name, VtuText(ShotGrid(model_, t, y, SpinAxes(spin_angle_unwrapped_))));
+  paraview_frames_.push_back({t, 0, name});
+  if (const auto& bore = model_.GetBore()) {
+    std::snprintf(name, sizeof name, "bore_%03zu.vtu", index);
+    WriteTextFileAtomically(options_.paraview_dir / name, VtuText(BoreGrid(*bore, t)));
+    paraview_frames_.push_back({t, 1, name});
+  }
+}
+
 void Recorder::Close() {
   if (history_) history_->Close();
   if (launch_csv_) launch_csv_->Close();
+  if (!options_.paraview_dir.empty())
+    WriteTextFileAtomically(options_.paraview_dir / "run.pvd", PvdText(paraview_frames_));
 }
 
 }  // namespace shotdyn

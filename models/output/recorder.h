@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lib/io/csv_writer.h"
+#include "lib/io/vtk_xml.h"
 #include "models/output/launch_parameters.h"
 #include "models/shot/diagnostics.h"
 #include "models/shot/shot_model.h"
@@ -21,7 +22,10 @@ struct RecorderOptions {
   std::vector<int> history_nodes;     ///< global node indices
   std::vector<double> snapshot_times_s;
   std::filesystem::path history_csv;  ///< where the time history goes ("" = keep in memory only)
-  std::filesystem::path snapshot_dir; ///< where snapshot_<k>.csv files go
+  std::filesystem::path snapshot_dir; ///< where snapshot_<k>.csv files go ("" = none)
+  /// Where the ParaView files go ("" = none): shot_<k>.vtu (and bore_<k>.vtu with a bore)
+  /// at each snapshot, and on Close() run.pvd listing them by time (models/output/vtk_snapshot.h).
+  std::filesystem::path paraview_dir;
   std::filesystem::path launch_csv;   ///< launch-parameter history ("" = in memory only)
   /// With a bore: stop once the base has passed the muzzle and `after_exit_s` more.
   bool stop_at_shot_exit = true;
@@ -65,7 +69,7 @@ class Recorder {
   /// options ask to stop there.
   [[nodiscard]] bool Done() const { return done_; }
   [[nodiscard]] const LaunchParameters& Launch() const { return launch_; }
-  /// Flushes and closes the history file.
+  /// Flushes and closes the history file; writes the ParaView collection.
   void Close();
   [[nodiscard]] const RunResults& Results() const { return results_; }
   /// Column names of the history CSV.
@@ -73,6 +77,7 @@ class Recorder {
 
  private:
   void WriteSnapshot(double t, std::span<const double> y, size_t index);
+  void WriteParaViewFrame(double t, std::span<const double> y, size_t index);
   const ShotModel& model_;
   RecorderOptions options_;
   std::vector<std::string> columns_;
@@ -84,6 +89,7 @@ class Recorder {
   LaunchParameters launch_;
   std::unique_ptr<CsvWriter> launch_csv_;
   bool done_ = false;
+  std::vector<PvdEntry> paraview_frames_;
 };
 
 }  // namespace shotdyn

@@ -62,6 +62,15 @@ TEST(RunSet, BadOverrideIsBadInputNamingItAndWritesNothing) {
   }
 }
 
+TEST(RunParaView, FlagWithoutSnapshotTimesIsBadInputNamingTheKeyAndWritesNothing) {
+  const fs::path out = AbsentDir("paraview-bad");  // the rifled case lists no snapshot_times
+  const ProgramResult r = RunProgram("run " + kRifled + " -o " + out.string() + " --paraview");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("key 'output.paraview'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("output.snapshot_times"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // sweep.csv without the wall_time_s column (the one value that depends on the machine's load).
 std::string CsvWithoutWallTime(const fs::path& csv) {
   std::ifstream in(csv);

@@ -151,6 +151,7 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
 
   EXPECT_EQ(spec.output.interval_s, 1e-4);
   EXPECT_EQ(spec.output.snapshot_times_s, (std::vector<double>{0.0, 0.005, 0.01}));  // sorted, duplicate dropped
+  EXPECT_TRUE(spec.output.paraview);
   ASSERT_EQ(spec.output.history_nodes.size(), 4U);
   EXPECT_EQ(spec.output.history_nodes[0].part, "body");  // integer items: the first part
   EXPECT_EQ(spec.output.history_nodes[1].node, 20);
@@ -285,6 +286,7 @@ TEST(CaseReader, OmittedKeysGetTheirDefaults) {
   EXPECT_EQ(spec.initial.spin_rate_rad_s, 0.0);
   EXPECT_EQ(spec.output.interval_s, 0.02 / 1000.0);
   EXPECT_TRUE(spec.output.snapshot_times_s.empty());
+  EXPECT_FALSE(spec.output.paraview);  // off unless asked for
   ASSERT_EQ(spec.output.history_nodes.size(), 3U);  // rear, middle, front
   EXPECT_EQ(spec.output.history_nodes[0].node, 0);
   EXPECT_EQ(spec.output.history_nodes[1].node, 4);
