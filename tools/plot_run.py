@@ -9,9 +9,10 @@ Usage:
 Run figures: pitch_yaw.png, bounce.png, bounce_velocity.png, angular_rates.png,
 band_forces.png, spin.png (launch quantities against time; from launch.csv, so only for
 a firing), orbit.png (the mid-span node's transverse path, from history.csv),
-deformed_shape.png (transverse deflection along the shot at each snapshot time, the
-rigid line of each part removed, magnified by the axis scale). Sweep figures:
-sensitivity_<key>.png, each summary result against that swept key (ok runs only).
+deformed_shape.png (transverse deflection along the shot at each snapshot time, each part
+drawn where it is along the shot, the rigid line of each part removed, magnified by the
+axis scale). Sweep figures: sensitivity_<key>.png, each summary result against that swept
+key (ok runs only).
 Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib).
 """
 import argparse
@@ -118,6 +119,9 @@ def plot_run(run, out):
             if len(c["t"]) == 0:
                 continue
             label = f"t = {1e3 * c['t'][0]:.3g} ms"
+            # Every part where it is along the shot: its nodes' axial positions from the shot's
+            # rear end at this time (a part's own station would start each part at 0).
+            x_rear = np.min(c["x_m"])
             for k, p in enumerate(np.unique(c["part"])):
                 sel = c["part"] == p
                 s, y, zz = c["station_m"][sel], c["y_m"][sel], c["z_m"][sel]
@@ -126,13 +130,13 @@ def plot_run(run, out):
                 # Deflection from the straight line through the part's end nodes (rigid motion removed).
                 ly = y[0] + (y[-1] - y[0]) * (s - s[0]) / (s[-1] - s[0])
                 lz = zz[0] + (zz[-1] - zz[0]) * (s - s[0]) / (s[-1] - s[0])
-                x = c["x_m"][sel] - c["x_m"][sel][0] + s[0]
+                x = c["x_m"][sel] - x_rear
                 style = "-" if k == 0 else "--"
                 ay.plot(x, 1e3 * (y - ly), style, color=colour, label=label if k == 0 else None)
                 az.plot(x, 1e3 * (zz - lz), style, color=colour)
         ay.set_ylabel("y deflection [mm]")
         az.set_ylabel("z deflection [mm]")
-        az.set_xlabel("station along the part [m] (first part solid, others dashed)")
+        az.set_xlabel("position along the shot from its rear end [m] (first part solid, others dashed)")
         ay.set_title("Deformed shape (rigid line removed; transverse scale magnified)")
         ay.legend(fontsize=7)
         save(fig, out, "deformed_shape.png", written)
