@@ -12,7 +12,7 @@ endif()
 
 # ParaView output read back by VTK's own readers (Debian's python3-vtk9 under Debian's
 # interpreter; a python3 earlier on PATH may not see it) and checked against the run's
-# snapshot CSVs and case file: a bent (tabulated) bore, a straight bore, a rifled round
+# snapshot CSVs and case file: a bent (tabulated) bore, the same bore moving, a straight bore, a rifled round
 # (spun fast, so the spin-axes field is turned by a large angle; three sections, so the
 # radius steps), and no bore.
 set(SHOTDYN_TEST_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with numpy and python3-vtk9, for the ParaView test")
@@ -22,6 +22,11 @@ add_test(NAME apps.paraview.bent_bore
          COMMAND ${SHOTDYN_TEST_PYTHON} ${paraview_check} $<TARGET_FILE:shotdyn>
                  ${PROJECT_SOURCE_DIR}/cases/apfsds_120mm_bent_barrel.toml ${paraview_out}/bent_bore
                  --set "output.snapshot_times=[0.0, 1.5e-3, 3.0e-3, 5.0e-3]")
+add_test(NAME apps.paraview.moving_bore  # the bent barrel, also moved by the full example's motion table
+         COMMAND ${SHOTDYN_TEST_PYTHON} ${paraview_check} $<TARGET_FILE:shotdyn>
+                 ${PROJECT_SOURCE_DIR}/cases/apfsds_120mm_bent_barrel.toml ${paraview_out}/moving_bore
+                 --set "bore.motion.table=\"${CMAKE_CURRENT_SOURCE_DIR}/../data/cases/good/bore_motion.csv\""
+                 --set bore.motion.pivot_x=1.2)
 add_test(NAME apps.paraview.straight_bore
          COMMAND ${SHOTDYN_TEST_PYTHON} ${paraview_check} $<TARGET_FILE:shotdyn>
                  ${PROJECT_SOURCE_DIR}/cases/apfsds_120mm.toml ${paraview_out}/straight_bore)
@@ -33,5 +38,5 @@ add_test(NAME apps.paraview.no_bore
          COMMAND ${SHOTDYN_TEST_PYTHON} ${paraview_check} $<TARGET_FILE:shotdyn>
                  ${PROJECT_SOURCE_DIR}/cases/whirl_rod_free.toml ${paraview_out}/no_bore
                  --set run.t_end=0.02 --set output.interval=1e-3 --set "output.snapshot_times=[0.0, 0.01, 0.02]")
-set_tests_properties(apps.paraview.bent_bore apps.paraview.straight_bore apps.paraview.rifled apps.paraview.no_bore
+set_tests_properties(apps.paraview.bent_bore apps.paraview.moving_bore apps.paraview.straight_bore apps.paraview.rifled apps.paraview.no_bore
                      PROPERTIES LABELS apps TIMEOUT 120)

@@ -12,11 +12,11 @@ not in python3-vtk9):
   per part through that part's nodes rear to front; positions, velocities, spin rates,
   part ids, node indices and stations are the CSV's; displacement_G_m is the node's
   (y, z) minus the bore centreline interpolated here from the case's profile table at the
-  node's x; displacement_S_m is that vector turned into the spin axes by the angle that
+  node's x (plus the prescribed bore motion at that time); displacement_S_m is that vector turned into the spin axes by the angle that
   takes the CSV's (y, z) to its (y_s, z_s); section_radius_m is half the outer diameter of
   the case's section(s) at the node's station (the larger at a section change);
 - a bore frame (part 1) is one polyline from bore.origin_x to bore.muzzle_x through every
-  profile row between, on the profile, with section_radius_m = bore.radius;
+  profile row between, on the (moved) centreline, with section_radius_m = bore.radius;
 - the pvd lists one shot frame (and one bore frame) per snapshot CSV, at its time.
 Needs Debian's python3-vtk9 and numpy; Python 3.11 for tomllib.
 """
@@ -54,7 +54,8 @@ def check(ok, what):
 
 def read_csv(path):
     with open(path, newline="") as f:  # '#' lines are comments, as the case reader takes them
-        rows = list(csv.DictReader(line for line in f if line.strip() and not line.lstrip().startswith("#")))
+        rows = list(csv.DictReader((line for line in f if line.strip() and not line.lstrip().startswith("#")),
+                                   skipinitialspace=True))
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
@@ -108,6 +109,23 @@ def main():
     profile = None
     if bore and "profile" in bore:
         profile = read_csv(os.path.join(os.path.dirname(os.path.abspath(case_path)), bore["profile"]))
+    motion = None
+    if bore and "motion" in bore:
+        motion = read_csv(os.path.join(os.path.dirname(os.path.abspath(case_path)), bore["motion"]["table"]))
+        pivot = bore["motion"].get("pivot_x", 0.0)
+
+    def centreline(t, x):
+        """(y_c, z_c) of the bore at time t and stations x: the profile (linear, held past
+        its ends) plus the prescribed rigid motion, pitch about z_G (+x towards +y) and yaw
+        about y_G (+x towards -z) about pivot_x (docs/case-reference.md, [bore.motion])."""
+        yc = np.interp(x, profile["x"], profile["y"]) if profile else 0 * x
+        zc = np.interp(x, profile["x"], profile["z"]) if profile else 0 * x
+        if motion:
+            at = {k: np.interp(t, motion["t"], motion[k]) for k in ("y", "z", "pitch", "yaw")}
+            yc = yc + at["y"] + at["pitch"] * (x - pivot)
+            zc = zc + at["z"] - at["yaw"] * (x - pivot)
+        return yc, zc
+
     parts = case["part"]
 
     pv = os.path.join(out, "paraview")
@@ -154,8 +172,7 @@ def main():
               f"{e.get('file')}: part ids / node indices")
         check(same_double(a["station_m"], c["station_m"]), f"{e.get('file')}: stations")
 
-        yc = np.interp(c["x_m"], profile["x"], profile["y"]) if profile else 0 * c["x_m"]
-        zc = np.interp(c["x_m"], profile["x"], profile["z"]) if profile else 0 * c["x_m"]
+        yc, zc = centreline(t, c["x_m"])
         d_g = np.column_stack([0 * yc, c["y_m"] - yc, c["z_m"] - zc])
         check(np.max(np.abs(a["displacement_G_m"] - d_g)) <= TOL_M,
               f"{e.get('file')}: displacement_G off by {np.max(np.abs(a['displacement_G_m'] - d_g)):.3g} m")
@@ -187,9 +204,7 @@ def main():
             if profile:
                 inside = profile["x"][(profile["x"] > origin) & (profile["x"] < muzzle)]
                 check(np.all(np.isin(inside, x)), f"{b.get('file')}: not every profile row inside the bore drawn")
-                by, bz = np.interp(x, profile["x"], profile["y"]), np.interp(x, profile["x"], profile["z"])
-            else:
-                by = bz = 0 * x
+            by, bz = centreline(t, x)
             check(np.max(np.abs(bp[:, 1] - by)) <= TOL_M and np.max(np.abs(bp[:, 2] - bz)) <= TOL_M,
                   f"{b.get('file')}: centreline off the profile")
             check(np.all(arrays(bg)["section_radius_m"] == bore["radius"]), f"{b.get('file')}: radius")
