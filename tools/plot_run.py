@@ -79,8 +79,10 @@ def plot_run(run, out):
                   "Bounce (CG offset from the bore axis)", out, "bounce.png", written)
         pair_plot(t, [("y", c["bounce_velocity_y_m_s"]), ("z", c["bounce_velocity_z_m_s"])], "velocity [m/s]",
                   "Bounce velocity", out, "bounce_velocity.png", written)
-        pair_plot(t, [("pitch rate", c["pitch_rate_rad_s"]), ("yaw rate", c["yaw_rate_rad_s"])], "rate [rad/s]",
-                  "Pitch and yaw rates", out, "angular_rates.png", written)
+        rates = [("pitch rate (H/I)", c["pitch_rate_rad_s"]), ("yaw rate (H/I)", c["yaw_rate_rad_s"])]
+        if "pitch_axis_rate_rad_s" in c:  # the fitted axis line's rates (differ from H/I with spin)
+            rates += [("pitch axis rate", c["pitch_axis_rate_rad_s"]), ("yaw axis rate", c["yaw_axis_rate_rad_s"])]
+        pair_plot(t, rates, "rate [rad/s]", "Pitch and yaw rates", out, "angular_rates.png", written)
         bands = [h for h in header if h.startswith("band.") and h.endswith(".normal_force_N")]
         if bands:
             pair_plot(t, [(h[5:-len(".normal_force_N")], 1e-3 * c[h]) for h in bands], "normal force [kN]",

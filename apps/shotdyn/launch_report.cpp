@@ -22,6 +22,8 @@ nlohmann::json LaunchJson(const ShotModel& model, const RunResults& r) {
                   {"yaw_rad", e.yaw_rad},
                   {"pitch_rate_rad_s", e.pitch_rate_rad_s},
                   {"yaw_rate_rad_s", e.yaw_rate_rad_s},
+                  {"pitch_axis_rate_rad_s", e.pitch_axis_rate_rad_s},
+                  {"yaw_axis_rate_rad_s", e.yaw_axis_rate_rad_s},
                   {"spin_rate_rad_s", e.spin_rate_rad_s},
                   {"bend_m", e.bend_m}};
   for (size_t p = 0; p < model.Parts().size() && p < e.part_bend_m.size(); ++p)
@@ -41,7 +43,10 @@ void PrintLaunch(const ShotModel& model, const RunResults& r) {
               e.axial_velocity_m_s);
   std::printf("  launch parameters at exit:\n");
   std::printf("    pitch        %+.6g mrad     yaw        %+.6g mrad\n", 1e3 * e.pitch_rad, 1e3 * e.yaw_rad);
-  std::printf("    pitch rate   %+.6g rad/s    yaw rate   %+.6g rad/s\n", e.pitch_rate_rad_s, e.yaw_rate_rad_s);
+  std::printf("    pitch rate   %+.6g rad/s    yaw rate   %+.6g rad/s   (H/I, paper section 4)\n", e.pitch_rate_rad_s,
+              e.yaw_rate_rad_s);
+  std::printf("    axis rates   %+.6g rad/s    %+.6g rad/s   (d/dt of the fitted pitch, yaw)\n",
+              e.pitch_axis_rate_rad_s, e.yaw_axis_rate_rad_s);
   std::printf("    bounce y     %+.6g mm       bounce z   %+.6g mm\n", 1e3 * e.bounce_y_m, 1e3 * e.bounce_z_m);
   std::printf("    bounce vel y %+.6g m/s      bounce vel z %+.6g m/s\n", e.bounce_velocity_y_m_s, e.bounce_velocity_z_m_s);
   std::printf("    spin rate    %+.6g rad/s (%.5g rev/s)\n", e.spin_rate_rad_s, e.spin_rate_rad_s / (2 * 3.141592653589793));

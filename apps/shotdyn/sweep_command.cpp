@@ -45,6 +45,8 @@ const std::vector<std::pair<std::string, std::string>> kResultColumns = {
     {"yaw_rad", "/launch/at_exit/yaw_rad"},
     {"pitch_rate_rad_s", "/launch/at_exit/pitch_rate_rad_s"},
     {"yaw_rate_rad_s", "/launch/at_exit/yaw_rate_rad_s"},
+    {"pitch_axis_rate_rad_s", "/launch/at_exit/pitch_axis_rate_rad_s"},
+    {"yaw_axis_rate_rad_s", "/launch/at_exit/yaw_axis_rate_rad_s"},
     {"bounce_y_m", "/launch/at_exit/bounce_y_m"},
     {"bounce_z_m", "/launch/at_exit/bounce_z_m"},
     {"bounce_velocity_y_m_s", "/launch/at_exit/bounce_velocity_y_m_s"},

@@ -12,9 +12,14 @@ namespace {
 
 struct LineFit {
   double ay = 0, by = 0, az = 0, bz = 0;  // y = ay + by x, z = az + bz x
+  double dby = 0, dbz = 0;                // time derivatives of the slopes (from point velocities)
 };
 
-LineFit FitLine(const std::vector<Vec3<double>>& points) {
+/// Least-squares line through `points`; with `velocities` (one per point) also the slopes'
+/// time derivatives, the derivative of the fit itself: by = (n Σxy − Σx Σy) / det with
+/// det = n Σx² − (Σx)², so ḃy = [n Σ(ẋy + xẏ) − Σẋ Σy − Σx Σẏ − by ḋet] / det and
+/// ḋet = 2 (n Σxẋ − Σx Σẋ); likewise for z.
+LineFit FitLine(const std::vector<Vec3<double>>& points, const std::vector<Vec3<double>>* velocities = nullptr) {
   double sx = 0, sxx = 0, sy = 0, sxy = 0, sz = 0, sxz = 0;
   const double n = static_cast<double>(points.size());
   for (const auto& p : points) {
@@ -36,6 +41,21 @@ LineFit FitLine(const std::vector<Vec3<double>>& points) {
   f.bz = (n * sxz - sx * sz) / det;
   f.ay = (sy - f.by * sx) / n;
   f.az = (sz - f.bz * sx) / n;
+  if (velocities == nullptr) return f;
+  double dsx = 0, dsxx = 0, dsy = 0, dsxy = 0, dsz = 0, dsxz = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec3<double>& p = points[i];
+    const Vec3<double>& v = (*velocities)[i];
+    dsx += v(0);
+    dsxx += 2 * p(0) * v(0);
+    dsy += v(1);
+    dsxy += v(0) * p(1) + p(0) * v(1);
+    dsz += v(2);
+    dsxz += v(0) * p(2) + p(0) * v(2);
+  }
+  const double ddet = n * dsxx - 2 * sx * dsx;
+  f.dby = (n * dsxy - dsx * sy - sx * dsy - f.by * ddet) / det;
+  f.dbz = (n * dsxz - dsx * sz - sx * dsz - f.bz * ddet) / det;
   return f;
 }
 
@@ -50,17 +70,27 @@ double LargestDeviation(const std::vector<Vec3<double>>& points, const LineFit& 
   return worst;
 }
 
-/// The points of a part that the line fit uses: its nodes, or a rigid part's stations.
-void ShapePoints(const ShotModel& model, int part, std::span<const double> y, std::vector<Vec3<double>>& out) {
+/// The points of a part that the line fit uses, and their velocities: its nodes, or a rigid
+/// part's stations s_L (velocity v + R (ω_L × s_L)).
+void ShapePoints(const ShotModel& model, int part, std::span<const double> y, std::vector<Vec3<double>>& out,
+                 std::vector<Vec3<double>>& out_velocity) {
   const PartMesh& mesh = model.Parts()[static_cast<size_t>(part)];
   if (mesh.rigid) {
     const int g = model.GlobalNode(part, 0);
-    const Vec3<double> p = NodePosition(y, g);
+    const Vec3<double> p = NodePosition(y, g), v = NodeVelocity(y, g);
     const Mat3<double> r = QuatToMatrix<double>(NodeOrientation(y, g));
-    for (const auto& s : mesh.shape_points_L) out.push_back(p + r * s);
+    const double* yn = y.data() + kNodeStateSize * g + node_offset::kAngularVelocity;
+    const Vec3<double> w_l(yn[0], yn[1], yn[2]);
+    for (const auto& s : mesh.shape_points_L) {
+      out.push_back(p + r * s);
+      out_velocity.push_back(v + r * w_l.cross(s));
+    }
     return;
   }
-  for (int i = 0; i < mesh.NodeCount(); ++i) out.push_back(NodePosition(y, model.GlobalNode(part, i)));
+  for (int i = 0; i < mesh.NodeCount(); ++i) {
+    out.push_back(NodePosition(y, model.GlobalNode(part, i)));
+    out_velocity.push_back(NodeVelocity(y, model.GlobalNode(part, i)));
+  }
 }
 
 double BaseX(const ShotModel& model, std::span<const double> y) {
@@ -104,6 +134,8 @@ std::vector<std::string> LaunchParameters::Columns() const {
                                 "yaw_rad",
                                 "pitch_rate_rad_s",
                                 "yaw_rate_rad_s",
+                                "pitch_axis_rate_rad_s",
+                                "yaw_axis_rate_rad_s",
                                 "spin_rate_rad_s",
                                 "bend_m",
                                 "base_x_m"};
@@ -113,10 +145,23 @@ std::vector<std::string> LaunchParameters::Columns() const {
 }
 
 std::vector<double> LaunchParameters::Values(const LaunchState& s) const {
-  std::vector<double> v = {s.t_s,           s.travel_m,      s.axial_velocity_m_s,    s.axial_acceleration_m_s2,
-                           s.bounce_y_m,    s.bounce_z_m,    s.bounce_velocity_y_m_s, s.bounce_velocity_z_m_s,
-                           s.pitch_rad,     s.yaw_rad,       s.pitch_rate_rad_s,      s.yaw_rate_rad_s,
-                           s.spin_rate_rad_s, s.bend_m,      s.base_x_m};
+  std::vector<double> v = {s.t_s,
+                           s.travel_m,
+                           s.axial_velocity_m_s,
+                           s.axial_acceleration_m_s2,
+                           s.bounce_y_m,
+                           s.bounce_z_m,
+                           s.bounce_velocity_y_m_s,
+                           s.bounce_velocity_z_m_s,
+                           s.pitch_rad,
+                           s.yaw_rad,
+                           s.pitch_rate_rad_s,
+                           s.yaw_rate_rad_s,
+                           s.pitch_axis_rate_rad_s,
+                           s.yaw_axis_rate_rad_s,
+                           s.spin_rate_rad_s,
+                           s.bend_m,
+                           s.base_x_m};
   v.insert(v.end(), s.part_bend_m.begin(), s.part_bend_m.end());
   v.insert(v.end(), s.channels.begin(), s.channels.end());
   return v;
@@ -129,7 +174,8 @@ LaunchState LaunchParameters::Interpolate(const LaunchState& a, const LaunchStat
   LaunchState e = b;
   double* fields[] = {&e.t_s, &e.travel_m, &e.axial_velocity_m_s, &e.axial_acceleration_m_s2, &e.bounce_y_m,
                       &e.bounce_z_m, &e.bounce_velocity_y_m_s, &e.bounce_velocity_z_m_s, &e.pitch_rad, &e.yaw_rad,
-                      &e.pitch_rate_rad_s, &e.yaw_rate_rad_s, &e.spin_rate_rad_s, &e.bend_m, &e.base_x_m};
+                      &e.pitch_rate_rad_s, &e.yaw_rate_rad_s, &e.pitch_axis_rate_rad_s, &e.yaw_axis_rate_rad_s,
+                      &e.spin_rate_rad_s, &e.bend_m, &e.base_x_m};
   size_t k = 0;
   for (double* field : fields) *field = v[k++];
   for (double& x : e.part_bend_m) x = v[k++];
@@ -174,16 +220,21 @@ LaunchState LaunchParameters::Compute(double t, std::span<const double> y, std::
   s.yaw_rate_rad_s = h(1) / inertia(1, 1);
   s.spin_rate_rad_s = h(0) / inertia(0, 0);
 
-  std::vector<Vec3<double>> all, part;
+  std::vector<Vec3<double>> all, all_velocity, part, part_velocity;
   for (size_t p = 0; p < model_.Parts().size(); ++p) {
     part.clear();
-    ShapePoints(model_, static_cast<int>(p), y, part);
+    part_velocity.clear();
+    ShapePoints(model_, static_cast<int>(p), y, part, part_velocity);
     s.part_bend_m.push_back(LargestDeviation(part, FitLine(part)));
     all.insert(all.end(), part.begin(), part.end());
+    all_velocity.insert(all_velocity.end(), part_velocity.begin(), part_velocity.end());
   }
-  const LineFit fit = FitLine(all);
+  const LineFit fit = FitLine(all, &all_velocity);
   s.pitch_rad = std::atan(fit.by);
   s.yaw_rad = -std::atan(fit.bz);
+  // θ = atan(by), ψ = −atan(bz): the rates of the fitted line itself.
+  s.pitch_axis_rate_rad_s = fit.dby / (1 + fit.by * fit.by);
+  s.yaw_axis_rate_rad_s = -fit.dbz / (1 + fit.bz * fit.bz);
   s.bend_m = LargestDeviation(all, fit);
   s.base_x_m = BaseX(model_, y);
 

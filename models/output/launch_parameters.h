@@ -4,10 +4,15 @@
 //   bounce velocity   total linear momentum / total mass;
 //   pitch, yaw        the angle of the straight-line least-squares fit of the nodal
 //                     positions: pitch about z_G (x towards +y) = atan(dy/dx), yaw about
-//                     y_G (x towards −z) = −atan(dz/dx), so that for a rigid shot their
-//                     rates are the angular velocity components ω_z and ω_y;
-//   pitch/yaw rates   total angular momentum about the CG, z_G and y_G components, over
-//                     the shot's inertia about that axis through the CG;
+//                     y_G (x towards −z) = −atan(dz/dx);
+//   pitch/yaw rates   the paper's: total angular momentum about the CG, z_G and y_G
+//                     components, over the shot's inertia about that axis through the CG.
+//                     For a spinning shot these are not the rates of its axis: a rigid
+//                     symmetric body with spin p tilted by (θ, ψ) has, to first order,
+//                     H_z/I_zz = θ̇ − (I_a/I_t) p ψ and H_y/I_yy = ψ̇ + (I_a/I_t) p θ
+//                     (docs/firing.md §8);
+//   pitch/yaw axis rates  θ̇, ψ̇: the time derivatives of the fitted line's pitch and yaw,
+//                     from the fit's derivative with the points' velocities;
 // plus spin rate (H_x / I_xx), travel and axial velocity and acceleration of the CG, and
 // the bend: the largest distance of a node from the fitted line (whole shot and per part).
 // A rigid part contributes the stations of its equivalent flexible mesh to the line fit.
@@ -28,7 +33,8 @@ struct LaunchState {
   double bounce_y_m = 0.0, bounce_z_m = 0.0;
   double bounce_velocity_y_m_s = 0.0, bounce_velocity_z_m_s = 0.0;
   double pitch_rad = 0.0, yaw_rad = 0.0;
-  double pitch_rate_rad_s = 0.0, yaw_rate_rad_s = 0.0;
+  double pitch_rate_rad_s = 0.0, yaw_rate_rad_s = 0.0;            ///< H_z / I_zz, H_y / I_yy (paper §4)
+  double pitch_axis_rate_rad_s = 0.0, yaw_axis_rate_rad_s = 0.0;  ///< dθ/dt, dψ/dt of the fitted line
   double spin_rate_rad_s = 0.0;
   double bend_m = 0.0;
   std::vector<double> part_bend_m;   ///< per part, each against its own fitted line

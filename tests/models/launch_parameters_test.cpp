@@ -1,5 +1,7 @@
 // Launch parameters (paper section 4) on states with known answers: a straight rod moved
-// and turned rigidly (pitch, yaw, their rates, bounce and its velocity), a bowed rod (bend),
+// and turned rigidly (pitch, yaw, their rates, bounce and its velocity), a spinning tilted
+// rigid body (the paper's H/I rates against the axis rates), the axis rates of a deforming
+// rod against a difference of its fitted line, a bowed rod (bend),
 // the rigid shot against its flexible twin (same mass, CG, inertias, so the same launch
 // parameters for the same rigid motion), and a fired round's spin against the rifling.
 
@@ -65,10 +67,12 @@ TEST(LaunchParameters, RigidMotionOfAStraightRod) {
   // The rotation vector's small-angle components are the angles to O(θ²) ≈ 1e-6 relative.
   EXPECT_NEAR(s.pitch_rad, 2e-3, 1e-8);
   EXPECT_NEAR(s.yaw_rad, 1e-3, 1e-8);
-  // For a rigid body H = I ω about the CG, so H_z / I_zz = ω_z exactly (the axis is tilted
-  // by mrad, coupling ω_y and ω_z through products of inertia at ~1e-6 relative).
+  // Without spin (ω · e = 0.011 rad/s here) H_z / I_zz = ω_z up to the products of inertia of
+  // the mrad tilt (~1e-6 relative); with spin it is not (SpinningTiltedRigidBody… below).
   EXPECT_NEAR(s.pitch_rate_rad_s, -3.0, 3.0 * 1e-5);
   EXPECT_NEAR(s.yaw_rate_rad_s, 4.0, 4.0 * 1e-5);
+  EXPECT_NEAR(s.pitch_axis_rate_rad_s, -3.0, 3.0 * 1e-5);
+  EXPECT_NEAR(s.yaw_axis_rate_rad_s, 4.0, 4.0 * 1e-5);
   EXPECT_NEAR(s.bounce_y_m, 1e-3, 1e-12);
   EXPECT_NEAR(s.bounce_z_m, -2e-3, 1e-12);
   EXPECT_NEAR(s.bounce_velocity_y_m_s, 0.2, 1e-12);
@@ -76,6 +80,91 @@ TEST(LaunchParameters, RigidMotionOfAStraightRod) {
   EXPECT_NEAR(s.axial_velocity_m_s, 500.0, 1e-9);
   EXPECT_NEAR(s.travel_m, 0.3, 1e-12);
   EXPECT_LT(s.bend_m, 1e-12);  // a straight rod turned rigidly stays on its fitted line
+}
+
+// A symmetric rigid body with axis e (unit, in G), spin p = ω·e and transverse angular
+// velocity ω⊥ = ω − p e = e × ė has, about its CG,
+//   H = I_t ω⊥ + I_a p e,   I_zz = I_t + (I_a − I_t) e_z²,   I_yy = I_t + (I_a − I_t) e_y².
+// Its axis line has pitch θ = atan(e_y/e_x) and yaw ψ = −atan(e_z/e_x), whose rates are
+//   θ̇ = (e × ė)_z / (e_x² + e_y²) = ω⊥_z / (1 − e_z²),   ψ̇ = ω⊥_y / (1 − e_y²).
+// So H_z/I_zz = [I_t (1 − e_z²) θ̇ + I_a p e_z] / I_zz, and with e ≈ (1, θ, −ψ) to first order
+//   H_z/I_zz = θ̇ − (I_a/I_t) p ψ,   H_y/I_yy = ψ̇ + (I_a/I_t) p θ.
+// A stubby rod (0.2 m x 60 mm: I_a/I_t = 0.126) spinning at 2000 rad/s and tilted ~1e-2 rad
+// makes the spin term (~2.5 rad/s) as large as the axis rates (3 to 4 rad/s).
+TEST(LaunchParameters, SpinningTiltedRigidBodyRatesAgainstTheGyroscopicFormula) {
+  const int n_el = 10;
+  const double length = 0.2, d = 0.06, rho = 7850;
+  CaseSpec flexible = testing::RodCase(n_el, length, d);
+  CaseSpec rigid = flexible;
+  rigid.run.shot_model = RunSpec::ShotModel::kRigid;
+  // By hand: a solid cylinder lumped by the trapezoidal rule (half masses at the ends, the
+  // rotary inertia ρ J l/2, ρ I l/2 at each end of every element, so it sums exactly):
+  // I_a = m d²/8, I_t = m L²/12 (1 + 2/N²) + m d²/16.
+  const double m = rho * std::numbers::pi * d * d / 4 * length;
+  const double i_a = m * d * d / 8, i_t = m * length * length / 12 * (1 + 2.0 / (n_el * n_el)) + m * d * d / 16;
+  const Vec3<double> rot(0.4, 8e-3, 1.2e-2);  // turned 0.4 rad about x, then tilted ~1.4e-2 rad
+  const Vec3<double> e = QuatToMatrix<double>(QuatFromRotationVector(rot)) * Vec3<double>::UnitX();
+  const double theta = std::atan(e(1) / e(0)), psi = -std::atan(e(2) / e(0));
+  const double spin = 2000.0;
+  const Vec3<double> u(0.3, 4.0, -3.0), w_perp = u - u.dot(e) * e, w_G = spin * e + w_perp;
+  const double theta_dot = w_perp(2) / (1 - e(2) * e(2)), psi_dot = w_perp(1) / (1 - e(1) * e(1));
+  const Vec3<double> h = i_t * w_perp + i_a * spin * e;
+  const double i_zz = i_t + (i_a - i_t) * e(2) * e(2), i_yy = i_t + (i_a - i_t) * e(1) * e(1);
+  for (const CaseSpec* c : {&flexible, &rigid}) {
+    SCOPED_TRACE(c == &rigid ? "rigid shot" : "flexible rod in rigid motion");
+    const LaunchState s = Evaluate(*c, Vec3<double>(0.1, 1e-4, -2e-4), rot, Vec3<double>(300, 0.2, 0.1), w_G);
+    EXPECT_NEAR(s.pitch_rad, theta, 1e-14);
+    EXPECT_NEAR(s.yaw_rad, psi, 1e-14);
+    // The exact relations: only rounding separates them (rates of a few rad/s, spin 2000).
+    EXPECT_NEAR(s.pitch_axis_rate_rad_s, theta_dot, 1e-11);
+    EXPECT_NEAR(s.yaw_axis_rate_rad_s, psi_dot, 1e-11);
+    EXPECT_NEAR(s.pitch_rate_rad_s, h(2) / i_zz, 1e-9);
+    EXPECT_NEAR(s.yaw_rate_rad_s, h(1) / i_yy, 1e-9);
+    EXPECT_NEAR(s.spin_rate_rad_s, h(0) / (i_t + (i_a - i_t) * e(0) * e(0)), 1e-9);
+    // The first-order formula drops terms of relative size θ², ψ² (≤ 2e-4 here) in e, I_zz
+    // and 1 − e_z²: 1e-3 of the larger side bounds them.
+    const double spin_term_pitch = -(i_a / i_t) * spin * psi, spin_term_yaw = (i_a / i_t) * spin * theta;
+    EXPECT_NEAR(s.pitch_rate_rad_s, theta_dot + spin_term_pitch,
+                1e-3 * (std::abs(theta_dot) + std::abs(spin_term_pitch)));
+    EXPECT_NEAR(s.yaw_rate_rad_s, psi_dot + spin_term_yaw, 1e-3 * (std::abs(psi_dot) + std::abs(spin_term_yaw)));
+    // The spin terms are 2 to 3 rad/s: H/I differs from the axis rates, and from ω_z, ω_y.
+    EXPECT_GT(std::abs(s.pitch_rate_rad_s - s.pitch_axis_rate_rad_s), 1.0);
+    EXPECT_GT(std::abs(s.yaw_rate_rad_s - s.yaw_axis_rate_rad_s), 1.0);
+    EXPECT_GT(std::abs(s.pitch_rate_rad_s - w_G(2)), 1.0);
+  }
+}
+
+// The axis rates are the derivative of the fitted line: on a bowed rod whose nodes move
+// independently, they match a central difference of the fitted pitch and yaw over p ± h v.
+TEST(LaunchParameters, AxisRatesAreTheTimeDerivativeOfTheFittedLine) {
+  const ShotModel model(testing::RodCase(12, 0.8, 0.02, 2e-3));
+  std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size());
+  model.InitialState(0.0, y, yp);
+  for (int g = 0; g < model.NodeCount(); ++g) {
+    double* yn = y.data() + kNodeStateSize * g;
+    yn[node_offset::kPosition + 1] += 1e-3 * std::sin(0.7 * g);  // an arbitrary deformed shape
+    yn[node_offset::kPosition + 2] += 5e-4 * std::cos(1.3 * g);
+    yn[node_offset::kVelocity + 0] = 400.0 + 0.5 * g;  // and arbitrary node velocities
+    yn[node_offset::kVelocity + 1] = 0.3 * std::cos(0.9 * g) - 0.1;
+    yn[node_offset::kVelocity + 2] = 0.2 * std::sin(1.7 * g) + 0.05 * g;
+  }
+  const LaunchParameters lp(model);
+  const LaunchState s = lp.Compute(0.0, y, {});
+  const double h = 1e-6;
+  auto shifted = [&](double dt) {
+    std::vector<double> z = y;
+    for (int g = 0; g < model.NodeCount(); ++g)
+      for (int k = 0; k < 3; ++k)
+        z[kNodeStateSize * g + node_offset::kPosition + k] += dt * y[kNodeStateSize * g + node_offset::kVelocity + k];
+    return lp.Compute(0.0, z, {});
+  };
+  const LaunchState plus = shifted(h), minus = shifted(-h);
+  // Central difference: truncation ~h² times the third derivative (positions move < 1 µm,
+  // ~1e-12 rad/s) and rounding ~1e-16 θ / h ~ 1e-13 rad/s; the rates are 0.1 to 1 rad/s.
+  EXPECT_NEAR(s.pitch_axis_rate_rad_s, (plus.pitch_rad - minus.pitch_rad) / (2 * h), 1e-8);
+  EXPECT_NEAR(s.yaw_axis_rate_rad_s, (plus.yaw_rad - minus.yaw_rad) / (2 * h), 1e-8);
+  EXPECT_GT(std::abs(s.pitch_axis_rate_rad_s), 1e-2);
+  EXPECT_GT(std::abs(s.yaw_axis_rate_rad_s), 1e-2);
 }
 
 TEST(LaunchParameters, BendOfABowedRodIsItsDeviationFromTheFittedLine) {
