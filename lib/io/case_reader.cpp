@@ -635,6 +635,11 @@ NodalForceSpec ReadNodalForce(const Table& t, const std::vector<PartSpec>& parts
   force.fx_n = f[0];
   force.fy_n = f[1];
   force.fz_n = f[2];
+  if (const auto m = t.OptionalNumbers("moment", "[mx, my, mz] in N m (space-fixed, in G)", kAnyFinite, 3)) {
+    force.mx_n_m = (*m)[0];
+    force.my_n_m = (*m)[1];
+    force.mz_n_m = (*m)[2];
+  }
   return force;
 }
 
@@ -1143,7 +1148,7 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
        root.Tables("spin_drive", NodeRefKeysPlus({"spin_rate", "spin_acceleration", "table_t", "table_spin_rate"}))) {
     spec.drives.push_back(ReadSpinDrive(t, spec.parts));
   }
-  for (const Table& t : root.Tables("nodal_force", NodeRefKeysPlus({"force"}))) {
+  for (const Table& t : root.Tables("nodal_force", NodeRefKeysPlus({"force", "moment"}))) {
     spec.forces.push_back(ReadNodalForce(t, spec.parts));
   }
 

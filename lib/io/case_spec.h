@@ -111,10 +111,12 @@ struct InitialSpec {
   bool seated = true;
 };
 
-/// A constant force (global axes) on one node, e.g. an end load on a column.
+/// A constant force (global axes) on one node, e.g. an end load on a column, and an
+/// optional constant moment fixed in the global axes (not turning with the node).
 struct NodalForceSpec {
   NodeRef at;
-  double fx_n = 0.0, fy_n = 0.0, fz_n = 0.0;  ///< `force` = [fx, fy, fz] [N]
+  double fx_n = 0.0, fy_n = 0.0, fz_n = 0.0;        ///< `force` = [fx, fy, fz] [N]
+  double mx_n_m = 0.0, my_n_m = 0.0, mz_n_m = 0.0;  ///< `moment` = [mx, my, mz] [N m], default 0
 };
 
 /// The rigid bore (gun barrel). Axial positions are in gun axes G (x_G down the bore).

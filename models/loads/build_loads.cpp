@@ -115,7 +115,8 @@ std::vector<std::unique_ptr<Load>> BuildLoads(const CaseSpec& spec, const ShotMo
     const NodalForceSpec& fs = spec.forces[i];
     const int node = model.ResolveNode(fs.at);
     loads.push_back(std::make_unique<ConstantNodalForce>("nodal_force[" + std::to_string(i) + "] at " + model.NodeLabel(node), node,
-                                                         Vec3<double>(fs.fx_n, fs.fy_n, fs.fz_n)));
+                                                         Vec3<double>(fs.fx_n, fs.fy_n, fs.fz_n),
+                                                         Vec3<double>(fs.mx_n_m, fs.my_n_m, fs.mz_n_m)));
   }
   AddBodyForces(spec, model, loads);
   AddPressure(spec, model, loads);
