@@ -967,7 +967,7 @@ void RequireUniqueBandNames(const std::vector<Table>& tables, const std::vector<
   }
 }
 
-InterfaceSpec ReadInterface(const Table& t, const std::vector<PartSpec>& parts) {
+InterfaceSpec ReadInterface(const Table& t, const std::vector<PartSpec>& parts, RunSpec::ShotModel shot_model) {
   InterfaceSpec coupling;
   const PartSpec& outer = RequiredPart(t, "outer", parts);
   const PartSpec& inner = RequiredPart(t, "inner", parts);
@@ -977,6 +977,17 @@ InterfaceSpec ReadInterface(const Table& t, const std::vector<PartSpec>& parts) 
     t.Fail("inner", "expected a part other than the outer part " + Quoted(outer.name, '"') +
                         ", got the same part (an interface joins two different parts)");
   }
+  // The links interpolate along the outer part's beam elements and attach to the inner part's
+  // nodes, neither of which a rigid part has. A fused rigid shot ignores its interfaces.
+  const auto require_flexible = [&](std::string_view key, const PartSpec& part) {
+    if (shot_model == RunSpec::ShotModel::kFlexible && part.model == PartSpec::Model::kRigid)
+      t.Fail(key, "expected a flexible part, got " + Quoted(part.name, '"') +
+                      ", which has part.model = \"rigid\": an interface cannot join a rigid part (its links"
+                      " interpolate along the outer part's beam elements and attach to the inner part's nodes);"
+                      " for a stiff part raise its material.E, or fuse the whole shot with run.shot_model = \"rigid\"");
+  };
+  require_flexible("outer", outer);
+  require_flexible("inner", inner);
   const double outer_end_m = outer.base_x_m + PartLength(outer);
   const double inner_end_m = inner.base_x_m + PartLength(inner);
   const double from_m = std::max(outer.base_x_m, inner.base_x_m);
@@ -1106,7 +1117,7 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
   }
   for (const Table& t : root.Tables("interface", {"outer", "inner", "from_x", "to_x", "radial_stiffness", "exponent",
                                                   "axial_stiffness", "torsional_stiffness", "damping_time"})) {
-    spec.interfaces.push_back(ReadInterface(t, spec.parts));
+    spec.interfaces.push_back(ReadInterface(t, spec.parts, spec.run.shot_model));
   }
   for (const Table& t : root.Tables("user_load", {"type", "parameters"})) {
     UserLoadSpec u;

@@ -97,7 +97,10 @@ std::vector<std::unique_ptr<Load>> BuildPartInterface(const InterfaceSpec& spec,
     for (size_t p = 0; p < parts.size(); ++p)
       if (parts[p].name == name) {
         if (parts[p].NodeCount() < 2)
-          throw std::invalid_argument(key + "." + field + "': part '" + name + "' has no elements (an interface needs flexible parts)");
+          throw std::invalid_argument(key + "." + field + "': part '" + name +
+                                      "' is rigid (one node, no beam elements): an interface cannot join a rigid part, "
+                                      "its links interpolate along the outer part's elements and attach to the inner "
+                                      "part's nodes (the case reader refuses this; docs/firing.md section 6)");
         return static_cast<int>(p);
       }
     throw std::invalid_argument(key + "." + field + "': no part named '" + name + "'");

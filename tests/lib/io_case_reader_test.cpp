@@ -56,6 +56,20 @@ InputError ErrorOf(Read read) {
   return InputError("", "", 0, "");
 }
 
+// An interface cannot join a rigid part (its links interpolate along the outer part's beam
+// elements): refused at the interface's key, unless the whole shot is fused rigid, which
+// ignores interfaces.
+TEST(CaseReader, InterfaceRefusesARigidPartUnlessTheShotIsRigid) {
+  const InputError error =
+      ErrorOf([] { (void)ReadCaseFile(kFullCase, kSolvers, {ParseOverride("part.sabot.model=\"rigid\"")}); });
+  EXPECT_EQ(error.key(), "interface[0].outer");
+  EXPECT_NE(std::string(error.what()).find("an interface cannot join a rigid part"), std::string::npos) << error.what();
+  const CaseSpec fused = ReadCaseFile(kFullCase, kSolvers,
+                                      {ParseOverride("part.sabot.model=\"rigid\""), ParseOverride("run.shot_model=\"rigid\"")});
+  EXPECT_EQ(fused.parts[1].model, PartSpec::Model::kRigid);
+  EXPECT_EQ(fused.interfaces.size(), 1U);
+}
+
 TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
   const CaseSpec spec = ReadCaseFile(kFullCase, kSolvers);
   EXPECT_EQ(spec.source, kFullCase);
@@ -107,7 +121,7 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
   EXPECT_EQ(sabot.name, "sabot");
   EXPECT_EQ(sabot.base_x_m, 0.3);
   EXPECT_EQ(body.model, PartSpec::Model::kFlexible);
-  EXPECT_EQ(sabot.model, PartSpec::Model::kRigid);
+  EXPECT_EQ(sabot.model, PartSpec::Model::kFlexible);
   EXPECT_EQ(sabot.material.shear_modulus_pa, 2.6e10);  // G given directly
   EXPECT_EQ(sabot.bow.shape, BowSpec::Shape::kHalfSine);
   EXPECT_EQ(sabot.bow.amplitude_y_m, 2e-5);
@@ -142,6 +156,9 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
   EXPECT_EQ(spec.forces[0].fx_n, -1000.0);
   EXPECT_EQ(spec.forces[0].fy_n, 0.0);
   EXPECT_EQ(spec.forces[0].fz_n, 5.5);
+  EXPECT_EQ(spec.forces[0].mx_n_m, 0.0);
+  EXPECT_EQ(spec.forces[0].my_n_m, 2.5);
+  EXPECT_EQ(spec.forces[0].mz_n_m, -1.0);
 
   EXPECT_EQ(spec.initial.spin_rate_rad_s, 10.0);
   EXPECT_EQ(spec.initial.velocity_x_m_s, 1.0);
