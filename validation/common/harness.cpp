@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <numbers>
 #include <thread>
 
 #include "lib/io/case_reader.h"
@@ -93,6 +94,18 @@ void WriteCsv(const std::string& path, const std::vector<std::string>& columns,
   CsvWriter w(path, columns);
   for (const auto& r : rows) w.WriteRow(r);
   w.Close();
+}
+
+SolidCylinder SolidCylinderOf(const PartSpec& part) {
+  SolidCylinder c;
+  c.length_m = PartLength(part);
+  c.diameter_m = part.sections.at(0).outer_diameter_m;
+  const double l = c.length_m, d = c.diameter_m, n = part.elements;
+  c.mass_kg = part.material.density_kg_m3 * std::numbers::pi * d * d / 4 * l;
+  c.axial_kg_m2 = c.mass_kg * d * d / 8;
+  c.transverse_kg_m2 = c.mass_kg * l * l / 12 + c.mass_kg * d * d / 16;
+  c.transverse_lumped_kg_m2 = c.mass_kg * l * l / 12 * (1 + 2.0 / (n * n)) + c.mass_kg * d * d / 16;
+  return c;
 }
 
 }  // namespace shotdyn::validation

@@ -56,6 +56,16 @@ template <typename Sample, typename X, typename Y>
   return 0.5 * (x0 + x1) - d0 / (2 * a);
 }
 
+/// Analytic mass properties of a part that is one solid circular cylinder (length L, diameter
+/// d, density ρ): m = ρ π d²/4 L, axial I_a = m d²/8 and transverse I_t = m L²/12 + m d²/16
+/// about the CG; and the transverse inertia of its N-element lumped mesh, whose trapezoidal
+/// node masses give Σ m x² = m L²/12 (1 + 2/N²) (the rotary inertia sums exactly).
+struct SolidCylinder {
+  double length_m = 0, diameter_m = 0, mass_kg = 0;
+  double axial_kg_m2 = 0, transverse_kg_m2 = 0, transverse_lumped_kg_m2 = 0;
+};
+[[nodiscard]] SolidCylinder SolidCylinderOf(const PartSpec& part);
+
 /// Prints a PASS/FAIL line and records the outcome.
 class Report {
  public:

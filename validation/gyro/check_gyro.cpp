@@ -20,12 +20,10 @@ int main(int argc, char** argv) {
   const CheckArgs args = ParseArgs(argc, argv);
   CaseSpec c = LoadCase(args, "gyro/gyro.toml");
   if (args.quick) c.run.t_end_s = 0.3;
-  const PartSpec& part = c.parts[0];
-  const double length = PartLength(part), d = part.sections[0].outer_diameter_m;
-  const double mass = part.material.density_kg_m3 * std::numbers::pi * d * d / 4 * length;
-  const int n_el = part.elements;
-  // Continuous solid cylinder, analytic from geometry.
-  const double i_xx = mass * d * d / 8, i_t = mass * length * length / 12 + mass * d * d / 16;
+  const int n_el = c.parts[0].elements;
+  // Continuous solid cylinder, analytic from geometry, and its lumped mesh's I_t.
+  const SolidCylinder rod = SolidCylinderOf(c.parts[0]);
+  const double mass = rod.mass_kg, i_xx = rod.axial_kg_m2, i_t = rod.transverse_kg_m2;
   const double spin = c.initial.spin_rate_rad_s;
   const double w_t = std::hypot(c.initial.angular_velocity_y_rad_s, c.initial.angular_velocity_z_rad_s);
   const double rate_ref = i_xx / i_t * spin;
@@ -35,7 +33,7 @@ int main(int argc, char** argv) {
   const double rate_exact = rate_ref * std::sqrt(1 + tan_theta * tan_theta);
   // The lumped mesh: node masses at spacing h = L/N with half masses at the ends (the
   // trapezoidal rule), Σ m x² = m L²/12 (1 + 2/N²); rotary inertia sums to m D²/16 exactly.
-  const double i_t_lumped = mass * length * length / 12 * (1 + 2.0 / (n_el * n_el)) + mass * d * d / 16;
+  const double i_t_lumped = rod.transverse_lumped_kg_m2;
   std::printf("m = %.5f kg, I_xx = %.6e, I_t = %.6e kg m^2 (lumped %d el: %.6e, %+.3f %%)\n", mass, i_xx, i_t, n_el,
               i_t_lumped, 100 * (i_t_lumped / i_t - 1));
   std::printf("coning rate: small-angle (I_xx/I_t) Omega = %.5f rad/s; exact |H|/I_t = %.5f rad/s "

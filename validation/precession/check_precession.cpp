@@ -82,13 +82,11 @@ int main(int argc, char** argv) {
   const CheckArgs args = ParseArgs(argc, argv);
   CaseSpec flexible = LoadCase(args, "precession/precession.toml");
   if (args.quick) flexible.run.t_end_s = 0.03;
-  const PartSpec& part = flexible.parts[0];
-  const double length = PartLength(part), d = part.sections[0].outer_diameter_m;
-  const double mass = part.material.density_kg_m3 * std::numbers::pi * d * d / 4 * length;
-  const int n_el = part.elements;
-  // Continuous solid cylinder, from the geometry.
-  const double i_a = mass * d * d / 8, i_t = mass * length * length / 12 + mass * d * d / 16;
-  const double i_t_lumped = mass * length * length / 12 * (1 + 2.0 / (n_el * n_el)) + mass * d * d / 16;
+  const int n_el = flexible.parts[0].elements;
+  // Continuous solid cylinder, from the geometry, and its lumped mesh's I_t.
+  const SolidCylinder rod = SolidCylinderOf(flexible.parts[0]);
+  const double mass = rod.mass_kg, i_a = rod.axial_kg_m2, i_t = rod.transverse_kg_m2;
+  const double i_t_lumped = rod.transverse_lumped_kg_m2;
   const double spin = flexible.initial.spin_rate_rad_s;
   const double moment = flexible.forces.at(0).my_n_m;
   const double c_ref = moment / (i_a * spin), w_n_ref = i_a * spin / i_t;
