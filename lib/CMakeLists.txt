@@ -12,6 +12,7 @@ add_library(shotdyn_core
   io/number_text.cpp
   io/output_dir.cpp
   io/sweep_reader.cpp
+  analysis/grid_convergence.cpp
 )
 add_library(shotdyn::core ALIAS shotdyn_core)
 target_include_directories(shotdyn_core PUBLIC
