@@ -4,6 +4,7 @@
 //   shotdyn info [CASE.toml] [--set KEY=VALUE]... [--json] [--modes N]
 //   shotdyn plot DIR [-o OUT]
 //   shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--quiet]
+//   shotdyn converge [CASE.toml] [--levels N] [--factor F] [-j N] [-o DIR] [--set KEY=VALUE]... [--solver NAME] [--quiet]
 //
 // With no case file, `run` fires the built-in default case. Exit codes (docs/running.md):
 // 0 success, 1 internal error, 2 bad input (nothing written), 3 integration failed,
@@ -14,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/shotdyn/converge_command.h"
 #include "apps/shotdyn/info_command.h"
 #include "apps/shotdyn/plot_command.h"
 #include "apps/shotdyn/interrupt.h"
@@ -44,6 +46,19 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Runs at a time (default: the machine's cores)")->check(CLI::Range(1, 4096));
   sweep_cmd->add_option("-o,--output", sweep_output, "Sweep folder (default: out/<sweep name>)");
   sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "No progress line");
+  shotdyn::ConvergeCommandOptions converge;
+  std::string converge_case, converge_output, converge_solver;
+  auto* converge_cmd = app.add_subcommand(
+      "converge", "Mesh-convergence study of a fired case: launch parameters at refined meshes, order, GCI (docs/workflows.md)");
+  converge_cmd->add_option("case", converge_case, "Case file (default: the built-in default case)");
+  converge_cmd->add_option("--levels", converge.levels, "Meshes, each --factor times finer (at least 3; default 3)");
+  converge_cmd->add_option("--factor", converge.factor, "Refinement factor of every flexible part's elements per level (at least 1.2; default 2)");
+  converge_cmd->add_option("-j,--jobs", converge.jobs, "Runs at a time (default: the machine's cores)")->check(CLI::Range(1, 4096));
+  converge_cmd->add_option("-o,--output", converge_output, "Study folder (default: out/<case name>_converge)");
+  converge_cmd->add_option("--set", converge.overrides, "Override a case key in every run: KEY=VALUE (repeatable)")
+      ->allow_extra_args(false);
+  converge_cmd->add_option("--solver", converge_solver, "Integrator for every run, overriding run.solver");
+  converge_cmd->add_flag("-q,--quiet", converge.quiet, "No progress line");
   shotdyn::InfoCommandOptions info;
   std::string info_case;
   auto* info_cmd = app.add_subcommand("info", "Describe the model as built: parts, mass, bands, modes, DAE size");
@@ -67,6 +82,19 @@ int main(int argc, char** argv) {
     std::error_code ec;
     plot.program = std::filesystem::read_symlink("/proc/self/exe", ec).string();
     return shotdyn::PlotCommand(plot);
+  }
+  if (converge_cmd->parsed()) {
+    if (!converge_case.empty()) converge.case_path = converge_case;
+    if (!converge_output.empty()) converge.output_dir = converge_output;
+    if (!converge_solver.empty()) converge.solver = converge_solver;
+    std::error_code ec;
+    converge.program = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    if (ec) converge.program = argv[0];
+    const shotdyn::InterruptHandler interrupt_handler(shotdyn::SecondSignal::kCount);
+    converge.interrupt = &shotdyn::InterruptFlag();
+    converge.interrupt_count = &shotdyn::InterruptCount;
+    converge.interrupt_signal = &shotdyn::InterruptSignal;
+    return shotdyn::ConvergeCommand(converge);
   }
   if (info_cmd->parsed()) {
     if (!info_case.empty()) info.case_path = info_case;

@@ -1,10 +1,6 @@
 #include "apps/shotdyn/sweep_command.h"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -19,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/shotdyn/child_runs.h"
 #include "apps/shotdyn/progress.h"
 #include "apps/shotdyn/run_command.h"
 #include "apps/shotdyn/sweep_comm.h"
@@ -26,8 +23,6 @@
 #include "lib/io/number_text.h"
 #include "lib/io/sweep_spec.h"
 #include "solvers/solver_factory.h"
-
-extern char** environ;
 
 namespace shotdyn {
 namespace {
@@ -62,17 +57,6 @@ const std::vector<std::pair<std::string, std::string>> kResultColumns = {
     {"wall_time_s", "/solver_summary/wall_time_s"},
 };
 
-std::string CsvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"') q += '"';
-    q += (c == '\n' || c == '\r') ? ' ' : c;
-  }
-  q.push_back('"');
-  return q;
-}
-
 // A swept value for the CSV: TOML strings lose their quotes, numbers stay as written.
 std::string PlainValue(const std::string& toml_value) {
   if (toml_value.size() >= 2 && toml_value.front() == '"' && toml_value.back() == '"') {
@@ -86,103 +70,11 @@ std::string PlainValue(const std::string& toml_value) {
   return toml_value;
 }
 
-std::string JsonField(const json& doc, const std::string& pointer) {
-  const json::json_pointer p(pointer);
-  if (!doc.contains(p)) return "";
-  const json& v = doc.at(p);
-  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  if (v.is_number_integer()) return std::to_string(v.get<long long>());
-  if (v.is_number()) return FormatDouble(v.get<double>());
-  if (v.is_string()) return v.get<std::string>();
-  return "";
-}
-
 std::string RunName(int index) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "run_%04d", index);
   return buf;
 }
-
-std::optional<json> ReadSummary(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  if (!in) return std::nullopt;
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return std::nullopt;
-  }
-}
-
-std::string LastLine(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  const std::string prefix = "shotdyn: error: ";
-  if (last.rfind(prefix, 0) == 0) last = last.substr(prefix.size());
-  return last;
-}
-
-// The `shotdyn run` processes a sweep has running, so that a stop request reaches each
-// of them exactly once. Every child runs in its own process group: a Ctrl-C at the
-// terminal then reaches only the sweep, which passes it on as one SIGTERM (a child that
-// got both the terminal's SIGINT and the sweep's SIGTERM would be killed by the second
-// before writing its outputs). A run is only started while no stop has been requested,
-// checked under the same lock that SignalAll takes, so no child misses the request.
-class RunningChildren {
- public:
-  explicit RunningChildren(const std::atomic<bool>* stop) : stop_(stop) {}
-
-  /// Runs `program args` with stdout and stderr to `log` and waits for it. Returns its
-  /// exit code (128 + signal if a signal ended it), -1 if it could not be started, or
-  /// nullopt when a stop had been requested and it was not started.
-  std::optional<int> Run(const std::string& program, const std::vector<std::string>& args, const fs::path& log) {
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(program.c_str()));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    {
-      std::lock_guard lock(mutex_);
-      if (stop_ != nullptr && stop_->load()) return std::nullopt;
-      posix_spawn_file_actions_t actions;
-      posix_spawn_file_actions_init(&actions);
-      posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-      posix_spawnattr_t attributes;
-      posix_spawnattr_init(&attributes);
-      posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
-      posix_spawnattr_setpgroup(&attributes, 0);  // a group of its own
-      const int rc = posix_spawn(&pid, program.c_str(), &actions, &attributes, argv.data(), environ);
-      posix_spawnattr_destroy(&attributes);
-      posix_spawn_file_actions_destroy(&actions);
-      if (rc != 0) return -1;
-      running_.insert(pid);
-    }
-    int status = 0;
-    int code = -1;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    if (WIFEXITED(status)) code = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) code = 128 + WTERMSIG(status);
-    std::lock_guard lock(mutex_);
-    running_.erase(pid);
-    return code;
-  }
-
-  /// Sends `signal_number` to every running child; returns how many there were.
-  size_t SignalAll(int signal_number) {
-    std::lock_guard lock(mutex_);
-    for (pid_t pid : running_) ::kill(pid, signal_number);
-    return running_.size();
-  }
-
- private:
-  const std::atomic<bool>* stop_;
-  std::mutex mutex_;
-  std::set<pid_t> running_;
-};
 
 struct Outcome {
   std::string status;  // ok, failed, error, interrupted, not run
@@ -255,45 +147,19 @@ int SweepCommand(const SweepCommandOptions& options) {
       const SweepRun& run = sweep.runs[static_cast<size_t>(mine[k])];
       const fs::path dir = out / RunName(run.index);
       Outcome o;
-      std::optional<json> summary = ReadSummary(dir);
-      if (summary && summary->value("complete", false)) {
-        o.reused = true;  // resumed: complete outputs from an earlier sweep
-      } else {
-        summary.reset();  // an unfinished earlier attempt is rerun, its values not reported
-        std::vector<std::string> args = {"run", sweep.base_case, "-q", "-o", dir.string()};
-        for (const CaseOverride& ov : run.overrides) {
-          args.push_back("--set");
-          args.push_back(ov.Text());
-        }
-        const fs::path log = out / "logs" / (RunName(run.index) + ".log");
-        const std::optional<int> code = children.Run(options.program, args, log);
-        if (!code) {
-          o.status = "not run";
-          o.row = "the sweep was stopped before this run started";
-        } else {
-          const bool stopped = stop_requested() && *code >= kExitSignalBase;
-          summary = *code == kExitOk || *code == kExitSolverFailure || stopped ? ReadSummary(dir) : std::nullopt;
-          // The outputs decide, as they do for resuming: a run whose complete outputs were in
-          // place when the stop reached it (it was exiting) is complete.
-          const bool complete = summary && summary->value("complete", false);
-          if (*code != kExitOk && !complete) {
-            if (stopped) {
-              o.status = "interrupted";
-              o.row = "stopped by the sweep's interruption (exit code " + std::to_string(*code) + ")";
-            } else {
-              o.status = *code == kExitSolverFailure ? "failed" : "error";
-              o.row = summary ? JsonField(*summary, "/solver_summary/message") : "";
-              if (o.row.empty()) o.row = LastLine(log);
-              if (o.row.empty()) o.row = "shotdyn run exited with code " + std::to_string(*code);
-            }
-          }
-        }
-      }
-      if (o.status.empty()) o.status = "ok";
+      const ChildRunOutcome child = RunCaseChild(children, options.program, sweep.base_case, run.overrides, dir,
+                                                 out / "logs" / (RunName(run.index) + ".log"), stop_requested);
+      const std::optional<json>& summary = child.summary;
+      o.status = child.status;
+      o.reused = child.reused;
+      o.row = child.status == "not run" ? "the sweep was stopped before this run started"
+              : child.status == "interrupted"
+                  ? "stopped by the sweep's interruption (exit code " + std::to_string(child.exit_code) + ")"
+                  : child.message;
       std::string row = std::to_string(run.index);
       row.append(",").append(o.status);
       for (const CaseOverride& ov : run.overrides) row.append(",").append(CsvField(PlainValue(ov.value)));
-      for (const auto& c : kResultColumns) row.append(",").append(summary ? CsvField(JsonField(*summary, c.second)) : "");
+      for (const auto& c : kResultColumns) row.append(",").append(summary ? CsvField(JsonFieldText(*summary, c.second)) : "");
       row.append(",").append(CsvField(o.row));
       o.row = row;
       std::lock_guard lock(progress_mutex);
@@ -312,36 +178,23 @@ int SweepCommand(const SweepCommandOptions& options) {
     }
   };
 
-  // Passes a stop request on to the running children: the first signal as SIGTERM (each
-  // stops at its next step and writes its outputs), a second one as SIGKILL.
-  std::atomic<bool> workers_finished{false};
-  std::thread monitor([&] {
-    int passed_on = 0;
-    while (!workers_finished.load()) {
-      const int received = !stop_requested()         ? 0
-                           : options.interrupt_count ? std::max(1, options.interrupt_count())
-                                                     : 1;
-      if (received > passed_on) {
-        const bool kill = received >= 2;
-        const size_t n = children.SignalAll(kill ? SIGKILL : SIGTERM);
-        passed_on = received;
-        std::lock_guard lock(progress_mutex);
-        progress.Clear();
-        if (!options.quiet)
-          std::fprintf(stderr,
-                       kill ? "shotdyn: sweep: second stop request: killing %zu running run%s\n"
-                            : "shotdyn: sweep: stopping: no new runs start, %zu running run%s asked to stop (again "
-                              "to kill them); sweep.csv will list every run, and the same command resumes\n",
-                       n, n == 1 ? "" : "s");
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  });
   std::vector<std::thread> workers;
-  for (int w = 0; w < std::min<int>(jobs, static_cast<int>(mine.size())); ++w) workers.emplace_back(work);
-  for (auto& t : workers) t.join();
-  workers_finished.store(true);
-  monitor.join();
+  {
+    // Passes a stop request on to the running children: the first signal as SIGTERM (each
+    // stops at its next step and writes its outputs), a second one as SIGKILL.
+    const StopRelay relay(children, options.interrupt, options.interrupt_count, [&](bool kill, size_t n) {
+      std::lock_guard lock(progress_mutex);
+      progress.Clear();
+      if (!options.quiet)
+        std::fprintf(stderr,
+                     kill ? "shotdyn: sweep: second stop request: killing %zu running run%s\n"
+                          : "shotdyn: sweep: stopping: no new runs start, %zu running run%s asked to stop (again "
+                            "to kill them); sweep.csv will list every run, and the same command resumes\n",
+                     n, n == 1 ? "" : "s");
+    });
+    for (int w = 0; w < std::min<int>(jobs, static_cast<int>(mine.size())); ++w) workers.emplace_back(work);
+    for (auto& t : workers) t.join();
+  }
   // Read here, not in the monitor: a signal between two runs can end the workers before
   // the monitor's next poll sees it.
   const int first_signal = stop_requested() && options.interrupt_signal != nullptr ? options.interrupt_signal() : 0;

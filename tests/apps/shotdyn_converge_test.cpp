@@ -1,0 +1,127 @@
+// `shotdyn converge` through the real program: bad input is refused naming the option or
+// key with nothing written; a small study writes converge.csv and summary.json whose
+// numbers are the runs' own launch values and follow Roache's formulas. Runs use the
+// rifled 30 mm round (12 elements, about 0.6 s a run) at factor 1.5.
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/program_runner.h"
+
+namespace shotdyn::test {
+namespace {
+
+const std::string kRifled = std::string(SHOTDYN_SOURCE_DIR) + "/cases/rifled_30mm.toml";
+
+TEST(Converge, BadInputIsExit2NamingTheOptionOrKeyAndWritesNothing) {
+  const fs::path dir = FreshDir("converge-bad");
+  const fs::path rod = WriteRodCase(dir, "rod", 0.01);  // no [bore]
+  const struct {
+    std::string args, named;
+  } cases[] = {
+      {kRifled + " --levels 2", "--levels"},
+      {kRifled + " --factor 1.1", "--factor"},
+      {rod.string(), "bore"},
+      {kRifled + " --set part.projectile.material.EE=1", "part.projectile.material.EE"},
+      {kRifled + " --set part.nonesuch.elements=3", "nonesuch"},
+      {kRifled + " --solver nonesuch", "run.solver"},
+  };
+  for (const auto& c : cases) {
+    const fs::path out = AbsentDir("converge-bad-out");
+    const ProgramResult r = RunProgram("converge " + c.args + " -q -o " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.output;
+    EXPECT_NE(r.output.find(c.named), std::string::npos) << "names " << c.named << ": " << r.output;
+    EXPECT_FALSE(fs::exists(out)) << c.args << ": nothing is written";
+  }
+}
+
+std::vector<std::vector<std::string>> ReadCsv(const fs::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> row;
+    std::stringstream ss(line);
+    for (std::string field; std::getline(ss, field, ',');) row.push_back(field);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(Converge, StudyOfTheRifledRoundFollowsTheRunsAndRoachesFormulas) {
+  const fs::path out = AbsentDir("converge");
+  const ProgramResult r = RunProgram("converge " + kRifled + " --levels 3 --factor 1.5 -j 2 -q -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("pitch_rate_rad_s"), std::string::npos) << "the report table: " << r.output;
+
+  // Level k has 12 × 1.5^k elements (12, 18, 27) and the tolerance run the finest mesh.
+  for (const auto& [name, elements] : std::vector<std::pair<std::string, int>>{
+           {"level_0", 12}, {"level_1", 18}, {"level_2", 27}, {"tolerance", 27}}) {
+    const auto run = ReadJson(out / name / "summary.json");
+    EXPECT_EQ(run["inputs"]["parts"][0]["elements"].get<int>(), elements) << name;
+    EXPECT_TRUE(run["complete"].get<bool>()) << name;
+  }
+  const auto fine = ReadJson(out / "level_2" / "summary.json");
+  const auto tol = ReadJson(out / "tolerance" / "summary.json");
+  EXPECT_DOUBLE_EQ(tol["inputs"]["solver_options"]["rtol"].get<double>(),
+                   fine["inputs"]["solver_options"]["rtol"].get<double>() / 100);
+  EXPECT_DOUBLE_EQ(tol["inputs"]["solver_options"]["atol_position_m"].get<double>(),
+                   fine["inputs"]["solver_options"]["atol_position_m"].get<double>() / 100);
+
+  const auto csv = ReadCsv(out / "converge.csv");
+  ASSERT_EQ(csv.size(), 5u) << "header, 3 levels, the tolerance run";
+  const auto& header = csv[0];
+  auto col = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  ASSERT_LT(col("elements_projectile"), header.size());
+  ASSERT_LT(col("pitch_rate_rad_s"), header.size());
+  ASSERT_LT(col("steps"), header.size());
+  ASSERT_LT(col("wall_time_s"), header.size());
+  EXPECT_EQ(csv[3][col("elements_projectile")], "27");
+  EXPECT_EQ(csv[4][col("run")], "tolerance");
+  EXPECT_DOUBLE_EQ(std::stod(csv[2][col("h")]), 12.0 / 18.0);
+  // The CSV's launch values are the runs' own.
+  EXPECT_DOUBLE_EQ(std::stod(csv[3][col("pitch_rate_rad_s")]),
+                   fine["launch"]["at_exit"]["pitch_rate_rad_s"].get<double>());
+
+  const auto doc = ReadJson(out / "summary.json");
+  EXPECT_TRUE(doc["complete"].get<bool>());
+  for (const std::string name : {"pitch_rate_rad_s", "yaw_rate_rad_s", "bounce_velocity_z_m_s", "spin_rate_rad_s",
+                                 "axial_velocity_m_s"}) {
+    const auto& p = doc["parameters"][name];
+    ASSERT_TRUE(p.is_object()) << name;
+    const auto v = p["values"].get<std::vector<double>>();  // coarse to fine
+    ASSERT_EQ(v.size(), 3u);
+    EXPECT_GT(p["scale"].get<double>(), 0) << name;
+    const std::string kind = p["kind"].get<std::string>();
+    const double e21 = v[1] - v[2], e32 = v[0] - v[1];
+    if (kind == "monotone") {
+      // Roache with r = 1.5 (no count rounded: 12, 18, 27): p = ln(e32/e21) / ln 1.5, and the
+      // Richardson value and GCI from it; 1e-9 relative: the program's bisection-free
+      // constant-ratio branch agrees with this to round-off.
+      const double order = std::log(e32 / e21) / std::log(1.5);
+      EXPECT_NEAR(p["order"].get<double>(), order, 1e-9 * std::abs(order)) << name;
+      const double rp1 = std::pow(1.5, order) - 1;
+      EXPECT_NEAR(p["richardson"].get<double>(), v[2] - e21 / rp1, 1e-9 * std::abs(v[2]) + 1e-15) << name;
+      EXPECT_NEAR(p["gci_fine"].get<double>(), 1.25 * std::abs(e21 / p["scale"].get<double>()) / rp1, 1e-9) << name;
+    } else {
+      EXPECT_TRUE(p["order"].is_null()) << name << " is " << kind << ": no order is invented";
+      if (kind == "oscillatory") {
+        EXPECT_LT(e21 * e32, 0) << name;
+      }
+    }
+    EXPECT_DOUBLE_EQ(p["tolerance_difference"].get<double>(),
+                     std::abs(tol["launch"]["at_exit"][name].get<double>() - v[2]))
+        << name;
+  }
+}
+
+}  // namespace
+}  // namespace shotdyn
