@@ -17,6 +17,7 @@ add_library(shotdyn_models
   shot/diagnostics.cpp
   output/launch_parameters.cpp
   output/recorder.cpp
+  output/launch_scale.cpp
   analysis/modal.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)

@@ -4,6 +4,7 @@
 Usage:
     tools/plot_run.py RUN_DIR [-o OUT_DIR]     # a run folder: history.csv, launch.csv, snapshots/
     tools/plot_run.py SWEEP_DIR [-o OUT_DIR]   # a sweep folder: sweep.csv
+    tools/plot_run.py CONVERGE_DIR [-o OUT_DIR]  # a `shotdyn converge` folder: converge.csv, summary.json
 (or `shotdyn plot DIR`). Figures go to OUT_DIR (default DIR/plots/).
 
 Run figures: pitch_yaw.png, bounce.png, bounce_velocity.png, angular_rates.png,
@@ -12,10 +13,14 @@ a firing), orbit.png (the mid-span node's transverse path, from history.csv),
 deformed_shape.png (transverse deflection along the shot at each snapshot time, the
 rigid line of each part removed, magnified by the axis scale). Sweep figures:
 sensitivity_<key>.png, each summary result against that swept key (ok runs only).
+Convergence figure: convergence.png, each launch parameter at exit against the relative
+element size h, with the rtol/100 run at the finest mesh and, where the convergence is
+monotone, the Richardson-extrapolated value at h = 0 and its GCI band.
 Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib).
 """
 import argparse
 import csv
+import json
 import math
 import os
 import sys
@@ -176,6 +181,57 @@ def plot_sweep(sweep, out):
     return written
 
 
+def convergence_figure(h, params, title, out, name, written):
+    """params: dicts with name, values (one per h), tolerance (the rtol/100 run at min h),
+    kind, richardson, gci (relative to scale) and scale."""
+    n = len(params)
+    if n == 0:
+        return
+    cols = min(4, n)
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.5 * rows), squeeze=False)
+    h = np.asarray(h, dtype=float)
+    for i, p in enumerate(params):
+        ax = axes[i // cols][i % cols]
+        ax.plot(h, p["values"], "o-", markersize=4, label="meshes")
+        ax.plot([h.min()], [p["tolerance"]], "x", color="C3", markersize=7, label="rtol/100")
+        r = p.get("richardson")
+        if p["kind"] == "monotone" and r is not None and np.isfinite(r):
+            band = (p.get("gci") or 0.0) * (p.get("scale") or 0.0)
+            ax.errorbar([0.0], [r], yerr=[band], fmt="s", color="C2", markersize=4, capsize=3,
+                        label="Richardson ± GCI")
+            ax.plot([0.0, h.min()], [r, p["values"][int(np.argmin(h))]], ":", color="C2")
+        ax.set_xlim(left=-0.05 * h.max())
+        ax.set_xlabel("h (relative element size)", fontsize=7)
+        ax.set_title(f"{p['name']} ({p['kind']})", fontsize=8)
+        if i == 0:
+            ax.legend(fontsize=6)
+    for j in range(n, rows * cols):
+        axes[j // cols][j % cols].axis("off")
+    fig.suptitle(title)
+    fig.tight_layout()
+    save(fig, out, name, written)
+
+
+def plot_converge(folder, out):
+    written = []
+    with open(os.path.join(folder, "summary.json")) as f:
+        doc = json.load(f)
+    nan = float("nan")
+    params = []
+    for name, p in doc.get("parameters", {}).items():
+        values = [nan if v is None else v for v in p.get("values", [])]
+        if not values or not np.all(np.isfinite(values)):
+            continue
+        params.append({"name": name, "values": values, "kind": p.get("kind", "?"),
+                       "tolerance": nan if p.get("tolerance_value") is None else p["tolerance_value"],
+                       "richardson": p.get("richardson"), "gci": p.get("gci_fine"), "scale": p.get("scale")})
+    mesh = " + ".join(f"{k} {v[0]}" for k, v in doc.get("elements", {}).items())
+    convergence_figure(doc["h"], params, f"Mesh convergence of {doc.get('source', folder)} "
+                       f"(h = 1: {mesh} elements; factor {doc.get('factor')})", out, "convergence.png", written)
+    return written
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("dir")
@@ -183,13 +239,15 @@ def main():
     a = ap.parse_args()
     out = a.output or os.path.join(a.dir, "plots")
     is_sweep = os.path.exists(os.path.join(a.dir, "sweep.csv"))
-    if not is_sweep and not os.path.exists(os.path.join(a.dir, "history.csv")):
-        print(f"plot_run.py: error: {a.dir}: neither a run folder (history.csv) nor a sweep folder (sweep.csv)",
-              file=sys.stderr)
+    is_converge = os.path.exists(os.path.join(a.dir, "converge.csv"))
+    if not is_sweep and not is_converge and not os.path.exists(os.path.join(a.dir, "history.csv")):
+        print(f"plot_run.py: error: {a.dir}: neither a run folder (history.csv), a sweep folder (sweep.csv) "
+              "nor a converge folder (converge.csv)", file=sys.stderr)
         return 2
     os.makedirs(out, exist_ok=True)
     plt.rcParams.update(STYLE)
-    written = plot_sweep(a.dir, out) if is_sweep else plot_run(a.dir, out)
+    written = (plot_sweep(a.dir, out) if is_sweep else plot_converge(a.dir, out) if is_converge
+               else plot_run(a.dir, out))
     for w in written:
         print(w)
     return 0

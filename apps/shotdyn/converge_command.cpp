@@ -23,6 +23,7 @@
 #include "lib/io/case_reader.h"
 #include "lib/io/number_text.h"
 #include "lib/io/output_dir.h"
+#include "models/output/launch_scale.h"
 #include "models/shot/shot_model.h"
 #include "solvers/solver_factory.h"
 
@@ -66,47 +67,6 @@ std::vector<Parameter> LaunchParameters(const json& summary) {
   if (summary.contains(json::json_pointer("/launch/max_bend_in_bore_m")))
     out.push_back({"max_bend_in_bore_m", "/launch/max_bend_in_bore_m"});
   return out;
-}
-
-// The scale a parameter's GCI is relative to, and what it is (docs/workflows.md, converge).
-// Transverse quantities come in y/z (or pitch/yaw) pairs whose one member can be near zero
-// on a given round; each is measured against the larger magnitude of its pair at the finest
-// mesh, the size of the round's transverse motion of that kind. Bends against the largest
-// bend. Spin on a smooth bore is a small parasitic rate: against the larger of itself and
-// the transverse rates. Axial quantities (time, travel, velocity, acceleration) are far from
-// zero and use their own magnitude.
-std::pair<double, std::string> ScaleFor(const std::string& name, const std::map<std::string, double>& finest) {
-  auto value = [&](const std::string& n) {
-    const auto it = finest.find(n);
-    return it == finest.end() ? 0.0 : std::abs(it->second);
-  };
-  auto larger = [&](const std::vector<std::string>& names, const std::string& basis) {
-    double s = 0;
-    for (const auto& n : names) s = std::max(s, value(n));
-    return std::pair{s, basis};
-  };
-  if (name == "pitch_rad" || name == "yaw_rad")
-    return larger({"pitch_rad", "yaw_rad"}, "max(|pitch|, |yaw|) at the finest mesh");
-  if (name == "pitch_rate_rad_s" || name == "yaw_rate_rad_s")
-    return larger({"pitch_rate_rad_s", "yaw_rate_rad_s"}, "max(|pitch rate|, |yaw rate|) at the finest mesh");
-  if (name == "bounce_y_m" || name == "bounce_z_m")
-    return larger({"bounce_y_m", "bounce_z_m"}, "max(|bounce y|, |bounce z|) at the finest mesh");
-  if (name == "bounce_velocity_y_m_s" || name == "bounce_velocity_z_m_s")
-    return larger({"bounce_velocity_y_m_s", "bounce_velocity_z_m_s"},
-                  "max(|bounce velocity y|, |bounce velocity z|) at the finest mesh");
-  if (name == "spin_rate_rad_s")
-    return larger({"spin_rate_rad_s", "pitch_rate_rad_s", "yaw_rate_rad_s"},
-                  "max(|spin rate|, |pitch rate|, |yaw rate|) at the finest mesh");
-  if (name.rfind("bend", 0) == 0 || name == "max_bend_in_bore_m") {
-    std::vector<std::string> bends;
-    for (const auto& [n, v] : finest)
-      if (n.rfind("bend", 0) == 0 || n == "max_bend_in_bore_m") bends.push_back(n);
-    return larger(bends, "the largest bend (at exit, by part, or in bore) at the finest mesh");
-  }
-  if (name == "axial_acceleration_m_s2")  // near zero at exit, where the base pressure has vented
-    return {value("axial_velocity_m_s") / std::max(value("t_s"), 1e-300),
-            "the mean in-bore acceleration, axial velocity / time at exit, at the finest mesh"};
-  return {value(name), "|value| at the finest mesh"};
 }
 
 std::string Quoted(double v) { return std::isfinite(v) ? FormatDouble(v) : ""; }
@@ -357,7 +317,9 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
       row.name = p.name;
       for (int k = 0; k < options.levels; ++k) row.values.push_back(value_of(jobs[static_cast<size_t>(k)], p));
       row.tol_value = value_of(jobs.back(), p);
-      const auto [scale, basis] = ScaleFor(p.name, finest);
+      const LaunchScale ls = LaunchParameterScale(p.name, finest);
+      const double scale = ls.value;
+      const std::string basis = ls.basis + " at the finest mesh";
       row.scale = scale;
       json entry = {{"values", json::array()}, {"scale", JsonNumber(scale)}, {"scale_basis", basis}};
       for (double v : row.values) entry["values"].push_back(JsonNumber(v));

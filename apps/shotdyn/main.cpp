@@ -68,8 +68,8 @@ int main(int argc, char** argv) {
   info_cmd->add_option("--modes", info.modes, "Distinct natural frequencies to list")->check(CLI::Range(1, 1000));
   shotdyn::PlotCommandOptions plot;
   std::string plot_output;
-  auto* plot_cmd = app.add_subcommand("plot", "Draw PNG figures of a run folder or a sweep folder (python3-matplotlib)");
-  plot_cmd->add_option("dir", plot.dir, "Run folder (history.csv) or sweep folder (sweep.csv)")->required();
+  auto* plot_cmd = app.add_subcommand("plot", "Draw PNG figures of a run, sweep or converge folder (python3-matplotlib)");
+  plot_cmd->add_option("dir", plot.dir, "Run folder (history.csv), sweep folder (sweep.csv) or converge folder (converge.csv)")->required();
   plot_cmd->add_option("-o,--output", plot_output, "Figure folder (default: DIR/plots)");
   try {
     app.parse(argc, argv);

@@ -49,9 +49,10 @@ std::optional<fs::path> Script(const std::string& program) {
 
 int PlotCommand(const PlotCommandOptions& options) {
   const fs::path dir(options.dir);
-  if (!fs::exists(dir / "history.csv") && !fs::exists(dir / "sweep.csv")) {
+  if (!fs::exists(dir / "history.csv") && !fs::exists(dir / "sweep.csv") && !fs::exists(dir / "converge.csv")) {
     std::cerr << "shotdyn: error: " << options.dir
-              << ": not a run folder (no history.csv) or a sweep folder (no sweep.csv)\n";
+              << ": not a run folder (no history.csv), a sweep folder (no sweep.csv) or a converge folder (no "
+                 "converge.csv)\n";
     return kExitBadInput;
   }
   const std::string python = SHOTDYN_PLOT_PYTHON;

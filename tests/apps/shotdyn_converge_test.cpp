@@ -4,6 +4,7 @@
 // rifled 30 mm round (12 elements, about 0.6 s a run) at factor 1.5.
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -17,6 +18,8 @@
 
 namespace shotdyn::test {
 namespace {
+
+bool HaveMatplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0; }
 
 const std::string kRifled = std::string(SHOTDYN_SOURCE_DIR) + "/cases/rifled_30mm.toml";
 
@@ -120,6 +123,12 @@ TEST(Converge, StudyOfTheRifledRoundFollowsTheRunsAndRoachesFormulas) {
     EXPECT_DOUBLE_EQ(p["tolerance_difference"].get<double>(),
                      std::abs(tol["launch"]["at_exit"][name].get<double>() - v[2]))
         << name;
+  }
+
+  if (HaveMatplotlib()) {  // `shotdyn plot` recognises the folder
+    const ProgramResult plot = RunProgram("plot " + out.string());
+    ASSERT_EQ(plot.exit_code, 0) << plot.output;
+    EXPECT_GT(fs::file_size(out / "plots" / "convergence.png"), 1000u) << plot.output;
   }
 }
 

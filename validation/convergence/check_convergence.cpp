@@ -1,0 +1,200 @@
+// Mesh convergence of the default round's launch parameters (issue 11, item 4).
+//
+// The round is cases/apfsds_120mm.toml, the built-in default (compiled into shotdyn from
+// that file). It is run at its own mesh (40 penetrator + 12 sabot elements) and at 2x and
+// 4x (quick, ctest) or up to 8x (full: 40+12 ... 320+96), every part refined together, and
+// once more at the finest mesh with rtol and every atol / 100 (the time-integration error).
+// Each run integrates to shot exit exactly as `shotdyn run` does (the library's Recorder,
+// outputs every output.interval, launch values interpolated to the exit instant).
+//
+// The reference is the element's own order, not a number from this code: a lumped-mass
+// co-rotational Timoshenko beam converges its natural frequencies as O(h²)
+// (validation/modal measures 2 free-free and 2.45-3.65 pinned-pinned on coarse meshes), and
+// the launch parameters are smooth functionals of the motion those frequencies govern, so
+// they too must converge as O(h²). Checks, per launch parameter at shot exit, on the finest
+// three meshes (lib/analysis/grid_convergence.h):
+//  1. monotone convergence (no sign change of successive differences, differences shrinking);
+//  2. an observed order consistent with the element's: 1.5 ≤ p ≤ 4. An O(h) error (a load
+//     that jumps between nodes as the mesh changes is one) shows as p ≈ 1 and fails; the
+//     upper bound is above the pre-asymptotic orders the modal check measures (3.65);
+//  3. the tolerance run's difference from the finest mesh below that mesh's discretisation
+//     error |f_finest − f_Richardson| (or the finest pair's difference when there is no order).
+// A parameter whose mesh differences are already below the time-integration error is
+// "converged": 1 and 3 then pass when the tolerance error is below 0.1 % of the
+// parameter's scale (models/output/launch_scale.h), a twentieth of the 2 % GCI the issue
+// asks for; 2 does not apply.
+// Writes levels.csv (one row per run: run, tolerance flag, elements, h, the parameters, steps,
+// wall time) and analysis.csv (one row per parameter: kind, order, Richardson value, GCI,
+// scale, tolerance and discretisation errors) to --out.
+//
+// On main at the time of writing the nearest-node load attachment (bands snap to a node
+// that moves with the mesh, issue 11 item 1) makes most quantities fail here; that is what
+// this check exists to show.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "lib/analysis/grid_convergence.h"
+#include "lib/solve/solver.h"
+#include "models/output/launch_scale.h"
+#include "models/output/recorder.h"
+#include "solvers/solver_factory.h"
+#include "validation/common/harness.h"
+
+using namespace shotdyn;
+using namespace shotdyn::validation;
+
+namespace {
+
+// The launch parameters the round is fired for (paper section 4): the muzzle velocity,
+// spin, and the transverse angles, rates, offsets and velocities. Time and travel at exit
+// are fixed by the exit criterion, the axial acceleration is ~0 once the base has vented.
+const std::vector<std::string> kParameters = {
+    "axial_velocity_m_s", "pitch_rad",          "yaw_rad",    "pitch_rate_rad_s",      "yaw_rate_rad_s",
+    "bounce_y_m",         "bounce_z_m",         "bounce_velocity_y_m_s", "bounce_velocity_z_m_s", "spin_rate_rad_s",
+    "bend_m"};
+
+struct Run {
+  std::vector<int> elements;
+  bool tolerance = false;
+  bool ok = false;
+  std::map<std::string, double> at_exit;
+  long steps = 0;
+  double wall_s = 0;
+};
+
+void Fire(CaseSpec c, Run& run) {
+  for (size_t p = 0; p < c.parts.size(); ++p) c.parts[p].elements = run.elements[p];
+  if (run.tolerance) c.solver = WithRtol(c.solver, c.solver.rtol / 100);
+  const ShotModel model(c);
+  RecorderOptions ro;  // in memory: no files
+  ro.stop_at_shot_exit = true;
+  Recorder recorder(model, ro);
+  std::vector<double> y0(static_cast<size_t>(model.Size())), yp0(y0.size());
+  model.InitialState(0.0, y0, yp0);
+  std::vector<double> times;
+  const double dt = c.output.interval_s;
+  for (long i = 1; static_cast<double>(i) * dt <= c.run.t_end_s * (1 + 1e-12); ++i) times.push_back(static_cast<double>(i) * dt);
+  auto solver = CreateSolver(c.run.solver, c.solver);
+  const SolverSummary s = solver->Solve(model, 0.0, y0, yp0, times, [&](double t, std::span<const double> y, std::span<const double> yp) {
+    recorder.Observe(t, y, yp);
+    return !recorder.Done();
+  });
+  run.steps = s.steps;
+  run.wall_s = s.wall_time_s;
+  const RunResults& r = recorder.Results();
+  run.ok = r.shot_exited;
+  const LaunchState& e = r.at_exit;
+  run.at_exit = {{"t_s", e.t_s},
+                 {"axial_velocity_m_s", e.axial_velocity_m_s},
+                 {"pitch_rad", e.pitch_rad},
+                 {"yaw_rad", e.yaw_rad},
+                 {"pitch_rate_rad_s", e.pitch_rate_rad_s},
+                 {"yaw_rate_rad_s", e.yaw_rate_rad_s},
+                 {"bounce_y_m", e.bounce_y_m},
+                 {"bounce_z_m", e.bounce_z_m},
+                 {"bounce_velocity_y_m_s", e.bounce_velocity_y_m_s},
+                 {"bounce_velocity_z_m_s", e.bounce_velocity_z_m_s},
+                 {"spin_rate_rad_s", e.spin_rate_rad_s},
+                 {"bend_m", e.bend_m}};
+}
+
+std::string Mesh(const std::vector<int>& elements) {
+  std::string s;
+  for (int n : elements) {
+    if (!s.empty()) s.push_back('+');
+    s.append(std::to_string(n));
+  }
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const CheckArgs args = ParseArgs(argc, argv);
+  const CaseSpec base = LoadCase(args, "../cases/apfsds_120mm.toml");
+  const int levels = args.quick ? 3 : 4;  // x1, x2, x4 (quick) or up to x8 (full)
+  std::vector<Run> runs(static_cast<size_t>(levels) + 1);
+  for (int k = 0; k < levels; ++k)
+    for (const PartSpec& p : base.parts) runs[static_cast<size_t>(k)].elements.push_back(p.elements << k);
+  runs.back().elements = runs[static_cast<size_t>(levels - 1)].elements;
+  runs.back().tolerance = true;
+  std::vector<std::function<void()>> jobs;
+  for (size_t i = runs.size(); i-- > 0;) jobs.push_back([&, i] { Fire(base, runs[i]); });  // costliest first
+  RunParallel(std::move(jobs));
+
+  Report report("V-convergence of the default round's launch parameters");
+  std::vector<std::vector<double>> level_rows;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const Run& r = runs[i];
+    report.CheckTrue((r.tolerance ? "tolerance run " : "mesh ") + Mesh(r.elements) + " reaches shot exit", r.ok, "");
+    std::vector<double> row{static_cast<double>(i), r.tolerance ? 1.0 : 0.0, static_cast<double>(r.elements[0]),
+                            static_cast<double>(r.elements[1]), static_cast<double>(base.parts[0].elements) / r.elements[0]};
+    for (const auto& q : kParameters) row.push_back(r.at_exit.count(q) ? r.at_exit.at(q) : NAN);
+    row.push_back(static_cast<double>(r.steps));
+    row.push_back(r.wall_s);
+    level_rows.push_back(row);
+  }
+  std::vector<std::string> columns = {"run", "tolerance", "elements_" + base.parts[0].name,
+                                      "elements_" + base.parts[1].name, "h"};
+  for (const auto& q : kParameters) columns.push_back(q);
+  columns.push_back("steps");
+  columns.push_back("wall_time_s");
+  WriteCsv(args.out_dir + "/levels.csv", columns, level_rows);
+  if (!std::all_of(runs.begin(), runs.end(), [](const Run& r) { return r.ok; })) return report.Finish();
+
+  std::printf("%-24s", "parameter");
+  for (int k = 0; k < levels; ++k) std::printf(" %13s", Mesh(runs[static_cast<size_t>(k)].elements).c_str());
+  std::printf(" %13s %9s %6s %13s %8s %10s %10s\n", "rtol/100", "kind", "p", "Richardson", "GCI %", "tol err", "disc err");
+  const Run& finest = runs[static_cast<size_t>(levels - 1)];
+  const Run& tol = runs.back();
+  std::string analysis = "parameter,kind,order,richardson,gci_fine,scale,tolerance_error,discretisation_error\n";
+  for (const std::string& q : kParameters) {
+    std::vector<double> fine_first, h;
+    for (int k = levels - 1; k >= 0; --k) {
+      fine_first.push_back(runs[static_cast<size_t>(k)].at_exit.at(q));
+      h.push_back(std::ldexp(1.0, -k));  // every count doubles exactly: h = 2^-k of the default mesh's
+    }
+    const double scale = LaunchParameterScale(q, finest.at_exit).value;
+    const double tol_error = std::abs(tol.at_exit.at(q) - fine_first[0]);
+    GridConvergenceOptions go;
+    go.scale = scale;
+    go.noise = tol_error;  // mesh differences below the time-integration error are not resolvable
+    const auto triples = AnalyseGridConvergence(fine_first, h, go);
+    const TripleConvergence& t = triples.front();
+    const bool monotone = t.kind == ConvergenceKind::kMonotone;
+    const bool converged = t.kind == ConvergenceKind::kConverged;
+    const double disc = monotone ? std::abs(fine_first[0] - t.richardson) : std::abs(t.e21);
+    std::printf("%-24s", q.c_str());
+    for (int k = 0; k < levels; ++k) std::printf(" %13.6g", fine_first[static_cast<size_t>(levels - 1 - k)]);
+    std::printf(" %13.6g %9s %6.2f %13.6g %8.3g %10.3g %10.3g\n", tol.at_exit.at(q), ToString(t.kind), t.order,
+                t.richardson, 100 * t.gci_fine, tol_error, disc);
+    for (size_t j = 1; j < triples.size(); ++j)
+      std::printf("%-24s   coarser triple: %s, p = %.2f\n", "", ToString(triples[j].kind), triples[j].order);
+    if (converged) {
+      // 0.1 % of the scale: a twentieth of the issue's 2 % GCI target, negligible against it.
+      report.CheckLess(q + ": converged below the time-integration error, which is (relative to the scale)",
+                       tol_error / scale, 1e-3, "");
+    } else {
+      report.CheckTrue(q + ": monotone convergence on the finest three meshes", monotone, ToString(t.kind));
+      if (monotone) {
+        const bool order_ok = t.order >= 1.5 && t.order <= 4.0;
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "p = %.3g, expected 1.5-4 (element O(h^2))", t.order);
+        report.CheckTrue(q + ": observed order consistent with the element's", order_ok, buf);
+      }
+      report.CheckLess(q + ": tolerance error / discretisation error at " + Mesh(finest.elements), tol_error / disc, 1.0,
+                       "");
+    }
+    char line[400];
+    std::snprintf(line, sizeof line, "%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", q.c_str(), ToString(t.kind), t.order,
+                  t.richardson, t.gci_fine, scale, tol_error, disc);
+    analysis += line;
+  }
+  std::ofstream(args.out_dir + "/analysis.csv") << analysis;
+  return report.Finish();
+}
