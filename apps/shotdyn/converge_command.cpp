@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <random>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -40,6 +43,7 @@ constexpr double kToleranceDivisor = 100.0;  // the tolerance run: rtol and ever
 struct Job {
   std::string name;  // level_K or tolerance
   int level = 0;
+  int member = 0;  // ensemble member
   bool tolerance = false;
   std::vector<int> elements;  // per flexible part, in flexible_parts order
   std::vector<CaseOverride> overrides;
@@ -76,6 +80,14 @@ bool PlainName(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; });
 }
 
+std::string CaseText(const std::optional<std::string>& path) {
+  if (!path) return std::string(DefaultCaseToml());
+  std::ifstream in(*path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 InputError OptionError(const std::string& option, const std::string& message) {
   return InputError("option '" + option + "'", "", 0, message);
 }
@@ -87,7 +99,9 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
   CaseSpec base;
   std::vector<CaseOverride> user;
   std::vector<size_t> flexible;  // indices into base.parts
-  std::vector<Job> jobs;
+  std::vector<Job> plan;  // one per level, then the tolerance run
+  std::vector<Job> jobs;  // what runs: each of plan once per ensemble member
+  std::vector<std::pair<CaseOverride, double>> perturb;  // key, base value; REL in .first.value
   try {
     if (options.levels < 3)
       throw OptionError("--levels", "a convergence study needs at least 3 meshes, got " + std::to_string(options.levels));
@@ -139,16 +153,16 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
         if (n > 100000) throw InputError(source, key, 0, job.name + " would need " + FormatDouble(n) +
                                                              " elements (at most 100000): use fewer levels or a smaller factor");
         const int elements = static_cast<int>(n);
-        if (k > 0 && elements <= jobs.back().elements[job.elements.size()])
+        if (k > 0 && elements <= plan.back().elements[job.elements.size()])
           throw OptionError("--factor", "factor " + FormatDouble(options.factor) + " does not refine part '" +
                                             part.name + "' (" + std::to_string(part.elements) +
                                             " elements) at every level once rounded: use a larger factor");
         job.elements.push_back(elements);
         job.overrides.push_back({key, std::to_string(elements)});
       }
-      jobs.push_back(std::move(job));
+      plan.push_back(std::move(job));
     }
-    Job tol = jobs.back();
+    Job tol = plan.back();
     tol.name = "tolerance";
     tol.tolerance = true;
     const SolverOptions tight = WithRtol(base.solver, base.solver.rtol / kToleranceDivisor);
@@ -159,7 +173,53 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
              {"solver.atol_orientation", tight.atol_orientation},
              {"solver.atol_angular_velocity", tight.atol_angular_velocity_rad_s}})
       tol.overrides.push_back({key, FormatDouble(value)});
-    jobs.push_back(std::move(tol));
+    plan.push_back(std::move(tol));
+
+    // An ensemble: every run of the plan once per member, member m with the same seeded
+    // perturbations at every level (common random numbers: the members' sampling noise then
+    // cancels from the differences between levels, which the analysis needs).
+    if (options.ensemble < 1 || options.ensemble > 1000)
+      throw OptionError("--ensemble", "expected 1 to 1000 members, got " + std::to_string(options.ensemble));
+    if (options.ensemble > 1 && options.perturb.empty())
+      throw OptionError("--ensemble", "an ensemble needs at least one --perturb KEY=REL (its members would be identical)");
+    if (options.ensemble == 1 && !options.perturb.empty())
+      throw OptionError("--perturb", "perturbations need an ensemble of at least 2 members (--ensemble M)");
+    if (!options.perturb.empty()) {
+      const std::string text = ApplyOverridesToText(CaseText(options.case_path), source, user);
+      for (const std::string& item : options.perturb) {
+        const CaseOverride o = ParseOverride(item);
+        char* end = nullptr;
+        const double rel = std::strtod(o.value.c_str(), &end);
+        if (end == o.value.c_str() || *end != '\0' || !(rel > 0 && rel <= 0.5))
+          throw OptionError("--perturb", "'" + item + "': expected KEY=REL with 0 < REL <= 0.5 (a relative amplitude)");
+        if (IsIntegerAtKey(text, source, o.key))
+          throw OptionError("--perturb", "'" + o.key + "' is an integer: only real values are perturbed");
+        const double value = NumberAtKey(text, source, o.key);
+        if (value == 0)
+          throw OptionError("--perturb", "'" + o.key + "' is 0 in the case: a relative perturbation of it is 0");
+        perturb.emplace_back(o, value);
+      }
+    }
+    for (int m = 0; m < options.ensemble; ++m) {
+      std::mt19937_64 rng(options.seed * 1000003ULL + static_cast<unsigned long long>(m));
+      std::vector<CaseOverride> member;
+      for (const auto& [o, value] : perturb) {
+        // u uniform in [−1, 1) from the top 53 bits, the same on every platform.
+        const double u = 2.0 * std::ldexp(static_cast<double>(rng() >> 11), -53) - 1.0;
+        member.push_back({o.key, FormatDouble(value * (1.0 + std::strtod(o.value.c_str(), nullptr) * u))});
+      }
+      for (const Job& p : plan) {
+        Job job = p;
+        job.member = m;
+        if (options.ensemble > 1) {
+          char suffix[16];
+          std::snprintf(suffix, sizeof suffix, "_m%03d", m);
+          job.name += suffix;
+        }
+        job.overrides.insert(job.overrides.end(), member.begin(), member.end());
+        jobs.push_back(std::move(job));
+      }
+    }
     // Every run's case is valid and builds, so no child fails on input once started.
     for (const Job& job : jobs) {
       try {
@@ -190,7 +250,11 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
     const int workers = std::max(1, std::min(workers_wanted, static_cast<int>(jobs.size())));
     // Costliest first (the finest mesh and its tolerance run), so the workers finish together.
     std::vector<size_t> order(jobs.size());
-    for (size_t i = 0; i < order.size(); ++i) order[i] = order.size() - 1 - i;
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+      auto cost = [&](const Job& j) { return 2 * j.level + (j.tolerance ? 1 : 0); };
+      return cost(jobs[a]) > cost(jobs[b]);
+    });
     std::atomic<size_t> next{0};
     std::mutex progress_mutex;
     int done = 0;
@@ -255,19 +319,19 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
     for (int k = 0; k < options.levels; ++k) {
       double log_sum = 0;
       for (size_t i = 0; i < flexible.size(); ++i)
-        log_sum += std::log(static_cast<double>(jobs[0].elements[i]) / jobs[static_cast<size_t>(k)].elements[i]);
+        log_sum += std::log(static_cast<double>(plan[0].elements[i]) / plan[static_cast<size_t>(k)].elements[i]);
       h.push_back(std::exp(log_sum / static_cast<double>(flexible.size())));
     }
 
     // converge.csv: one row per run.
     std::ostringstream csv;
-    csv << "run,level,status,rtol";
+    csv << "run,level,member,status,rtol";
     for (size_t p : flexible) csv << "," << CsvField("elements_" + base.parts[p].name);
     csv << ",h";
     for (const Parameter& p : parameters) csv << "," << CsvField(p.name);
     csv << ",steps,wall_time_s,error\n";
     for (const Job& job : jobs) {
-      csv << job.name << "," << job.level << "," << job.outcome.status << ","
+      csv << job.name << "," << job.level << "," << job.member << "," << job.outcome.status << ","
           << FormatDouble(job.tolerance ? base.solver.rtol / kToleranceDivisor : base.solver.rtol);
       for (int e : job.elements) csv << "," << e;
       csv << "," << FormatDouble(h[static_cast<size_t>(job.level)]);
@@ -289,7 +353,7 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
     doc["h"] = h;
     for (size_t i = 0; i < flexible.size(); ++i) {
       std::vector<int> counts;
-      for (int k = 0; k < options.levels; ++k) counts.push_back(jobs[static_cast<size_t>(k)].elements[i]);
+      for (int k = 0; k < options.levels; ++k) counts.push_back(plan[static_cast<size_t>(k)].elements[i]);
       doc["elements"][base.parts[flexible[i]].name] = counts;
     }
     doc["overrides"] = json::array();
@@ -299,14 +363,39 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
                             {"atol_divisor", kToleranceDivisor},
                             {"elements_as_level", options.levels - 1}};
     doc["safety_factor"] = GridConvergenceOptions{}.safety_factor;
+    if (options.ensemble > 1) {
+      doc["ensemble"] = {{"members", options.ensemble}, {"seed", options.seed}, {"perturb", json::array()}};
+      for (const auto& [o, value] : perturb)
+        doc["ensemble"]["perturb"].push_back({{"key", o.key}, {"relative_amplitude", std::strtod(o.value.c_str(), nullptr)},
+                                              {"base_value", value}});
+    }
+    // Per level (or the tolerance runs): the ensemble's mean and sample standard deviation
+    // (0 for one member); NaN when a member has no value.
+    struct Stats {
+      double mean = 0, spread = 0;
+    };
+    auto stats = [&](int level, bool tolerance, const Parameter& p) {
+      double sum = 0, sum2 = 0;
+      int n = 0;
+      for (const Job& job : jobs)
+        if (job.level == level && job.tolerance == tolerance) {
+          const double v = value_of(job, p);
+          sum += v;
+          sum2 += v * v;
+          ++n;
+        }
+      Stats st;
+      st.mean = sum / n;
+      st.spread = n > 1 ? std::sqrt(std::max(0.0, (sum2 - n * st.mean * st.mean) / (n - 1))) : 0.0;
+      return st;
+    };
     std::map<std::string, double> finest;
-    const Job& fine = jobs[static_cast<size_t>(options.levels - 1)];
-    for (const Parameter& p : parameters) finest[p.name] = value_of(fine, p);
+    for (const Parameter& p : parameters) finest[p.name] = stats(options.levels - 1, false, p).mean;
 
     struct Row {
       std::string name;
       std::vector<double> values;  // coarse to fine
-      double tol_value = 0, order = 0, richardson = 0, gci = 0, scale = 0;
+      double tol_value = 0, order = 0, richardson = 0, gci = 0, scale = 0, spread = 0;  // spread at the finest mesh
       std::string kind;
       bool monotone = false, tol_below = false;
     };
@@ -315,14 +404,28 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
     for (const Parameter& p : parameters) {
       Row row;
       row.name = p.name;
-      for (int k = 0; k < options.levels; ++k) row.values.push_back(value_of(jobs[static_cast<size_t>(k)], p));
-      row.tol_value = value_of(jobs.back(), p);
+      std::vector<double> spread;
+      for (int k = 0; k < options.levels; ++k) {
+        const Stats st = stats(k, false, p);
+        row.values.push_back(st.mean);
+        spread.push_back(st.spread);
+      }
+      row.tol_value = stats(options.levels - 1, true, p).mean;
+      row.spread = spread.back();
       const LaunchScale ls = LaunchParameterScale(p.name, finest);
       const double scale = ls.value;
       const std::string basis = ls.basis + " at the finest mesh";
       row.scale = scale;
       json entry = {{"values", json::array()}, {"scale", JsonNumber(scale)}, {"scale_basis", basis}};
       for (double v : row.values) entry["values"].push_back(JsonNumber(v));
+      if (options.ensemble > 1) {
+        entry["spread"] = json::array();
+        entry["standard_error"] = json::array();
+        for (double sd : spread) {
+          entry["spread"].push_back(JsonNumber(sd));
+          entry["standard_error"].push_back(JsonNumber(sd / std::sqrt(options.ensemble)));
+        }
+      }
       const bool have_all = std::all_of(row.values.begin(), row.values.end(), [](double v) { return std::isfinite(v); });
       if (have_all) {
         const std::vector<double> fine_first(row.values.rbegin(), row.values.rend());
@@ -390,10 +493,13 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
     std::printf("  %-28s", "elements");
     for (int k = 0; k < options.levels; ++k) {
       std::string e;
-      for (int n : jobs[static_cast<size_t>(k)].elements) e += (e.empty() ? "" : "+") + std::to_string(n);
+      for (int n : plan[static_cast<size_t>(k)].elements) e += (e.empty() ? "" : "+") + std::to_string(n);
       std::printf(" %12s", e.c_str());
     }
     std::printf(" %12s\n", "rtol/100");
+    if (options.ensemble > 1)
+      std::printf("  (means over %d members; the spread is their standard deviation at the finest mesh)\n",
+                  options.ensemble);
     for (const Row& r : rows) {
       std::printf("  %-28s", r.name.c_str());
       for (double v : r.values) std::printf(" %12.6g", v);
@@ -403,6 +509,7 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
                     r.tol_below ? "" : "; tolerance error NOT below discretisation error");
       else
         std::printf("%s%s\n", r.kind.c_str(), r.kind == "converged" ? "" : ": no order");
+      if (options.ensemble > 1) std::printf("  %-28s spread %.3g (%.3g %% of the scale)\n", "", r.spread, 100 * r.spread / r.scale);
     }
     std::printf("shotdyn: results in %s (converge.csv, summary.json, level_K/, tolerance/, logs/)\n",
                 final_dir.string().c_str());

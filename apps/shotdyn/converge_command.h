@@ -1,6 +1,6 @@
 #pragma once
 // `shotdyn converge [CASE] [--levels N] [--factor F] [-j N] [-o DIR] [--set KEY=VALUE]...
-// [--solver NAME] [--quiet]`: a mesh-convergence study of a fired case (docs/workflows.md).
+// [--solver NAME] [--ensemble M --perturb KEY=REL... [--seed S]] [--quiet]`: a mesh-convergence study of a fired case (docs/workflows.md).
 // Level k runs the case with every flexible part's `elements` × F^k (rounded), each as its
 // own `shotdyn run` child (apps/shotdyn/child_runs.h) on N workers, plus one run at the
 // finest mesh with rtol and every atol / 100 to separate the time-integration error. Per
@@ -23,6 +23,13 @@ struct ConvergeCommandOptions {
   int jobs = 0;                           ///< runs at a time; 0 = the machine's cores
   std::vector<std::string> overrides;     ///< --set key=value, applied to every run
   std::optional<std::string> solver;      ///< --solver: run.solver for every run
+  /// Ensemble (issue 11 item 6): each run `ensemble` times, member m with every `perturb`
+  /// key (KEY=REL) set to its case value × (1 + REL·u), u uniform in [−1, 1) drawn from a
+  /// 64-bit Mersenne twister seeded by (seed, m), the same u at every level; the analysis
+  /// is applied to the members' mean, and their spread reported.
+  int ensemble = 1;
+  std::vector<std::string> perturb;
+  unsigned long long seed = 1;
   bool quiet = false;
   std::string program;                    ///< the shotdyn executable to run each level with
   /// Stop request (normally InterruptFlag()): no new run starts, running ones get SIGTERM

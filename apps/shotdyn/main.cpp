@@ -4,7 +4,8 @@
 //   shotdyn info [CASE.toml] [--set KEY=VALUE]... [--json] [--modes N]
 //   shotdyn plot DIR [-o OUT]
 //   shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--quiet]
-//   shotdyn converge [CASE.toml] [--levels N] [--factor F] [-j N] [-o DIR] [--set KEY=VALUE]... [--solver NAME] [--quiet]
+//   shotdyn converge [CASE.toml] [--levels N] [--factor F] [-j N] [-o DIR] [--set KEY=VALUE]... [--solver NAME]
+//                    [--ensemble M --perturb KEY=REL... [--seed S]] [--quiet]
 //
 // With no case file, `run` fires the built-in default case. Exit codes (docs/running.md):
 // 0 success, 1 internal error, 2 bad input (nothing written), 3 integration failed,
@@ -58,6 +59,12 @@ int main(int argc, char** argv) {
   converge_cmd->add_option("--set", converge.overrides, "Override a case key in every run: KEY=VALUE (repeatable)")
       ->allow_extra_args(false);
   converge_cmd->add_option("--solver", converge_solver, "Integrator for every run, overriding run.solver");
+  converge_cmd->add_option("--ensemble", converge.ensemble,
+                           "Members per level: each run M times with seeded --perturb perturbations; the analysis takes their mean");
+  converge_cmd->add_option("--perturb", converge.perturb,
+                           "KEY=REL: perturb a real case key by up to ±REL of its value in each member (repeatable)")
+      ->allow_extra_args(false);
+  converge_cmd->add_option("--seed", converge.seed, "Seed of the ensemble's perturbations (default 1)");
   converge_cmd->add_flag("-q,--quiet", converge.quiet, "No progress line");
   shotdyn::InfoCommandOptions info;
   std::string info_case;

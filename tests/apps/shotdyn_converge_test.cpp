@@ -35,6 +35,12 @@ TEST(Converge, BadInputIsExit2NamingTheOptionOrKeyAndWritesNothing) {
       {kRifled + " --set part.projectile.material.EE=1", "part.projectile.material.EE"},
       {kRifled + " --set part.nonesuch.elements=3", "nonesuch"},
       {kRifled + " --solver nonesuch", "run.solver"},
+      {kRifled + " --ensemble 3", "--ensemble"},
+      {kRifled + " --perturb band.bourrelet.clearance=0.1", "--perturb"},
+      {kRifled + " --ensemble 2 --perturb part.projectile.elements=0.1", "part.projectile.elements"},
+      {kRifled + " --ensemble 2 --perturb 'band.bourrelet.offset[1]=0.1'", "band.bourrelet.offset[1]"},
+      {kRifled + " --ensemble 2 --perturb band.bourrelet.clearance=2", "--perturb"},
+      {kRifled + " --ensemble 2 --perturb band.nonesuch.clearance=0.1", "nonesuch"},
   };
   for (const auto& c : cases) {
     const fs::path out = AbsentDir("converge-bad-out");
@@ -129,6 +135,47 @@ TEST(Converge, StudyOfTheRifledRoundFollowsTheRunsAndRoachesFormulas) {
     const ProgramResult plot = RunProgram("plot " + out.string());
     ASSERT_EQ(plot.exit_code, 0) << plot.output;
     EXPECT_GT(fs::file_size(out / "plots" / "convergence.png"), 1000u) << plot.output;
+  }
+}
+
+TEST(Converge, EnsembleAnalysesTheMembersMeanWithTheSameDrawsAtEveryLevel) {
+  // 6 elements at factor 1.5: 6, 9, 14 (13.5 rounded), so unequal ratios; two members.
+  const fs::path out = AbsentDir("converge-ensemble");
+  const ProgramResult r = RunProgram("converge " + kRifled + " --set part.projectile.elements=6 --factor 1.5 -j 2 -q" +
+                                     " --ensemble 2 --perturb band.bourrelet.clearance=0.05 -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto doc = ReadJson(out / "summary.json");
+  EXPECT_EQ(doc["ensemble"]["members"].get<int>(), 2);
+  EXPECT_EQ(doc["elements"]["projectile"].get<std::vector<int>>(), (std::vector<int>{6, 9, 14}));
+  // Member m has one clearance, the same at every level and in its tolerance run, within ±5 %.
+  std::vector<double> clearance;
+  for (int m = 0; m < 2; ++m) {
+    const std::string suffix = "_m00" + std::to_string(m);
+    double c = 0;
+    for (const std::string level : {"level_0", "level_1", "level_2", "tolerance"}) {
+      const auto run = ReadJson(out / (level + suffix) / "summary.json");
+      const std::string copy = ReadText(out / (level + suffix) / "case.toml");
+      const size_t at = copy.find("band.bourrelet.clearance=");
+      ASSERT_NE(at, std::string::npos) << level << suffix;
+      const double value = std::stod(copy.substr(at + 25));
+      if (level != "level_0") {
+        EXPECT_EQ(value, c) << level << suffix << ": the same draw at every level";
+      }
+      c = value;
+    }
+    EXPECT_NEAR(c, 1e-4, 0.05 * 1e-4 + 1e-18) << "within ±5 % of the case's 0.1 mm";
+    clearance.push_back(c);
+  }
+  EXPECT_NE(clearance[0], clearance[1]) << "the members differ";
+  // The analysed values are the members' mean; the spread their standard deviation.
+  const auto& p = doc["parameters"]["pitch_rate_rad_s"];
+  for (int k = 0; k < 3; ++k) {
+    const std::string level = "level_" + std::to_string(k);
+    const double a = ReadJson(out / (level + "_m000") / "summary.json")["launch"]["at_exit"]["pitch_rate_rad_s"].get<double>();
+    const double b = ReadJson(out / (level + "_m001") / "summary.json")["launch"]["at_exit"]["pitch_rate_rad_s"].get<double>();
+    // 1e-12: a mean and a two-point standard deviation differ only by round-off from these.
+    EXPECT_NEAR(p["values"][k].get<double>(), 0.5 * (a + b), 1e-12 * (std::abs(a) + std::abs(b)));
+    EXPECT_NEAR(p["spread"][k].get<double>(), std::abs(a - b) / std::sqrt(2.0), 1e-9 * std::abs(a - b) + 1e-15);
   }
 }
 
