@@ -138,6 +138,27 @@ TEST(Converge, StudyOfTheRifledRoundFollowsTheRunsAndRoachesFormulas) {
   }
 }
 
+TEST(Converge, StoppedBySigtermExits143AndLeavesNothing) {
+  const fs::path parent = FreshDir("converge-stop");
+  const fs::path out = parent / "study";
+  BackgroundProgram program({"converge", kRifled, "--factor", "1.5", "-j", "2", "-q", "-o", out.string()},
+                            parent / "log.txt");
+  // Once the children are running (their staging folders exist inside the study's own).
+  auto children_started = [&] {
+    for (const auto& e : fs::directory_iterator(parent))
+      if (e.path().filename().string().rfind("study.partial-", 0) == 0 && fs::exists(e.path() / "logs") &&
+          !fs::is_empty(e.path() / "logs"))
+        return true;
+    return false;
+  };
+  ASSERT_TRUE(WaitFor(children_started, std::chrono::seconds(30))) << ReadText(parent / "log.txt");
+  program.Signal(SIGTERM);
+  EXPECT_EQ(program.Wait(), 143) << ReadText(parent / "log.txt");
+  EXPECT_FALSE(fs::exists(out)) << "nothing is written";
+  for (const auto& e : fs::directory_iterator(parent))
+    EXPECT_EQ(e.path().filename().string().find("partial"), std::string::npos) << "staging removed: " << e.path();
+}
+
 TEST(Converge, EnsembleAnalysesTheMembersMeanWithTheSameDrawsAtEveryLevel) {
   // 6 elements at factor 1.5: 6, 9, 14 (13.5 rounded), so unequal ratios; two members.
   const fs::path out = AbsentDir("converge-ensemble");
