@@ -13,6 +13,7 @@ add_library(shotdyn_core
   io/output_dir.cpp
   io/sweep_reader.cpp
   io/vtk_xml.cpp
+  analysis/grid_convergence.cpp
 )
 add_library(shotdyn::core ALIAS shotdyn_core)
 target_include_directories(shotdyn_core PUBLIC

@@ -18,6 +18,7 @@ add_library(shotdyn_models
   output/launch_parameters.cpp
   output/recorder.cpp
   output/vtk_snapshot.cpp
+  output/launch_scale.cpp
   analysis/modal.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)
