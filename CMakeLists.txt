@@ -46,6 +46,20 @@ if(SHOTDYN_MPI AND NOT MPI_CXX_FOUND)
   message(FATAL_ERROR "SHOTDYN_MPI is ON but no MPI was found: apt-get install libopenmpi-dev openmpi-bin")
 endif()
 
+# The Python package (python/, `import shotdyn`): pybind11 (pybind11-dev) against Debian's own
+# interpreter, which sees python3-numpy / scipy / pandas (the python3 on PATH may be another).
+if(EXISTS /usr/bin/python3 AND NOT DEFINED Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the shotdyn package and its tests")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+option(SHOTDYN_PYTHON "Build the Python package shotdyn (needs pybind11-dev, python3-dev)" ${pybind11_FOUND})
+if(SHOTDYN_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "SHOTDYN_PYTHON is ON but pybind11 or Python 3 was not found: apt-get install pybind11-dev python3-dev")
+endif()
+
 add_library(shotdyn_warnings INTERFACE)
 target_compile_options(shotdyn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(SHOTDYN_WARNINGS_AS_ERRORS)
@@ -68,6 +82,11 @@ if(SHOTDYN_BUILD_TESTS)
   if(SHOTDYN_BUILD_VALIDATION)
     add_subdirectory(validation)
   endif()
+endif()
+
+# The Python package (after enable_testing(), so its tests register).
+if(SHOTDYN_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Examples of the library used from C++ (run by ctest when tests are built).

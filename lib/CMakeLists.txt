@@ -4,8 +4,10 @@ add_library(shotdyn_core
   dae/dae_system.cpp
   sparse/csc_pattern.cpp
   solve/solver.cpp
+  solve/simulate.cpp
   io/case_overrides.cpp
   io/case_reader.cpp
+  io/case_input.cpp
   io/csv_table.cpp
   io/csv_writer.cpp
   io/input_error.cpp

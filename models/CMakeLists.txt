@@ -17,6 +17,8 @@ add_library(shotdyn_models
   shot/diagnostics.cpp
   output/launch_parameters.cpp
   output/recorder.cpp
+  output/run_summary.cpp
+  output/case_run.cpp
   analysis/modal.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)

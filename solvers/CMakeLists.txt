@@ -2,6 +2,7 @@
 # The only target that includes SUNDIALS headers; they stay out of its public headers.
 add_library(shotdyn_solvers
   solver_factory.cpp
+  case_refusal.cpp
   ida/ida_solver.cpp
   common/solver_support.cpp
   common/sundials_support.cpp

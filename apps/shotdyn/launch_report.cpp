@@ -4,31 +4,6 @@
 
 namespace shotdyn {
 
-nlohmann::json LaunchJson(const ShotModel& model, const RunResults& r) {
-  nlohmann::json j;
-  j["shot_exited"] = r.shot_exited;
-  j["max_bend_in_bore_m"] = r.max_bend_m;
-  if (!r.shot_exited) return j;
-  const LaunchState& e = r.at_exit;
-  j["at_exit"] = {{"t_s", e.t_s},
-                  {"travel_m", e.travel_m},
-                  {"axial_velocity_m_s", e.axial_velocity_m_s},
-                  {"axial_acceleration_m_s2", e.axial_acceleration_m_s2},
-                  {"bounce_y_m", e.bounce_y_m},
-                  {"bounce_z_m", e.bounce_z_m},
-                  {"bounce_velocity_y_m_s", e.bounce_velocity_y_m_s},
-                  {"bounce_velocity_z_m_s", e.bounce_velocity_z_m_s},
-                  {"pitch_rad", e.pitch_rad},
-                  {"yaw_rad", e.yaw_rad},
-                  {"pitch_rate_rad_s", e.pitch_rate_rad_s},
-                  {"yaw_rate_rad_s", e.yaw_rate_rad_s},
-                  {"spin_rate_rad_s", e.spin_rate_rad_s},
-                  {"bend_m", e.bend_m}};
-  for (size_t p = 0; p < model.Parts().size() && p < e.part_bend_m.size(); ++p)
-    j["at_exit"]["bend_by_part_m"][model.Parts()[p].name] = e.part_bend_m[p];
-  return j;
-}
-
 void PrintLaunch(const ShotModel& model, const RunResults& r) {
   if (!model.GetBore()) return;
   if (!r.shot_exited) {
