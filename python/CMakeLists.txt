@@ -49,4 +49,15 @@ if(SHOTDYN_BUILD_TESTS)
     set_tests_properties(python.${t} PROPERTIES LABELS python TIMEOUT 300
       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SHOTDYN_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
+  # docs/python.md's notebook-style script, on a coarse mesh.
+  add_test(NAME python.notebook_tour COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/notebook_tour.py --quick)
+  set_tests_properties(python.notebook_tour PROPERTIES LABELS python TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+  if(NOT SHOTDYN_SANITIZE AND NOT SHOTDYN_FUZZ)
+    add_test(NAME python.install
+             COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/python-install-test
+                     -DSITE_DIR=${SHOTDYN_PYTHON_INSTALL_DIR} -DPYTHON=${Python3_EXECUTABLE}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_install_test.cmake)
+    set_tests_properties(python.install PROPERTIES LABELS "python;install" TIMEOUT 300)
+  endif()
 endif()

@@ -17,7 +17,8 @@ JOBS="${SHOTDYN_JOBS:-$(nproc)}"
 PACKAGES=(cmake ninja-build g++ pkg-config
           libsundials-dev libsuitesparse-dev libeigen3-dev libtomlplusplus-dev libcli11-dev
           nlohmann-json3-dev libgtest-dev libbenchmark-dev python3 python3-matplotlib
-          libopenmpi-dev openmpi-bin)
+          libopenmpi-dev openmpi-bin
+          pybind11-dev python3-dev python3-numpy python3-scipy python3-pandas)
 
 install_missing() {
   local missing=()
@@ -42,8 +43,10 @@ cmd="${1:-}"
 configure_sanitizer_build() {
   cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
         -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DSHOTDYN_FUZZ=ON \
-        -DSHOTDYN_BUILD_BENCHMARKS=OFF -DSHOTDYN_BUILD_VALIDATION=OFF -DSHOTDYN_MPI=OFF >&2
-  # (MPI sweeps are tested in the release build; OpenMPI's own allocations would trip LeakSanitizer.)
+        -DSHOTDYN_BUILD_BENCHMARKS=OFF -DSHOTDYN_BUILD_VALIDATION=OFF -DSHOTDYN_MPI=OFF -DSHOTDYN_PYTHON=OFF >&2
+  # (MPI sweeps and the Python package are tested in the release build: OpenMPI's own
+  # allocations would trip LeakSanitizer, and an instrumented module needs ASan preloaded
+  # into the uninstrumented interpreter.)
 }
 
 case "$cmd" in
