@@ -19,6 +19,8 @@ add_library(shotdyn_models
   output/recorder.cpp
   output/vtk_snapshot.cpp
   output/launch_scale.cpp
+  output/run_summary.cpp
+  output/case_run.cpp
   analysis/modal.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)
