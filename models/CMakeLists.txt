@@ -16,6 +16,7 @@ add_library(shotdyn_models
   shot/shot_model.cpp
   shot/diagnostics.cpp
   output/launch_parameters.cpp
+  output/contact_onsets.cpp
   output/recorder.cpp
   output/vtk_snapshot.cpp
   output/launch_scale.cpp

@@ -27,6 +27,11 @@ void PrintLaunch(const ShotModel& model, const RunResults& r) {
   for (size_t p = 0; p < model.Parts().size() && p < e.part_bend_m.size(); ++p)
     std::printf("%s %s %.4g mm", p == 0 ? "; by part:" : ",", model.Parts()[p].name.c_str(), 1e3 * e.part_bend_m[p]);
   std::printf("\n");
+  for (const BandOnsets& b : r.band_onsets) {
+    std::printf("    band %-8s %zu contact onset%s in bore", b.band.c_str(), b.times_s.size(), b.times_s.size() == 1 ? "" : "s");
+    for (size_t k = 0; k < b.times_s.size(); ++k) std::printf("%s%.4g", k == 0 ? " at " : ", ", 1e3 * b.times_s[k]);
+    std::printf("%s\n", b.times_s.empty() ? "" : " ms");
+  }
 }
 
 }  // namespace shotdyn

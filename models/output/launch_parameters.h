@@ -49,6 +49,8 @@ class LaunchParameters {
   [[nodiscard]] std::vector<std::string> Columns() const;
   [[nodiscard]] LaunchState Compute(double t, std::span<const double> y, std::span<const double> yp) const;
   [[nodiscard]] std::vector<double> Values(const LaunchState& s) const;
+  /// Names of the loads' channels, in the order of LaunchState::channels.
+  [[nodiscard]] const std::vector<std::string>& ChannelNames() const { return channel_names_; }
   /// a + f (b − a), every value (time included).
   [[nodiscard]] LaunchState Interpolate(const LaunchState& a, const LaunchState& b, double f) const;
 

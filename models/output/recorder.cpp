@@ -11,7 +11,7 @@
 namespace shotdyn {
 
 Recorder::Recorder(const ShotModel& model, RecorderOptions options)
-    : model_(model), options_(std::move(options)), launch_(model) {
+    : model_(model), options_(std::move(options)), launch_(model), onsets_(launch_.ChannelNames()) {
   if (!options_.launch_csv.empty()) launch_csv_ = std::make_unique<CsvWriter>(options_.launch_csv, launch_.Columns());
   std::sort(options_.snapshot_times_s.begin(), options_.snapshot_times_s.end());
   columns_ = {"t",        "spin_angle_rad", "spin_rate_rad_s", "kinetic_energy_j", "potential_energy_j",
@@ -45,6 +45,8 @@ void Recorder::Observe(double t, std::span<const double> y, std::span<const doub
     results_.shot_exited = true;
   }
   if (!results_.shot_exited) results_.max_bend_m = std::max(results_.max_bend_m, ls.bend_m);
+  onsets_.Observe(t, ls.channels, !results_.shot_exited);
+  results_.band_onsets = onsets_.Onsets();
   results_.last_launch = ls;
   if (results_.shot_exited && options_.stop_at_shot_exit && t >= results_.at_exit.t_s + options_.after_exit_s) done_ = true;
 

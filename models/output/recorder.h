@@ -12,6 +12,7 @@
 
 #include "lib/io/csv_writer.h"
 #include "lib/io/vtk_xml.h"
+#include "models/output/contact_onsets.h"
 #include "models/output/launch_parameters.h"
 #include "models/shot/diagnostics.h"
 #include "models/shot/shot_model.h"
@@ -57,6 +58,7 @@ struct RunResults {
   LaunchState at_exit;
   LaunchState last_launch;  ///< at the last output
   double max_bend_m = 0.0;  ///< largest bend over the run (up to exit when it exits)
+  std::vector<BandOnsets> band_onsets;  ///< each band's contact onsets in bore (sampled at the outputs)
 };
 
 class Recorder {
@@ -87,6 +89,7 @@ class Recorder {
   double spin_angle_unwrapped_ = 0.0, last_raw_angle_ = 0.0;
   size_t next_snapshot_ = 0;
   LaunchParameters launch_;
+  ContactOnsetCounter onsets_;
   std::unique_ptr<CsvWriter> launch_csv_;
   bool done_ = false;
   std::vector<PvdEntry> paraview_frames_;

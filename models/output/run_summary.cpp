@@ -87,6 +87,10 @@ json LaunchJson(const ShotModel& model, const RunResults& r) {
   json j;
   j["shot_exited"] = r.shot_exited;
   j["max_bend_in_bore_m"] = r.max_bend_m;
+  // Each band's contact onsets in bore: what switches where a launch value is rough in a parameter.
+  j["band_contact_onsets"] = json::object();
+  for (const BandOnsets& b : r.band_onsets)
+    j["band_contact_onsets"][b.band] = {{"count", b.times_s.size()}, {"times_s", b.times_s}};
   if (!r.shot_exited) return j;
   const LaunchState& e = r.at_exit;
   j["at_exit"] = {{"t_s", e.t_s},
