@@ -435,7 +435,7 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
         // Mesh differences below the time-integration error, measured by the tolerance run,
         // are not discretisation error: such a triple is "converged", given no order.
         const double tol_diff = std::abs(row.tol_value - row.values.back());
-        go.noise = std::isfinite(tol_diff) ? tol_diff : 0.0;
+        go.noise = std::max(std::isfinite(tol_diff) ? tol_diff : 0.0, kLaunchNoiseFraction * scale);
         const auto triples = AnalyseGridConvergence(fine_first, h_fine_first, go);
         const TripleConvergence& t = triples.front();  // the finest three meshes
         row.kind = ToString(t.kind);

@@ -10,7 +10,7 @@
 //   - physics known without the code: an engraved band makes the shot spin at
 //     ω = 2π v_x / L, L = 28 calibres × 0.030 m at the muzzle;
 //   - the two solvers agree within what their tolerance (rtol 1e-5) allows;
-//   - the hand-built spec is the case file: cases/rifled_30mm.toml read with
+//   - the hand-built spec is the case file: cases/rifled_30mm.toml (at 12 elements, rtol 1e-5) read with
 //     ReadCaseFile gives the same exit velocity and spin with the same solver, and the
 //     same values in the fields only `shotdyn run`'s recorder reads.
 //
@@ -435,7 +435,10 @@ int main(int argc, char** argv) {
     CheckAgreement(report, ida, cvode);
 
     const std::string path = cases_dir + "/rifled_30mm.toml";
-    const shotdyn::CaseSpec file_spec = shotdyn::ReadCaseFile(path, shotdyn::SolverNames());
+    // The file ships the converged 96 elements at rtol 1e-8 (docs/firing.md §9); this example
+    // builds the round at 12 elements, rtol 1e-5, so it reads the file at those two settings.
+    const shotdyn::CaseSpec file_spec =
+        shotdyn::ReadCaseFile(path, shotdyn::SolverNames(), {{"part.projectile.elements", "12"}, {"solver.rtol", "1e-5"}});
     const ExitRun from_file = RunToShotExit(file_spec, ida.solver);
     if (!RanToExit(from_file)) {
       std::printf("FAIL  %s did not reach shot exit: %s\n", path.c_str(), from_file.summary.message.c_str());

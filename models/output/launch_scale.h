@@ -23,6 +23,12 @@
 
 namespace shotdyn {
 
+/// A launch value whose mesh changes stay below this fraction of its scale is converged for
+/// any use: 200× under the 2 % GCI target, where the exit-time interpolation, round-off and
+/// the solver's error control, not the mesh, set the differences (e.g. the muzzle velocity's
+/// 1e-6 relative changes), so an order read from them would be noise.
+inline constexpr double kLaunchNoiseFraction = 1e-4;
+
 struct LaunchScale {
   double value = 0.0;  ///< ≥ 0; 0 only when every quantity it is built from is 0
   std::string basis;   ///< what it is, for reports ("max(|pitch rate|, |yaw rate|)")

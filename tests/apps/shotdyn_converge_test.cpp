@@ -65,7 +65,9 @@ std::vector<std::vector<std::string>> ReadCsv(const fs::path& file) {
 
 TEST(Converge, StudyOfTheRifledRoundFollowsTheRunsAndRoachesFormulas) {
   const fs::path out = AbsentDir("converge");
-  const ProgramResult r = RunProgram("converge " + kRifled + " --levels 3 --factor 1.5 -j 2 -q -o " + out.string());
+  const ProgramResult r = RunProgram("converge " + kRifled +
+                                    " --set part.projectile.elements=12 --set solver.rtol=1e-5"  // the coarse mesh: fast
+                                    " --levels 3 --factor 1.5 -j 2 -q -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("pitch_rate_rad_s"), std::string::npos) << "the report table: " << r.output;
 
@@ -162,7 +164,7 @@ TEST(Converge, StoppedBySigtermExits143AndLeavesNothing) {
 TEST(Converge, EnsembleAnalysesTheMembersMeanWithTheSameDrawsAtEveryLevel) {
   // 6 elements at factor 1.5: 6, 9, 14 (13.5 rounded), so unequal ratios; two members.
   const fs::path out = AbsentDir("converge-ensemble");
-  const ProgramResult r = RunProgram("converge " + kRifled + " --set part.projectile.elements=6 --factor 1.5 -j 2 -q" +
+  const ProgramResult r = RunProgram("converge " + kRifled + " --set part.projectile.elements=6 --set solver.rtol=1e-5 --factor 1.5 -j 2 -q" +
                                      " --ensemble 2 --perturb band.bourrelet.clearance=0.05 -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto doc = ReadJson(out / "summary.json");

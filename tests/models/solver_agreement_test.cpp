@@ -218,7 +218,13 @@ TEST(SolverAgreement, EverySolverGivesTheSameLaunchParametersOnTheDefaultRound) 
   // ASan at -O1. tests/solvers and the program tests cover the solvers' code under ASan.
   GTEST_SKIP() << "twelve full firings are too slow under AddressSanitizer";
 #endif
-  const CaseSpec spec = ReadCaseFile(std::string(SHOTDYN_SOURCE_DIR) + "/cases/apfsds_120mm.toml", SolverNames());
+  // The default round on a coarse mesh (40 + 12) at rtol 1e-5: every solver integrates the
+  // same semi-discrete problem, so agreement needs no converged mesh, and the shipped
+  // converged one (320 + 96, rtol 1e-7) would make the explicit solver's twelve firings
+  // minutes long.
+  const CaseSpec spec = ReadCaseFile(std::string(SHOTDYN_SOURCE_DIR) + "/cases/apfsds_120mm.toml", SolverNames(),
+                                     {{"part.penetrator.elements", "40"}, {"part.sabot.elements", "12"},
+                                      {"solver.rtol", "1e-5"}});
   const std::vector<std::string> names = {"ida-klu", "cvode-klu", "arkode-dopri5", "genalpha"};
   auto options = [&](const std::string& name, int level) {
     const double factor = std::pow(10.0, -level);

@@ -1,9 +1,10 @@
 // Mesh convergence of the default round's launch parameters (issue 11, item 4).
 //
 // The round is cases/apfsds_120mm.toml, the built-in default (compiled into shotdyn from
-// that file). It is run at its own mesh (40 penetrator + 12 sabot elements) and at 2x and
-// 4x (quick, ctest) or up to 8x (full: 40+12 ... 320+96), every part refined together, and
-// once more at the finest mesh with rtol and every atol / 100 (the time-integration error).
+// that file). It is run at its own mesh (320 penetrator + 96 sabot elements, rtol 1e-7) and at
+// a half and a quarter of it (quick, ctest: 80+24, 160+48, 320+96) and also at twice it (full:
+// up to 640+192), every part refined together, and once more at the finest mesh with rtol and
+// every atol / 100 (the time-integration error).
 // Each run integrates to shot exit exactly as `shotdyn run` does (the library's Recorder,
 // outputs every output.interval, launch values interpolated to the exit instant).
 //
@@ -27,9 +28,8 @@
 // wall time) and analysis.csv (one row per parameter: kind, order, Richardson value, GCI,
 // scale, tolerance and discretisation errors) to --out.
 //
-// On main at the time of writing the nearest-node load attachment (bands snap to a node
-// that moves with the mesh, issue 11 item 1) makes most quantities fail here; that is what
-// this check exists to show.
+// Before bands acted at their true stations (issue 11 item 1) most quantities failed here:
+// a band snapped to a node that moved with the mesh.
 
 #include <algorithm>
 #include <cmath>
@@ -117,10 +117,12 @@ std::string Mesh(const std::vector<int>& elements) {
 int main(int argc, char** argv) {
   const CheckArgs args = ParseArgs(argc, argv);
   const CaseSpec base = LoadCase(args, "../cases/apfsds_120mm.toml");
-  const int levels = args.quick ? 3 : 4;  // x1, x2, x4 (quick) or up to x8 (full)
+  // The shipped mesh and its halvings: /4, /2, x1 (quick, ctest) and also x2 (full).
+  const int levels = args.quick ? 3 : 4;
   std::vector<Run> runs(static_cast<size_t>(levels) + 1);
   for (int k = 0; k < levels; ++k)
-    for (const PartSpec& p : base.parts) runs[static_cast<size_t>(k)].elements.push_back(p.elements << k);
+    for (const PartSpec& p : base.parts)
+      runs[static_cast<size_t>(k)].elements.push_back(std::max(1, (p.elements << k) / 4));
   runs.back().elements = runs[static_cast<size_t>(levels - 1)].elements;
   runs.back().tolerance = true;
   std::vector<std::function<void()>> jobs;
@@ -163,7 +165,9 @@ int main(int argc, char** argv) {
     const double tol_error = std::abs(tol.at_exit.at(q) - fine_first[0]);
     GridConvergenceOptions go;
     go.scale = scale;
-    go.noise = tol_error;  // mesh differences below the time-integration error are not resolvable
+    // Mesh differences below the time-integration error, or below kLaunchNoiseFraction of the
+    // scale, are not resolvable discretisation error.
+    go.noise = std::max(tol_error, kLaunchNoiseFraction * scale);
     const auto triples = AnalyseGridConvergence(fine_first, h, go);
     const TripleConvergence& t = triples.front();
     const bool monotone = t.kind == ConvergenceKind::kMonotone;
