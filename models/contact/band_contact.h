@@ -10,10 +10,13 @@
 // fit (c < 0) also the far side pushing back, so the band is centred with stiffness
 // ≈ 2 n k |c|ⁿ⁻¹ and F is odd and smooth through e = 0. A dashpot acts on the radial
 // approach rate while in contact. The tilt of the band axis from the bore's tangent meets
-// a restoring moment k_θ (a × t) while in contact. Regularised Coulomb friction, µ N
-// tanh(v/v_s), acts axially and circumferentially (against the groove rate of a slipping
-// band in a rifled bore, else against a non-rotating bore), with N = |F| + a uniform seat
-// force. Every force fades out smoothly as the band passes the muzzle.
+// a restoring moment k_θ (a × t) while in contact. Regularised Coulomb friction µ N
+// tanh(|s|/v_s) along −ŝ acts on two parts of N = F_near + F_far + seat force: the net
+// one-sided push |F| at the contact point on the wall (c + r u), against that point's slip
+// (axial, from spin, transverse), with its moment about the node; and the rest, a uniform
+// ring, axially and circumferentially (no net transverse force). The wall is at rest, or
+// turns at the groove rate k(x) v_x for a slipping band in a rifled bore. Every force
+// fades out smoothly as the band passes the muzzle.
 
 #include <array>
 #include <memory>
@@ -44,9 +47,10 @@ class BandContact final : public AutoDiffLoad<BandContact, 2> {
   BandContact(BandContactParams params, std::shared_ptr<const Bore> bore);
   [[nodiscard]] std::string Name() const override { return "band '" + p_.name + "'"; }
   [[nodiscard]] std::span<const int> Nodes() const override { return p_.point.nodes; }
-  [[nodiscard]] int ChannelCount() const override { return 3; }
+  [[nodiscard]] int ChannelCount() const override { return 5; }
   [[nodiscard]] std::string ChannelName(int i) const override;
-  /// normal force [N], radial offset e − c beyond the clearance [m], friction torque about x_G [N m].
+  /// normal force [N], radial offset e − c beyond the clearance [m], friction torque about x_G [N m],
+  /// friction force magnitude |f| (ring + contact point) [N], friction power against the wall [W] (≤ 0).
   void Channels(double t, std::span<const NodeKinematics<double>> x, std::span<double> out) const override;
   [[nodiscard]] const BandContactParams& Params() const { return p_; }
 
@@ -56,7 +60,7 @@ class BandContact final : public AutoDiffLoad<BandContact, 2> {
  private:
   template <class S>
   struct Detail {
-    S normal, penetration, torque;
+    S normal, penetration, torque, friction_force, friction_power;
   };
   template <class S>
   Detail<S> Evaluate(double t, const std::array<NodeKinematics<S>, 2>& x, std::array<NodeWrench<S>, 2>& out) const;

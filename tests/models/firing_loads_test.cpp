@@ -114,7 +114,115 @@ TEST(BandContact, CoulombFrictionAxiallyAndInSpin) {
   p.seat_force_n = 1e4;
   p.slip_velocity_m_s = 0.01;
   const BandContact band(p, StraightBore());
-  // 100 m/s forward and 100 rad/s spin: slip ≫ v_s, so tanh = 1 to e^{-200}.
+  // 100 m/s forward and 100 rad/s spin on one surface (a smooth bore): the ring slips along
+  // s = (100, 100 r) with |s| ≫ v_s, so tanh = 1 to e^{-200} and the friction µ N along −ŝ
+  // (anisotropic µ per component): F_x = −µ_a N s_a/|s|, T_x = −µ_c N r s_c/|s|.
+  const NodeWrench<double> w =
+      Eval(band, At(Vec3<double>(1.0, 0, 0), Vec3<double>(100, 0, 0), Quat<double>(1, 0, 0, 0), Vec3<double>(100, 0, 0)));
+  const double s_c = 100 * p.radius_m, s = std::hypot(100.0, s_c);
+  EXPECT_NEAR(w.f_G(0), -0.1 * 1e4 * 100 / s, 1e-9);
+  EXPECT_NEAR(w.m_L(0), -0.2 * 1e4 * p.radius_m * s_c / s, 1e-9);
+  // The band is centred (no net push): the uniform ring gives no transverse force.
+  EXPECT_LT(w.f_G.tail<2>().norm(), 1e-9);
+}
+
+// The band touches the wall on +y: e = 0.25 mm against a 0.2 mm clearance, so the net push
+// is N = k (e − c) = 1e8 · 5e-5 = 5000 N and the contact point is on the wall at r ŷ.
+constexpr double kTouchingOffset = 2.5e-4, kTouchingPush = 5000.0;
+
+// Channel order of a band (BandContact::ChannelName).
+enum BandChannel { kNormal, kPenetration, kTorque, kFrictionForce, kFrictionPower };
+std::array<double, 5> BandChannels(const BandContact& band, const NodeKinematics<double>& x) {
+  std::array<double, 5> out{};
+  const std::array<NodeKinematics<double>, 2> xs{x, x};
+  band.Channels(0.0, xs, out);
+  return out;
+}
+
+// Tolerances of the hand calculations below: the net push is N − δ (δ = 10⁻⁶ k εⁿ = 10⁻⁴ N,
+// 2e-8 of N) and tanh(|s|/v_s) = 1 − 2e-87 at |s| = 1 m/s, v_s = 0.01 m/s: 1e-7 relative.
+constexpr double kHandRel = 1e-7;
+
+TEST(BandFriction, OpposesTheContactPointsTransverseSlip) {
+  BandContactParams p = FrontBand();
+  p.friction_axial = 0.1;
+  p.friction_circumferential = 0.2;
+  p.slip_velocity_m_s = 0.01;
+  const BandContact band(p, StraightBore());
+  // The band centre slides in z at 1 m/s: at the contact point on +y that is circumferential
+  // slip, so the wall pushes back with µ_c N along −z, and its lever r ŷ about the centre
+  // gives r ŷ × (−µ_c N ẑ) = −µ_c N r x̂. No axial slip: no axial friction.
+  const NodeKinematics<double> x = At(Vec3<double>(1.0, kTouchingOffset, 0), Vec3<double>(0, 0, 1));
+  const NodeWrench<double> w = Eval(band, x);
+  const double mu_n = 0.2 * kTouchingPush;
+  EXPECT_NEAR(w.f_G(1), -kTouchingPush, kHandRel * kTouchingPush);
+  EXPECT_NEAR(w.f_G(2), -mu_n, kHandRel * mu_n);
+  EXPECT_NEAR(w.f_G(0), 0.0, 1e-12);
+  EXPECT_NEAR(w.m_L(0), -mu_n * p.radius_m, kHandRel * mu_n * p.radius_m);
+  EXPECT_NEAR(w.m_L.tail<2>().norm(), 0.0, 1e-12);
+  const std::array<double, 5> ch = BandChannels(band, x);
+  EXPECT_NEAR(ch[kFrictionForce], mu_n, kHandRel * mu_n);
+  EXPECT_NEAR(ch[kFrictionPower], -mu_n * 1.0, kHandRel * mu_n);  // f·s = −µ_c N · 1 m/s
+  EXPECT_NEAR(ch[kTorque], -mu_n * p.radius_m, kHandRel * mu_n * p.radius_m);
+}
+
+TEST(BandFriction, SpinningBandInContactIsBrakedAndPushedSideways) {
+  BandContactParams p = FrontBand();
+  p.friction_axial = 0.1;
+  p.friction_circumferential = 0.2;
+  p.seat_force_n = 1e3;
+  p.slip_velocity_m_s = 0.01;
+  const BandContact band(p, StraightBore());
+  // Spin 100 rad/s: the contact point r ŷ moves at ω x̂ × r ŷ = ω r ẑ, so the wall's friction
+  // is µ_c N along −z (a net transverse force, tangential) and its torque is −µ_c N r about x.
+  // The seat force is a uniform ring: torque −µ_c N_seat r, no transverse force.
+  const NodeKinematics<double> x =
+      At(Vec3<double>(1.0, kTouchingOffset, 0), Vec3<double>::Zero(), Quat<double>(1, 0, 0, 0), Vec3<double>(100, 0, 0));
+  const NodeWrench<double> w = Eval(band, x);
+  const double mu = 0.2, r = p.radius_m;
+  EXPECT_NEAR(w.f_G(2), -mu * kTouchingPush, kHandRel * mu * kTouchingPush);
+  EXPECT_NEAR(w.f_G(0), 0.0, 1e-12);
+  const double torque = -mu * (kTouchingPush + 1e3) * r;
+  EXPECT_NEAR(w.m_L(0), torque, kHandRel * std::abs(torque));
+  EXPECT_NEAR(BandChannels(band, x)[kTorque], torque, kHandRel * std::abs(torque));
+  // Spinning the other way reverses both.
+  const NodeWrench<double> back =
+      Eval(band, At(Vec3<double>(1.0, kTouchingOffset, 0), Vec3<double>::Zero(), Quat<double>(1, 0, 0, 0),
+                    Vec3<double>(-100, 0, 0)));
+  EXPECT_NEAR(back.f_G(2), mu * kTouchingPush, kHandRel * mu * kTouchingPush);
+  EXPECT_NEAR(back.m_L(0), -torque, kHandRel * std::abs(torque));
+}
+
+TEST(BandFriction, AxialFrictionActsAtTheWallWithItsMomentAboutTheNode) {
+  BandContactParams p = FrontBand();
+  p.friction_axial = 0.1;
+  p.slip_velocity_m_s = 0.01;
+  // The band centre a = (0.05, 0.25 mm, 0) from the node (a rigid lever), touching on +y.
+  p.point.offset_L = Vec3<double>(0.05, kTouchingOffset, 0);
+  const BandContact band(p, StraightBore());
+  const NodeWrench<double> w = Eval(band, At(Vec3<double>(1.0, 0, 0), Vec3<double>(100, 0, 0)));
+  // Axial friction −µ_a N x̂ at the wall point a + r ŷ, normal −N ŷ through the band centre:
+  // m_z = (a × (−N ŷ))_z + ((a + r ŷ) × (−µ_a N x̂))_z = −a_x N + (a_y + r) µ_a N.
+  const double n = kTouchingPush, mu_n = 0.1 * n;
+  EXPECT_NEAR(w.f_G(0), -mu_n, kHandRel * mu_n);
+  const double m_z = -0.05 * n + (kTouchingOffset + p.radius_m) * mu_n;
+  EXPECT_NEAR(w.m_L(2), m_z, kHandRel * n * 0.05);
+  EXPECT_NEAR(w.m_L(0), 0.0, 1e-12);
+  EXPECT_NEAR(w.m_L(1), 0.0, 1e-12);
+}
+
+TEST(BandFriction, TwoSurfacesOfASlippingBandEachSaturate) {
+  // A slipping band in a rifled bore: the band slides axially on the bore while the shot
+  // turns inside it, so each slip has its own law: −µ_a N and −µ_c N r, not split by ŝ.
+  BandContactParams p = FrontBand();
+  p.friction_axial = 0.1;
+  p.friction_circumferential = 0.2;
+  p.seat_force_n = 1e4;
+  p.slip_velocity_m_s = 0.01;
+  p.grooves_turn = true;
+  p.twist.k_origin_rad_m = p.twist.k_muzzle_rad_m = 0.5;  // grooves at 0.5 · 100 = 50 rad/s
+  p.twist.muzzle_x_m = 5.0;
+  const BandContact band(p, StraightBore());
   const NodeWrench<double> w =
       Eval(band, At(Vec3<double>(1.0, 0, 0), Vec3<double>(100, 0, 0), Quat<double>(1, 0, 0, 0), Vec3<double>(100, 0, 0)));
   EXPECT_NEAR(w.f_G(0), -0.1 * 1e4, 1e-9);
