@@ -415,3 +415,116 @@ TEST(BandContact, SlippingBandTorqueActsAgainstTheGrooveRate) {
 
 }  // namespace
 }  // namespace shotdyn
+
+namespace shotdyn {
+namespace {
+
+/// A band on an element (nodes 0, 1 at 0.1 m apart, ξ = 0.37), every friction term active.
+BandContactParams FrictionBandOnAnElement(double clearance_m) {
+  BandContactParams p = FrontBand();
+  p.clearance_m = clearance_m;
+  p.damping_n_s_m = 1e3;
+  p.friction_axial = 0.1;
+  p.friction_circumferential = 0.15;
+  p.seat_force_n = 2e3;
+  p.slip_velocity_m_s = 1.0;
+  p.smoothing_m = 2e-5;
+  p.point = {{0, 1}, 0.37, true, Vec3<double>(0, 2e-5, -1e-5)};
+  return p;
+}
+
+/// Two nodes of an element near x0, off the axis by ~offset_m, moving at ~speed_m_s with
+/// spin ~spin_rad_s: offsets straddle contact, speeds reach into the friction's regularised
+/// range when small.
+std::vector<NodeKinematics<double>> RandomElement(std::mt19937& rng, double offset_m, double speed_m_s,
+                                                  double spin_rad_s) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<NodeKinematics<double>> x;
+  const double a = 3.0 * u(rng);
+  for (int k = 0; k < 2; ++k) {
+    const double r = offset_m * (1.0 + 0.3 * u(rng));
+    x.push_back(At(Vec3<double>(2.5 + 0.1 * k, r * std::cos(a) + 1e-5 * u(rng), r * std::sin(a) + 1e-5 * u(rng)),
+                   Vec3<double>(speed_m_s * (1 + 0.5 * u(rng)), speed_m_s * 0.01 * u(rng) + u(rng), u(rng)),
+                   QuatFromRotationVector(Vec3<double>(3 * u(rng), 2e-3 * u(rng), 2e-3 * u(rng))),
+                   Vec3<double>(spin_rad_s * u(rng), 2 * u(rng), 2 * u(rng))));
+  }
+  return x;
+}
+
+double Power(std::span<const NodeKinematics<double>> x, std::span<const NodeWrench<double>> w) {
+  double p = 0.0;
+  for (size_t k = 0; k < x.size(); ++k) p += w[k].f_G.dot(x[k].v_GN_G) + w[k].m_L.dot(x[k].w_GN_L);
+  return p;
+}
+
+TEST(BandFriction, OnlyDissipatesAndItsPowerIsTheChannels) {
+  // Against a bore at rest, friction's power over the nodes, Σ f·v + m·ω of the band's
+  // wrench minus the same band's without friction, is f·s ≤ 0. Clearance and interference
+  // bands, fast and slow slip, spinning and not.
+  std::mt19937 rng(13);
+  const auto bore = StraightBore();
+  int touching = 0;
+  for (double clearance : {1e-4, -1e-4})
+    for (auto [speed, spin] : {std::pair{300.0, 500.0}, std::pair{0.5, 20.0}, std::pair{0.0, 0.0}})
+      for (int trial = 0; trial < 20; ++trial) {
+        const BandContactParams p = FrictionBandOnAnElement(clearance);
+        BandContactParams frictionless = p;
+        frictionless.friction_axial = frictionless.friction_circumferential = 0.0;
+        const BandContact band(p, bore), bare(frictionless, bore);
+        const auto x = RandomElement(rng, 1e-4, speed, spin);
+        std::vector<NodeWrench<double>> w(2), w0(2);
+        static_cast<const Load&>(band).Evaluate(0.0, x, w);
+        static_cast<const Load&>(bare).Evaluate(0.0, x, w0);
+        for (size_t k = 0; k < 2; ++k) {
+          w[k].f_G -= w0[k].f_G;
+          w[k].m_L -= w0[k].m_L;
+        }
+        const double power = Power(x, w);
+        std::array<double, 5> ch{};
+        band.Channels(0.0, x, ch);
+        // Round-off: the friction force (≤ µ N ~ 1e3 N) times node speeds (≤ 500 m/s, and
+        // ω r ≈ 30 m/s) is ~1e6 W; 1e-9 of that is far below any real power.
+        const double scale = 1e-9 * (ch[kFrictionForce] + 1.0) * (speed + spin * p.radius_m + 1.0);
+        EXPECT_LE(power, scale) << clearance << " " << speed << " " << trial;
+        EXPECT_NEAR(power, ch[kFrictionPower], scale) << clearance << " " << speed << " " << trial;
+        if (ch[kNormal] > 100.0 && speed > 0) {
+          ++touching;
+          EXPECT_LT(power, 0.0);
+        }
+      }
+  EXPECT_GT(touching, 20);  // the random offsets do reach contact
+}
+
+TEST(BandFriction, ExactJacobianOnAnElementAtRandomStates) {
+  // One surface (smooth bore) and two (slipping band), clearance and interference, on a bent
+  // bore that moves, at fast and slow slip: the point term's lever, slip and split N_p / N_r.
+  std::mt19937 rng(17);
+  BoreSpec bent;
+  bent.present = true;
+  bent.radius_m = 0.06;
+  bent.muzzle_x_m = 5.0;
+  bent.profile_x_m = {0.0, 2.0, 5.0};
+  bent.profile_y_m = {0.0, 1e-4, -5e-5};
+  bent.profile_z_m = {0.0, -2e-5, 3e-5};
+  bent.motion_t_s = {0.0, 1.0};
+  bent.motion_y_m = {0.0, 1e-3};
+  bent.motion_z_m = {0.0, -1e-3};
+  bent.motion_pitch_rad = {0.0, 1e-4};
+  bent.motion_yaw_rad = {0.0, 2e-4};
+  const auto bore = std::make_shared<RigidBore>(bent);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (bool slipping : {false, true})
+    for (double clearance : {1e-4, -1e-4})
+      for (auto [speed, spin] : {std::pair{300.0, 500.0}, std::pair{0.5, 5.0}})
+        for (int trial = 0; trial < 5; ++trial) {
+          BandContactParams p = FrictionBandOnAnElement(clearance);
+          p.grooves_turn = slipping;
+          p.twist.k_origin_rad_m = p.twist.k_muzzle_rad_m = 1.5;
+          p.twist.muzzle_x_m = 5.0;
+          const BandContact band(p, bore);
+          ExpectExactJacobian(band, RandomElement(rng, 1e-4, speed, spin), 0.3 + 0.2 * u(rng));
+        }
+}
+
+}  // namespace
+}  // namespace shotdyn
