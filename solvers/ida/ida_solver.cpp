@@ -10,7 +10,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <stdexcept>
+#include <utility>
 #include <exception>
+#include <fstream>
 #include <vector>
 
 #include "solvers/common/solver_support.h"
@@ -236,6 +241,100 @@ std::string LikelyCause(int flag, void* ida, const DaeSystem& system, const sund
   }
 }
 
+/// Opt-in diagnostic of what limits IDA's step (issue 17): with the environment variable
+/// SHOTDYN_IDA_ERROR_LOG=FILE, IDA is stepped one internal step at a time and after every
+/// accepted step the SHOTDYN_IDA_ERROR_TOP (default 5) differential components with the
+/// largest weighted local error estimate |e_i w_i| are appended to FILE as CSV rows
+/// (step, t_s, h_s, order, rank, component, weighted_error, y). IDA's error test accepts a
+/// step when the WRMS norm of these, sqrt(mean (e_i w_i)^2), is at most 1, so the top
+/// components are what forces the step down. Outputs are then interpolated (IDAGetDky),
+/// which IDA_NORMAL does too: the solution is the same, only slower to reach.
+class ErrorLog {
+ public:
+  static std::unique_ptr<ErrorLog> FromEnvironment(const DaeSystem& system) {
+    const char* path = std::getenv("SHOTDYN_IDA_ERROR_LOG");
+    if (path == nullptr || *path == '\0') return nullptr;
+    const char* top = std::getenv("SHOTDYN_IDA_ERROR_TOP");
+    auto log = std::make_unique<ErrorLog>(system, path, top != nullptr ? std::max(1, std::atoi(top)) : 5);
+    if (!log->out_) throw std::runtime_error(std::string("SHOTDYN_IDA_ERROR_LOG: cannot write ") + path);
+    return log;
+  }
+  ErrorLog(const DaeSystem& system, const char* path, int top) : system_(system), out_(path), top_(top) {
+    out_ << "step,t_s,h_s,order,rank,component,weighted_error,y,wrms\n";
+  }
+  void Record(void* ida, const sundials::Context& context, N_Vector y) {
+    const auto n = static_cast<sunindextype>(system_.Size());
+    if (!weights_) {
+      weights_ = sundials::MakeSerialVector(n, context);
+      errors_ = sundials::MakeSerialVector(n, context);
+    }
+    if (IDAGetErrWeights(ida, weights_.Get()) < 0 || IDAGetEstLocalErrors(ida, errors_.Get()) < 0) return;
+    const auto w = ConstView(weights_.Get(), static_cast<size_t>(n));
+    const auto e = ConstView(errors_.Get(), static_cast<size_t>(n));
+    const auto yv = ConstView(y, static_cast<size_t>(n));
+    ranked_.clear();
+    double sum = 0.0;
+    int counted = 0;
+    for (size_t i = 0; i < w.size(); ++i) {
+      if (system_.IsAlgebraic(static_cast<int>(i))) continue;  // suppressed from the error test
+      const double value = std::abs(e[i] * w[i]);
+      sum += value * value;
+      ++counted;
+      ranked_.emplace_back(value, static_cast<int>(i));
+    }
+    const auto k = std::min<size_t>(static_cast<size_t>(top_), ranked_.size());
+    std::partial_sort(ranked_.begin(), ranked_.begin() + static_cast<std::ptrdiff_t>(k), ranked_.end(),
+                      [](const auto& a, const auto& b) { return a.first > b.first; });
+    long steps = 0;
+    int order = 0;
+    double t = 0.0;
+    double h = 0.0;
+    IDAGetNumSteps(ida, &steps);
+    IDAGetLastOrder(ida, &order);
+    IDAGetCurrentTime(ida, &t);
+    IDAGetLastStep(ida, &h);
+    const double wrms = counted > 0 ? std::sqrt(sum / counted) : 0.0;
+    for (size_t r = 0; r < k; ++r) {
+      const int i = ranked_[r].second;
+      out_ << steps << ',' << FormatDouble(t) << ',' << FormatDouble(h) << ',' << order << ',' << r << ','
+           << ComponentLabel(system_, i) << ',' << FormatDouble(ranked_[r].first) << ','
+           << FormatDouble(yv[static_cast<size_t>(i)]) << ',' << FormatDouble(wrms) << '\n';
+    }
+  }
+
+ private:
+  const DaeSystem& system_;
+  std::ofstream out_;
+  int top_;
+  sundials::Vector weights_;
+  sundials::Vector errors_;
+  std::vector<std::pair<double, int>> ranked_;
+};
+
+/// IDASolve to t_out one internal step at a time, logging each, then the output by
+/// interpolation; returns IDASolve's flag (IDA_SUCCESS / IDA_TSTOP_RETURN or a failure).
+int SolveLogged(void* ida, double t_out, sunrealtype& t_returned, N_Vector y, N_Vector yp, long max_steps,
+                ErrorLog& log, const sundials::Context& context) {
+  long start = 0;
+  IDAGetNumSteps(ida, &start);
+  int flag = IDA_SUCCESS;
+  while (t_returned < t_out) {
+    long steps = 0;
+    IDAGetNumSteps(ida, &steps);
+    if (steps - start >= max_steps) return IDA_TOO_MUCH_WORK;
+    flag = IDASolve(ida, t_out, &t_returned, y, yp, IDA_ONE_STEP);
+    if (flag < 0) return flag;
+    log.Record(ida, context, y);
+    if (flag == IDA_TSTOP_RETURN) break;
+  }
+  if (t_returned > t_out) {
+    if (const int dky = IDAGetDky(ida, t_out, 0, y); dky < 0) return dky;
+    if (const int dky = IDAGetDky(ida, t_out, 1, yp); dky < 0) return dky;
+    t_returned = t_out;
+  }
+  return flag;
+}
+
 }  // namespace
 
 IdaSolver::IdaSolver(IdaLinearSolverKind kind, const SolverOptions& options)
@@ -280,6 +379,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   timed_linear_solver::Timings linear_timings;  // factorisation and solve times of linear_solver
   sundials::LinearSolver timed_solver;  // wraps linear_solver; released before it
   IdaMemory ida;
+  const std::unique_ptr<ErrorLog> error_log = ErrorLog::FromEnvironment(system);
 
   const auto StopMessage = [&](TerminationReason reason, double t) {
     return (reason == TerminationReason::kWallClockLimit
@@ -382,7 +482,8 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     IDASetMaxNumSteps(ida.Get(), remaining);
 
     sunrealtype t_returned = summary.t_reached_s;
-    const int flag = IDASolve(ida.Get(), t_out, &t_returned, y.Get(), yp.Get(), IDA_NORMAL);
+    const int flag = error_log ? SolveLogged(ida.Get(), t_out, t_returned, y.Get(), yp.Get(), remaining, *error_log, context)
+                               : IDASolve(ida.Get(), t_out, &t_returned, y.Get(), yp.Get(), IDA_NORMAL);
     summary.t_reached_s = t_returned;
     if (flag < 0 && data.stop != TerminationReason::kSuccess) return finish(data.stop, StopMessage(data.stop, t_returned));
     if (flag < 0) {
