@@ -5,6 +5,11 @@
 #   bench/run_solver_benchmarks.sh [BUILD_DIR] [OUT]
 #
 #   OUT/whirl/   work-precision (50 elements) and scaling (50-3200 elements) of the whirl rod
+#   OUT/fired/   issue 17's side-by-side of the default round at 160 + 48 elements through the
+#                CLI (bench/fired_round_precision.py): ida-klu rtol 1e-4..1e-7 and genalpha
+#                h = 4, 2, 1 us against ida-klu rtol 1e-9
+#   OUT/whirl_driven/  the driven whirl rod at 0.5 f1 to 0.2 s, 200 and 1600 elements, against
+#                the exact first-mode orbit (bench/whirl_driven_rms.py)
 #   OUT/inbore/  the same for the default in-bore round (cases/apfsds_120mm.toml) to 5.6 ms,
 #                just past shot exit: work-precision at the default 40-element penetrator,
 #                scaling with the penetrator refined from 50 to 3200 elements, and explicit
@@ -17,8 +22,10 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${1:-$ROOT/build/release}"
 OUT="${2:-$ROOT/out/bench}"
 CASE="$ROOT/cases/apfsds_120mm.toml"
-cmake --build "$BUILD" --target work_precision scaling element_kernels_bench >&2
+cmake --build "$BUILD" --target work_precision scaling element_kernels_bench shotdyn >&2
 mkdir -p "$OUT/whirl" "$OUT/inbore"
+python3 "$ROOT/bench/fired_round_precision.py" --build "$BUILD" --out "$OUT/fired"
+python3 "$ROOT/bench/whirl_driven_rms.py" --build "$BUILD" --out "$OUT/whirl_driven" --elements 200,1600 --rtol 1e-5
 "$BUILD/bench/work_precision" --out "$OUT/whirl" --t-end 0.01
 "$BUILD/bench/scaling" --out "$OUT/whirl" --t-end 0.01 --solvers ida-klu,ida-dense,arkode-dopri5,genalpha
 "$BUILD/bench/work_precision" --out "$OUT/inbore" --case "$CASE" --t-end 5.6e-3 --elements 40

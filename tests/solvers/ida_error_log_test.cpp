@@ -29,7 +29,7 @@ SolverOptions Tolerances() {
   return options;
 }
 
-SolverSummary Run(Trajectory& trajectory) {
+SolverSummary RunBank(Trajectory& trajectory) {
   const OscillatorBank bank({2.0 * std::numbers::pi, 3.0, 10.0}, 0.05, {1.0, 0.5, -0.2}, {0.0, 1.0, 0.3});
   auto solver = CreateSolver("ida-klu", Tolerances());
   return Integrate(*solver, bank, OutputTimes(0.0, 2.0, 40), trajectory);
@@ -37,14 +37,14 @@ SolverSummary Run(Trajectory& trajectory) {
 
 TEST(IdaErrorLogTest, LoggingLeavesTheSolutionAndRecordsEveryStep) {
   Trajectory plain;
-  const SolverSummary plain_summary = Run(plain);
+  const SolverSummary plain_summary = RunBank(plain);
   ASSERT_TRUE(plain_summary.Succeeded()) << plain_summary.message;
 
   const std::filesystem::path path = std::filesystem::temp_directory_path() / "shotdyn_ida_error_log_test.csv";
   ::setenv("SHOTDYN_IDA_ERROR_LOG", path.c_str(), 1);
   ::setenv("SHOTDYN_IDA_ERROR_TOP", "2", 1);
   Trajectory logged;
-  const SolverSummary logged_summary = Run(logged);
+  const SolverSummary logged_summary = RunBank(logged);
   ::unsetenv("SHOTDYN_IDA_ERROR_LOG");
   ::unsetenv("SHOTDYN_IDA_ERROR_TOP");
   ASSERT_TRUE(logged_summary.Succeeded()) << logged_summary.message;
