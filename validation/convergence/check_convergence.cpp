@@ -3,8 +3,8 @@
 // The round is cases/apfsds_120mm.toml, the built-in default (compiled into shotdyn from
 // that file). It is run at its own mesh (320 penetrator + 96 sabot elements, rtol 1e-7) and at
 // a half and a quarter of it (quick, ctest: 80+24, 160+48, 320+96) and also at twice it (full:
-// up to 640+192), every part refined together, and once more at the finest mesh with rtol and
-// every atol / 100 (the time-integration error).
+// up to 640+192), every part refined together, and once more at the shipped mesh with rtol
+// and every atol / 100 (its time-integration error).
 // Each run integrates to shot exit exactly as `shotdyn run` does (the library's Recorder,
 // outputs every output.interval, launch values interpolated to the exit instant).
 //
@@ -123,7 +123,10 @@ int main(int argc, char** argv) {
   for (int k = 0; k < levels; ++k)
     for (const PartSpec& p : base.parts)
       runs[static_cast<size_t>(k)].elements.push_back(std::max(1, (p.elements << k) / 4));
-  runs.back().elements = runs[static_cast<size_t>(levels - 1)].elements;
+  // The tolerance run is at the shipped mesh (level 2: the finest in quick mode), whose
+  // tolerance error the issue asks to be below its discretisation error.
+  const int shipped = 2;
+  runs.back().elements = runs[static_cast<size_t>(shipped)].elements;
   runs.back().tolerance = true;
   std::vector<std::function<void()>> jobs;
   for (size_t i = runs.size(); i-- > 0;) jobs.push_back([&, i] { Fire(base, runs[i]); });  // costliest first
@@ -162,7 +165,8 @@ int main(int argc, char** argv) {
       h.push_back(std::ldexp(1.0, -k));  // every count doubles exactly: h = 2^-k of the default mesh's
     }
     const double scale = LaunchParameterScale(q, finest.at_exit).value;
-    const double tol_error = std::abs(tol.at_exit.at(q) - fine_first[0]);
+    const double f_shipped = runs[static_cast<size_t>(shipped)].at_exit.at(q);
+    const double tol_error = std::abs(tol.at_exit.at(q) - f_shipped);
     GridConvergenceOptions go;
     go.scale = scale;
     // Mesh differences below the time-integration error, or below kLaunchNoiseFraction of the
@@ -172,7 +176,10 @@ int main(int argc, char** argv) {
     const TripleConvergence& t = triples.front();
     const bool monotone = t.kind == ConvergenceKind::kMonotone;
     const bool converged = t.kind == ConvergenceKind::kConverged;
-    const double disc = monotone ? std::abs(fine_first[0] - t.richardson) : std::abs(t.e21);
+    // The shipped mesh's discretisation error: from the Richardson value when the finest triple
+    // converges monotonically, else its difference from the finest mesh (or the finest pair's).
+    const double disc = monotone ? std::abs(f_shipped - t.richardson)
+                                 : (shipped == levels - 1 ? std::abs(t.e21) : std::abs(f_shipped - fine_first[0]));
     std::printf("%-24s", q.c_str());
     for (int k = 0; k < levels; ++k) std::printf(" %13.6g", fine_first[static_cast<size_t>(levels - 1 - k)]);
     std::printf(" %13.6g %9s %6.2f %13.6g %8.3g %10.3g %10.3g\n", tol.at_exit.at(q), ToString(t.kind), t.order,
@@ -191,7 +198,7 @@ int main(int argc, char** argv) {
         std::snprintf(buf, sizeof buf, "p = %.3g, expected 1.5-4 (element O(h^2))", t.order);
         report.CheckTrue(q + ": observed order consistent with the element's", order_ok, buf);
       }
-      report.CheckLess(q + ": tolerance error / discretisation error at " + Mesh(finest.elements), tol_error / disc, 1.0,
+      report.CheckLess(q + ": tolerance error / discretisation error at " + Mesh(tol.elements), tol_error / disc, 1.0,
                        "");
     }
     char line[400];
