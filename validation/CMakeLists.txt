@@ -2,7 +2,7 @@
 # reference (analytic or the paper) that prints PASS/FAIL, and a plot script.
 #   ctest -L validation            quick sizes (part of the test suite)
 #   validation/run_all.sh BUILD    full sizes, with plots (see README)
-add_library(shotdyn_validation_harness STATIC common/harness.cpp)
+add_library(shotdyn_validation_harness STATIC common/harness.cpp common/rigid_flexible.cpp)
 target_link_libraries(shotdyn_validation_harness PUBLIC shotdyn::models shotdyn::solvers PRIVATE shotdyn_warnings)
 target_compile_definitions(shotdyn_validation_harness PRIVATE SHOTDYN_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -29,6 +29,7 @@ shotdyn_validation(column)
 shotdyn_validation(conservation)
 shotdyn_validation(gyro)
 shotdyn_validation(rigid_flexible)
+shotdyn_validation(rigid_flexible_spin)
 shotdyn_validation(precession)
 shotdyn_validation(convergence)
 # Not yet passing (issue 11, docs/firing.md §9): on its quick levels 80 / 160 / 320 the launch

@@ -250,6 +250,10 @@ struct RunSpec {
   /// to the body) are then ignored. The paper's rigid-versus-flexible comparison.
   enum class ShotModel { kFlexible, kRigid };
   ShotModel shot_model = ShotModel::kFlexible;
+  /// TEST ONLY, never read from a case file: factor on each node's gyroscopic term ω × I ω
+  /// (and its Jacobian). 1 is the physics; 0 (removed) or −1 (sign-flipped) lets a validation
+  /// show that its check can see wrong gyroscopics (validation/rigid_flexible_spin).
+  double test_only_gyroscopic_factor = 1.0;
 };
 
 /// `[[user_load]]`: a load implemented in C++ by the user and registered by name with

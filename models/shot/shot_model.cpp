@@ -109,6 +109,7 @@ struct ShotModel::Impl {
   std::vector<double> mass;
   std::vector<Vec3<double>> inertia;
   std::vector<double> c_lin, c_ang;  // nodal damping per unit mass / inertia [1/s]
+  double gyro_factor = 1.0;  // RunSpec::test_only_gyroscopic_factor (1 = physics)
   std::vector<Pin> pins;
   std::vector<Drive> drives;
   std::vector<LoadSlot> loads;
@@ -232,6 +233,7 @@ double ShotModel::TotalMass_kg() const {
 
 ShotModel::ShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loads) : impl_(std::make_unique<Impl>()), initial_(spec.initial) {
   Impl& im = *impl_;
+  im.gyro_factor = spec.run.test_only_gyroscopic_factor;
   if (spec.run.shot_model == RunSpec::ShotModel::kRigid) {
     std::vector<PartMesh> flexible;
     for (const PartSpec& ps : spec.parts) {
@@ -569,8 +571,9 @@ EvalStatus ShotModel::DoResidual(double t, std::span<const double> y, std::span<
     const Vec3<double> rp = pd - v;
     const Vec3<double> rv = m * vd + im.c_lin[un] * m * v;
     const Quat<double> rq = qd - 0.5 * QuatRateMatrix<double>(q) * w - kQuatNormGain * (1.0 - q.squaredNorm()) * q;
-    // Euler's equations in local principal axes (eq. 5): I ω' + ω × I ω (+ nodal damping).
-    const Vec3<double> rw = inertia.cwiseProduct(wd) + w.cross(jw) + im.c_ang[un] * jw;
+    // Euler's equations in local principal axes (eq. 5): I ω' + ω × I ω (+ nodal damping);
+    // gyro_factor is 1 except in a test-only variant.
+    const Vec3<double> rw = inertia.cwiseProduct(wd) + im.gyro_factor * w.cross(jw) + im.c_ang[un] * jw;
     for (int k = 0; k < 3; ++k) {
       rn[off::kPosition + k] = rp(k);
       rn[off::kVelocity + k] = rv(k);
@@ -664,7 +667,8 @@ EvalStatus ShotModel::DoJacobian(double t, std::span<const double> y, std::span<
     }
     // ∂(ω × Iω)/∂ω = [ω]× I − [Iω]×.
     const Mat3<double> i_mat = inertia.asDiagonal();
-    const Mat3<double> dww = (cj + im.c_ang[un]) * i_mat + Skew<double>(w) * i_mat - Skew<double>(Vec3<double>(inertia.cwiseProduct(w)));
+    const Mat3<double> dww = (cj + im.c_ang[un]) * i_mat +
+                             im.gyro_factor * (Skew<double>(w) * i_mat - Skew<double>(Vec3<double>(inertia.cwiseProduct(w))));
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) at(s.ww(i, j)) += dww(i, j);
   }

@@ -17,87 +17,13 @@
 // Writes history_<name>.csv (launch parameters against time) and factors.csv.
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <map>
-#include <mutex>
 
-#include "models/output/launch_parameters.h"
 #include "validation/common/harness.h"
+#include "validation/common/rigid_flexible.h"
 
 using namespace shotdyn;
 using namespace shotdyn::validation;
-
-namespace {
-
-struct Run {
-  std::string name;
-  double factor = 1.0;  // 0 = rigid
-  std::vector<std::vector<double>> rows;  // launch values per output
-  std::vector<std::string> columns;
-  double exit_t_s = 0.0, exit_velocity_m_s = 0.0;
-  long steps = 0;
-  double wall_s = 0.0;
-  bool ok = false;
-};
-
-CaseSpec Variant(CaseSpec c, double factor) {
-  if (factor == 0.0) {
-    c.run.shot_model = RunSpec::ShotModel::kRigid;
-    return c;
-  }
-  for (PartSpec& p : c.parts) {
-    p.material.youngs_modulus_pa *= factor;
-    p.material.shear_modulus_pa *= factor;
-  }
-  for (InterfaceSpec& i : c.interfaces) {
-    i.radial_stiffness *= factor;
-    i.axial_stiffness *= factor;
-    i.torsional_stiffness *= factor;
-  }
-  return c;
-}
-
-void RunOne(const CaseSpec& base, Run& run, double interval_s) {
-  const CaseSpec c = Variant(base, run.factor);
-  const ShotModel model(c);
-  const LaunchParameters launch(model);
-  run.columns = launch.Columns();
-  const double muzzle = model.GetBore()->MuzzleX_m();
-  bool exited = false;
-  const SolverSummary s = Simulate(c, model, interval_s, [&](double t, std::span<const double> y) {
-    if (exited) return;
-    const LaunchState ls = launch.Compute(t, y, {});
-    run.rows.push_back(launch.Values(ls));
-    if (ls.base_x_m >= muzzle) {
-      exited = true;
-      run.exit_t_s = t;
-      run.exit_velocity_m_s = ls.axial_velocity_m_s;
-    }
-  });
-  run.steps = s.steps;
-  run.wall_s = s.wall_time_s;
-  run.ok = s.Succeeded() && exited;
-}
-
-size_t Column(const Run& r, const std::string& name) {
-  return static_cast<size_t>(std::find(r.columns.begin(), r.columns.end(), name) - r.columns.begin());
-}
-
-/// max_t |a(t) − b(t)| / max_t |a(t)| over the reference run's outputs up to its exit, with b
-/// interpolated linearly onto a's times (both share one output grid, so this is exact).
-double Departure(const Run& ref, const Run& other, const std::string& quantity) {
-  const size_t ca = Column(ref, quantity), cb = Column(other, quantity);
-  double peak = 0.0, worst = 0.0;
-  for (size_t i = 0; i < ref.rows.size() && i < other.rows.size(); ++i) {
-    if (ref.rows[i][0] > ref.exit_t_s) break;
-    peak = std::max(peak, std::abs(ref.rows[i][ca]));
-    worst = std::max(worst, std::abs(ref.rows[i][ca] - other.rows[i][cb]));
-  }
-  return peak > 0 ? worst / peak : 0.0;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   const CheckArgs args = ParseArgs(argc, argv);
@@ -105,33 +31,22 @@ int main(int argc, char** argv) {
   const double interval_s = 1e-5;  // 500 samples over the ~5 ms in bore
   const std::vector<double> factors =
       args.quick ? std::vector<double>{0.0, 1.0, 10.0, 100.0} : std::vector<double>{0.0, 1, 2, 5, 10, 20, 50, 100};
-  std::vector<Run> runs(factors.size());
-  std::vector<std::function<void()>> jobs;
-  for (size_t i = 0; i < factors.size(); ++i) {
-    runs[i].factor = factors[i];
-    char name[32];
-    std::snprintf(name, sizeof name, factors[i] == 0 ? "rigid" : "E_x%g", factors[i]);
-    runs[i].name = name;
-    jobs.push_back([&, i] { RunOne(base, runs[i], interval_s); });
-  }
-  RunParallel(std::move(jobs));
+  std::vector<FiredRun> runs;
+  for (double f : factors) runs.push_back(PlannedRun(base, f));
+  FireAll(runs, interval_s);
 
   Report report("V2 rigid vs flexible shot");
-  for (const Run& r : runs) {
-    report.CheckTrue(r.name + " runs to shot exit", r.ok, r.name);
-    std::printf("  %-8s exit t = %.4f ms, v = %.2f m/s, %ld steps, %.2f s wall\n", r.name.c_str(), 1e3 * r.exit_t_s,
-                r.exit_velocity_m_s, r.steps, r.wall_s);
-    WriteCsv(args.out_dir + "/history_" + r.name + ".csv", r.columns, r.rows);
-  }
-  const Run& rigid = runs[0];
-  auto by_factor = [&](double f) -> const Run& {
-    for (const Run& r : runs)
+  for (const FiredRun& r : runs) report.CheckTrue(r.name + " runs to shot exit", r.ok, r.name);
+  WriteHistories(args.out_dir, runs);
+  const FiredRun& rigid = runs[0];
+  auto by_factor = [&](double f) -> const FiredRun& {
+    for (const FiredRun& r : runs)
       if (r.factor == f) return r;
     return runs[0];
   };
   const std::vector<std::string> quantities = {"pitch_rad", "yaw_rad", "bounce_velocity_y_m_s", "bounce_velocity_z_m_s"};
   std::vector<std::vector<double>> table;
-  for (const Run& r : runs) {
+  for (const FiredRun& r : runs) {
     if (r.factor == 0.0) continue;
     std::vector<double> row{r.factor};
     for (const auto& q : quantities) row.push_back(Departure(rigid, r, q));
@@ -143,15 +58,15 @@ int main(int argc, char** argv) {
   if (!rigid.ok) return report.Finish();
 
   // 1. E x 100 against the rigid shot: 2 % of each history's peak (the limit).
-  const Run& stiff = by_factor(100.0);
+  const FiredRun& stiff = by_factor(100.0);
   for (const auto& q : quantities) report.CheckLess("E x100 departure from rigid, " + q, Departure(rigid, stiff, q), 0.02, "of peak");
   // 2. The real shot visibly differs: more than 10 % of the peak in at least one history.
-  const Run& real = by_factor(1.0);
+  const FiredRun& real = by_factor(1.0);
   double real_worst = 0.0;
   for (const auto& q : quantities) real_worst = std::max(real_worst, Departure(rigid, real, q));
   report.CheckAtLeast("real-E departure from rigid (largest of the four)", real_worst, 0.10, "of peak");
   // 3. Convergence with the modulus factor (largest departure of the four histories).
-  auto worst_of = [&](const Run& r) {
+  auto worst_of = [&](const FiredRun& r) {
     double w = 0.0;
     for (const auto& q : quantities) w = std::max(w, Departure(rigid, r, q));
     return w;
