@@ -61,6 +61,7 @@ struct JacobianCase {
   PinSpec::Method method;
   bool drive;
   bool damping;
+  double gyro_factor = 1.0;  // RunSpec::test_only_gyroscopic_factor: the variant keeps an exact Jacobian
 };
 
 class AssembledJacobian : public ::testing::TestWithParam<JacobianCase> {};
@@ -80,6 +81,7 @@ TEST_P(AssembledJacobian, MatchesFiniteDifferences) {
     c.parts[0].damping = {3.0, 2.0, 1e-4};
   }
   c.initial.spin_rate_rad_s = 1000.0;  // large enough that gyroscopic entries (I ω ~ 1e-3) stand out
+  c.run.test_only_gyroscopic_factor = jc.gyro_factor;
   const ShotModel m(c);
   std::vector<double> y(static_cast<size_t>(m.Size())), yp(y.size());
   m.InitialState(0.0, y, yp);
@@ -146,7 +148,8 @@ INSTANTIATE_TEST_SUITE_P(Supports, AssembledJacobian,
                          ::testing::Values(JacobianCase{"constraint", PinSpec::Method::kConstraint, false, false},
                                            JacobianCase{"penalty", PinSpec::Method::kPenalty, false, false},
                                            JacobianCase{"drive", PinSpec::Method::kConstraint, true, false},
-                                           JacobianCase{"damped", PinSpec::Method::kPenalty, true, true}),
+                                           JacobianCase{"damped", PinSpec::Method::kPenalty, true, true},
+                                           JacobianCase{"gyro_flipped_test_only", PinSpec::Method::kPenalty, false, false, -1.0}),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(ShotModel, InvariantsOfRigidSpin) {
