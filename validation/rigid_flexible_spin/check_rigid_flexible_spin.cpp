@@ -22,12 +22,17 @@
 //     are well below that), and p > 2π · 500 rad/s (hundreds of rev/s);
 //  2. E x 100 reproduces the rigid shot's pitch, yaw, pitch and yaw rates (H/I) and bounce
 //     velocities (y, z) within 2 % of each history's peak over the in-bore time (the issue);
-//  3. the departure shrinks with the modulus factor (x1 > x100);
+//  3. the largest departure falls with every rise of the modulus factor (1, 100 quick;
+//     1, 2, 5, 10, 20, 50, 100 full);
 //  4. sensitivity: the E x 100 shot with its nodal gyroscopic term sign-flipped, or removed
 //     (RunSpec::test_only_gyroscopic_factor = -1, 0; the rigid shot kept correct), departs
 //     from the rigid shot by at least 10 (flipped) and 5 (removed) times the 2 % limit in its
 //     largest history;
 //  5. the same muzzle velocity within 0.5 % (axial motion is rigid to within band friction).
+// Measured (full; quick gives the same rows for E x 1, x 100 and the variants): E x 100
+// departs at most 0.50 % (yaw), E x 1 76 %; gyroscopics flipped 30.9 % (15 x the limit),
+// removed 16.2 % (8 x); the rigid shot with its own term flipped moves by 1.2-3.5 x the peaks.
+// Spin at exit 7248 rad/s (1153 rev/s), twist 7253 rad/s. Table: docs/firing.md section 9.
 // Writes history_<name>.csv (launch parameters against time) and factors.csv.
 
 #include <algorithm>
@@ -122,8 +127,17 @@ int main(int argc, char** argv) {
     report.CheckLess("E x100 departure from rigid, " + q, Departure(rigid, stiff, q), 0.02, "of peak");
   // 3. Convergence with the modulus factor.
   const FiredRun& real = named("E_x1");
-  report.CheckTrue("departure shrinks with the modulus (x1 > x100)", Worst(rigid, real) > Worst(rigid, stiff),
-                   std::to_string(Worst(rigid, real)) + " > " + std::to_string(Worst(rigid, stiff)));
+  std::string falls;
+  bool monotone = true;
+  double previous = 2.0;  // above any departure of the E-factor study
+  for (const FiredRun& r : runs) {
+    if (r.factor <= 0) continue;
+    const double w = Worst(rigid, r);
+    monotone = monotone && w < previous;
+    previous = w;
+    falls += (falls.empty() ? "" : " > ") + std::to_string(w);
+  }
+  report.CheckTrue("largest departure falls with every rise of the modulus factor", monotone, falls);
   // 4. Sensitivity: wrong nodal gyroscopics on the stiff flexible shot must fail the 2 % limit
   // widely. Flipped doubles the gyroscopic coupling's error relative to removed, so it gets the
   // larger bound: at least 10 x the limit flipped, 5 x removed (measured 15 x and 8 x).
