@@ -30,9 +30,9 @@
 //     largest history;
 //  5. the same muzzle velocity within 0.5 % (axial motion is rigid to within band friction).
 // Measured (full; quick gives the same rows for E x 1, x 100 and the variants): E x 100
-// departs at most 0.50 % (yaw), E x 1 76 %; gyroscopics flipped 30.9 % (15 x the limit),
-// removed 16.2 % (8 x); the rigid shot with its own term flipped moves by 1.2-3.5 x the peaks.
-// Spin at exit 7248 rad/s (1153 rev/s), twist 7253 rad/s. Table: docs/firing.md section 9.
+// departs at most 0.52 % (yaw), E x 1 73 %; gyroscopics flipped 26.8 % (13 x the limit),
+// removed 14.2 % (7 x); the rigid shot with its own term flipped moves by 1.2-3.6 x the peaks.
+// Spin at exit 7273 rad/s (1157 rev/s), twist 7277 rad/s. Table: docs/firing.md section 9.
 // Writes history_<name>.csv (launch parameters against time) and factors.csv.
 
 #include <algorithm>
@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
   report.CheckTrue("largest departure falls with every rise of the modulus factor", monotone, falls);
   // 4. Sensitivity: wrong nodal gyroscopics on the stiff flexible shot must fail the 2 % limit
   // widely. Flipped doubles the gyroscopic coupling's error relative to removed, so it gets the
-  // larger bound: at least 10 x the limit flipped, 5 x removed (measured 15 x and 8 x).
+  // larger bound: at least 10 x the limit flipped, 5 x removed (measured 13 x and 7 x).
   const std::pair<const char*, double> wrong[] = {{"E_x100_gyro_flipped", 10.0}, {"E_x100_gyro_removed", 5.0}};
   for (const auto& [n, times] : wrong)
     report.CheckAtLeast(std::string(n) + " largest departure from rigid / 2 % limit", Worst(rigid, named(n)) / 0.02,
