@@ -47,6 +47,24 @@ NodeWrench<double> Eval(const Load& load, const NodeKinematics<double>& x, doubl
   return w;
 }
 
+/// A tabulated bent bore that also moves (offsets and angles against time): every term of
+/// the bore's centreline, slope and rate is non-zero for the Jacobian checks.
+BoreSpec BentMovingBore() {
+  BoreSpec bent;
+  bent.present = true;
+  bent.radius_m = 0.06;
+  bent.muzzle_x_m = 5.0;
+  bent.profile_x_m = {0.0, 2.0, 5.0};
+  bent.profile_y_m = {0.0, 1e-4, -5e-5};
+  bent.profile_z_m = {0.0, -2e-5, 3e-5};
+  bent.motion_t_s = {0.0, 1.0};
+  bent.motion_y_m = {0.0, 1e-3};
+  bent.motion_z_m = {0.0, -1e-3};
+  bent.motion_pitch_rad = {0.0, 1e-4};
+  bent.motion_yaw_rad = {0.0, 2e-4};
+  return bent;
+}
+
 BandContactParams FrontBand() {
   BandContactParams p;
   p.name = "front";
@@ -351,18 +369,7 @@ TEST(FiringLoads, ExactJacobiansAtRandomStates) {
   p.twist.k_origin_rad_m = 1.0;
   p.twist.k_muzzle_rad_m = 2.0;
   p.twist.muzzle_x_m = 5.0;
-  BoreSpec bent;
-  bent.present = true;
-  bent.radius_m = 0.06;
-  bent.muzzle_x_m = 5.0;
-  bent.profile_x_m = {0.0, 2.0, 5.0};
-  bent.profile_y_m = {0.0, 1e-4, -5e-5};
-  bent.profile_z_m = {0.0, -2e-5, 3e-5};
-  bent.motion_t_s = {0.0, 1.0};
-  bent.motion_y_m = {0.0, 1e-3};
-  bent.motion_z_m = {0.0, -1e-3};
-  bent.motion_pitch_rad = {0.0, 1e-4};
-  bent.motion_yaw_rad = {0.0, 2e-4};
+  const BoreSpec bent = BentMovingBore();
   const BandContact band(p, std::make_shared<RigidBore>(bent));
   PressureSpec ps;
   ps.curve = PressureSpec::Curve::kTable;
@@ -499,18 +506,7 @@ TEST(BandFriction, ExactJacobianOnAnElementAtRandomStates) {
   // One surface (smooth bore) and two (slipping band), clearance and interference, on a bent
   // bore that moves, at fast and slow slip: the point term's lever, slip and split N_p / N_r.
   std::mt19937 rng(17);
-  BoreSpec bent;
-  bent.present = true;
-  bent.radius_m = 0.06;
-  bent.muzzle_x_m = 5.0;
-  bent.profile_x_m = {0.0, 2.0, 5.0};
-  bent.profile_y_m = {0.0, 1e-4, -5e-5};
-  bent.profile_z_m = {0.0, -2e-5, 3e-5};
-  bent.motion_t_s = {0.0, 1.0};
-  bent.motion_y_m = {0.0, 1e-3};
-  bent.motion_z_m = {0.0, -1e-3};
-  bent.motion_pitch_rad = {0.0, 1e-4};
-  bent.motion_yaw_rad = {0.0, 2e-4};
+  const BoreSpec bent = BentMovingBore();
   const auto bore = std::make_shared<RigidBore>(bent);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (bool slipping : {false, true})
