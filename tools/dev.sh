@@ -70,8 +70,13 @@ case "$cmd" in
     BUILD="${SHOTDYN_BUILD_DIR:-$ROOT/build/sanitize}"
     configure_sanitizer_build
     cmake --build "$BUILD" -j "$JOBS" >&2
+    # Skipped here only: the firing of the built-in default at its shipped converged mesh
+    # (320 + 96 elements, rtol 1e-7; about 5 min under the sanitizers). The release step runs
+    # it, and the same code paths (bands, interface, pressure, recorder, outputs) run under
+    # the sanitizers on the coarse meshes of the other program tests (paraview, converge, sweep).
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-      ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" "$@"
+      ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" \
+        -E '^ShotdynProgram\.DefaultRunFiresTheRoundAndPrintsLaunchParameters$' "$@"
     ;;
   fuzz)
     # The sanitizer step's clang build (coverage hooks + ASan + UBSan); builds the fuzz targets.

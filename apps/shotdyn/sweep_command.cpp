@@ -98,10 +98,10 @@ int SweepCommand(const SweepCommandOptions& options) {
     const auto names = SolverNames();
     for (const SweepRun& run : sweep.runs) {
       try {
-        (void)ReadCaseFile(sweep.base_case, names, run.overrides);
+        (void)ReadCaseFile(sweep.base_case, names, RunOverrides(sweep, run));
       } catch (const InputError& e) {
         std::string which;
-        for (const auto& o : run.overrides) which.append(which.empty() ? "" : ", ").append(o.Text());
+        for (const auto& o : RunOverrides(sweep, run)) which.append(which.empty() ? "" : ", ").append(o.Text());
         throw InputError(options.sweep_path, "", 0, RunName(run.index) + " (" + which + "): " + e.what());
       }
     }
@@ -149,7 +149,7 @@ int SweepCommand(const SweepCommandOptions& options) {
       const SweepRun& run = sweep.runs[static_cast<size_t>(mine[k])];
       const fs::path dir = out / RunName(run.index);
       Outcome o;
-      const ChildRunOutcome child = RunCaseChild(children, options.program, sweep.base_case, run.overrides, dir,
+      const ChildRunOutcome child = RunCaseChild(children, options.program, sweep.base_case, RunOverrides(sweep, run), dir,
                                                  out / "logs" / (RunName(run.index) + ".log"), stop_requested);
       const std::optional<json>& summary = child.summary;
       o.status = child.status;

@@ -83,6 +83,12 @@ std::string NumberText(double v, bool integer) {
 
 }  // namespace
 
+std::vector<CaseOverride> RunOverrides(const SweepSpec& sweep, const SweepRun& run) {
+  std::vector<CaseOverride> all = sweep.fixed_overrides;
+  all.insert(all.end(), run.overrides.begin(), run.overrides.end());
+  return all;
+}
+
 SweepSpec ReadSweepFile(const std::string& path) {
   Reader r(path);
   std::ifstream in(path, std::ios::binary);
@@ -96,7 +102,7 @@ SweepSpec ReadSweepFile(const std::string& path) {
   } catch (const toml::parse_error& e) {
     throw InputError(path, "", static_cast<int>(e.source().begin.line), "invalid TOML: " + std::string(e.description()));
   }
-  r.AllowOnly(doc, "", {"base", "combine", "random", "vary", "title"});
+  r.AllowOnly(doc, "", {"base", "combine", "random", "vary", "set", "title"});
 
   SweepSpec spec;
   spec.source = path;
@@ -113,6 +119,27 @@ SweepSpec ReadSweepFile(const std::string& path) {
     std::ostringstream s;
     s << b.rdbuf();
     base_text = s.str();
+  }
+  if (const auto* set = doc.get("set")) {
+    const auto* a = set->as_array();
+    if (!a || a->empty())
+      r.Fail("set", LineOf(*set), "expected a non-empty array of \"KEY=VALUE\" strings, e.g. set = [\"solver.rtol=1e-5\"]");
+    for (size_t k = 0; k < a->size(); ++k) {
+      const std::string at = "set[" + std::to_string(k) + "]";
+      const auto entry = a->get(k)->value<std::string>();
+      if (!entry) r.Fail(at, LineOf(*a->get(k)), "expected a \"KEY=VALUE\" string (--set syntax)");
+      try {
+        spec.fixed_overrides.push_back(ParseOverride(*entry));
+      } catch (const InputError& e) {
+        r.Fail(at, LineOf(*a->get(k)), e.expectation());
+      }
+    }
+    // The swept values and factors apply to the base case as `set` leaves it.
+    try {
+      base_text = ApplyOverridesToText(base_text, spec.base_case, spec.fixed_overrides);
+    } catch (const InputError& e) {
+      r.Fail("set", LineOf(*set), e.expectation());
+    }
   }
 
   long long random_count = 0;
@@ -152,6 +179,9 @@ SweepSpec ReadSweepFile(const std::string& path) {
     Axis axis;
     axis.parameter.key = key->get();
     if (!seen.insert(axis.parameter.key).second) r.Fail(at + ".key", LineOf(*key), "the key '" + axis.parameter.key + "' is varied twice");
+    for (const CaseOverride& fixed : spec.fixed_overrides)
+      if (fixed.key == axis.parameter.key)
+        r.Fail(at + ".key", LineOf(*key), "the key '" + axis.parameter.key + "' is both varied and fixed by set");
     // The key must name a place in the base case: checked by parsing it as an override.
     const CaseOverride probe{axis.parameter.key, "0"};
     try {

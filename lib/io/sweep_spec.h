@@ -27,9 +27,15 @@ struct SweepSpec {
   std::string source;                    ///< the sweep file
   std::string base_case;                 ///< resolved path of `base`
   std::string combine;                   ///< "grid", "zip" or "random"
+  /// `set`: overrides applied to every run before its swept values (e.g. a coarse mesh
+  /// for a quick study); a key may not be both set and varied.
+  std::vector<CaseOverride> fixed_overrides;
   std::vector<SweepParameter> parameters;
   std::vector<SweepRun> runs;
 };
+
+/// The overrides a run applies to the base case: the sweep's `set`, then the run's own.
+[[nodiscard]] std::vector<CaseOverride> RunOverrides(const SweepSpec& sweep, const SweepRun& run);
 
 /// Reads and expands a sweep file. A factor multiplies the base case's value (rounded
 /// for an integer key); random samples come from a 64-bit Mersenne twister seeded with

@@ -23,6 +23,9 @@ namespace {
 bool HaveMatplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0; }
 
 const std::string kRifled = std::string(SHOTDYN_SOURCE_DIR) + "/cases/rifled_30mm.toml";
+// Its mesh and tolerance coarsened where a test needs a complete run, not converged values
+// (the shipped 96 elements at rtol 1e-8 take minutes under the sanitizers).
+const std::string kCoarse = " --set part.projectile.elements=12 --set solver.rtol=1e-5";
 
 TEST(RunSet, OverridesReachTheModelAndTheCaseCopy) {
   const fs::path out = AbsentDir("set");
@@ -46,7 +49,7 @@ TEST(RunSet, OverridesReachTheModelAndTheCaseCopy) {
 TEST(Progress, SilentWhenStderrIsNotATerminal) {
   // popen gives the program a pipe: no progress line, however long the run.
   const fs::path out = AbsentDir("progress");
-  const ProgramResult r = RunProgram("run " + kRifled + " -o " + out.string());
+  const ProgramResult r = RunProgram("run " + kRifled + " -o " + out.string() + kCoarse);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("ETA"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find('\r'), std::string::npos) << r.output;
@@ -182,7 +185,7 @@ TEST(Plot, RunFiguresAppear) {
   if (!HaveMatplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib (python3-matplotlib)";
   const fs::path out = AbsentDir("plot-run");
   ASSERT_EQ(
-      RunProgram("run " + kRifled + " -q -o " + out.string() + " --set 'output.snapshot_times=[1e-3, 2e-3]'").exit_code,
+      RunProgram("run " + kRifled + " -q -o " + out.string() + " --set 'output.snapshot_times=[1e-3, 2e-3]'" + kCoarse).exit_code,
       0);
   const ProgramResult r = RunProgram("plot " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -112,7 +112,26 @@ TEST(ShippedSweeps, TheStiffnessSweepOfTheDefaultRoundIsTwoHundredValidRuns) {
   for (const SweepRun& run : s.runs) EXPECT_NO_THROW((void)ReadCaseFile(s.base_case, {"ida-klu"}, run.overrides)) << run.index;
 }
 
+TEST_F(SweepReader, SetFixesKeysForEveryRunBeforeTheSweptValues) {
+  const SweepSpec s = Read("set = [\"run.t_end=0.05\", \"part[0].elements=4\"]\n"
+                           "[[vary]]\nkey = \"part.rod.material.E\"\nfactors = [0.5]\n");
+  ASSERT_EQ(s.fixed_overrides.size(), 2u);
+  ASSERT_EQ(s.runs.size(), 1u);
+  EXPECT_EQ(Values(s, 0), "1e+11") << "the swept key alone is the run's own override";
+  const std::vector<CaseOverride> all = RunOverrides(s, s.runs[0]);
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[1].Text(), "part[0].elements=4");
+  EXPECT_EQ(all[2].Text(), "part.rod.material.E=1e+11");
+  const std::string text = ApplyOverridesToText("[run]\nt_end = 0.02\n[[part]]\nname = \"rod\"\nelements = 10\n", "base", all);
+  EXPECT_NE(text.find("t_end = 0.05"), std::string::npos) << text;
+  EXPECT_NE(text.find("elements = 4"), std::string::npos) << text;
+}
+
 TEST_F(SweepReader, ErrorsNameTheSweepKey) {
+  EXPECT_NE(ErrorOf("set = \"run.t_end=1\"\n[[vary]]\nkey = \"run.t_end\"\nvalues = [1]\n").find("key 'set'"), std::string::npos);
+  EXPECT_NE(ErrorOf("set = [\"run.t_end\"]\n[[vary]]\nkey = \"run.solver\"\nvalues = [1]\n").find("set[0]"), std::string::npos);
+  EXPECT_NE(ErrorOf("set = [\"run.t_end=1\"]\n[[vary]]\nkey = \"run.t_end\"\nvalues = [1]\n").find("both varied and fixed"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("[[vary]]\nkey = \"run.t_end\"\n").find("vary[0]"), std::string::npos);
   EXPECT_NE(ErrorOf("[[vary]]\nkey = \"part.shaft.elements\"\nvalues = [1]\n").find("vary[0].key"), std::string::npos);
   EXPECT_NE(ErrorOf("[[vary]]\nkey = \"run.solver\"\nfactors = [1]\n").find("factors need a number"), std::string::npos);

@@ -203,7 +203,10 @@ TEST(LaunchParameters, RigidShotMatchesItsFlexibleTwinInRigidMotion) {
 // The rifled 30 mm round (cases/rifled_30mm.toml), fired through the library: an engraved
 // band makes the spin follow the rifling, ω_x = 2π v / (twist · calibre) at the muzzle.
 TEST(FiredRound, SpinAtExitFollowsTheRifling) {
-  const CaseSpec c = ReadCaseFile(std::string(SHOTDYN_SOURCE_DIR) + "/cases/rifled_30mm.toml", SolverNames());
+  // At 24 elements and rtol 1e-6 rather than the shipped converged 96 and 1e-8: the spin of
+  // an engraved band is the rigid-body rate, insensitive to the bending mesh.
+  const CaseSpec c = ReadCaseFile(std::string(SHOTDYN_SOURCE_DIR) + "/cases/rifled_30mm.toml", SolverNames(),
+                                  {{"part.projectile.elements", "24"}, {"solver.rtol", "1e-6"}});
   const ShotModel model(c);
   RecorderOptions ro;
   Recorder recorder(model, ro);
