@@ -14,7 +14,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${SHOTDYN_BUILD_DIR:-$ROOT/build/release}"
 JOBS="${SHOTDYN_JOBS:-$(nproc)}"
 
-PACKAGES=(cmake ninja-build g++ pkg-config
+PACKAGES=(cmake ninja-build g++ pkg-config ccache
           libsundials-dev libsuitesparse-dev libeigen3-dev libtomlplusplus-dev libcli11-dev
           nlohmann-json3-dev libgtest-dev libbenchmark-dev python3 python3-matplotlib python3-vtk9
           libopenmpi-dev openmpi-bin
@@ -33,7 +33,19 @@ install_missing() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 }
 
+# Compiler cache: a rebuild from a fresh clone (CI clones main into a new folder every
+# time) reuses the objects of earlier builds. BASEDIR and NOHASHDIR make hits independent
+# of the clone's path (debug info then names paths relative to it). Set either variable
+# yourself to change this; SHOTDYN_NO_CCACHE=1 turns it off.
+use_ccache() {
+  [ -z "${SHOTDYN_NO_CCACHE:-}" ] && command -v ccache >/dev/null || return 0
+  export CMAKE_C_COMPILER_LAUNCHER="${CMAKE_C_COMPILER_LAUNCHER:-ccache}"
+  export CMAKE_CXX_COMPILER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}"
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
+}
+
 configure_and_build() {
+  use_ccache
   cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >&2
   cmake --build "$BUILD" -j "$JOBS" >&2
 }
@@ -41,6 +53,7 @@ configure_and_build() {
 cmd="${1:-}"
 [ $# -gt 0 ] && shift
 configure_sanitizer_build() {
+  use_ccache
   cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
         -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DSHOTDYN_FUZZ=ON \
         -DSHOTDYN_BUILD_BENCHMARKS=OFF -DSHOTDYN_BUILD_VALIDATION=OFF -DSHOTDYN_MPI=OFF -DSHOTDYN_PYTHON=OFF >&2
