@@ -188,8 +188,8 @@ def plot_sweep(sweep, out):
 
 
 def convergence_figure(h, params, title, out, name, written):
-    """params: dicts with name, values (one per h), tolerance (the rtol/100 run at min h),
-    kind, richardson, gci (relative to scale) and scale."""
+    """params: dicts with name, values (one per h), tolerance (the rtol/100 run, at
+    tolerance_h when given, else at min h), kind, richardson, gci (relative to scale) and scale."""
     n = len(params)
     if n == 0:
         return
@@ -200,7 +200,7 @@ def convergence_figure(h, params, title, out, name, written):
     for i, p in enumerate(params):
         ax = axes[i // cols][i % cols]
         ax.plot(h, p["values"], "o-", markersize=4, label="meshes")
-        ax.plot([h.min()], [p["tolerance"]], "x", color="C3", markersize=7, label="rtol/100")
+        ax.plot([p.get("tolerance_h", h.min())], [p["tolerance"]], "x", color="C3", markersize=7, label="rtol/100")
         r = p.get("richardson")
         if p["kind"] == "monotone" and r is not None and np.isfinite(r):
             band = (p.get("gci") or 0.0) * (p.get("scale") or 0.0)

@@ -32,8 +32,3 @@ shotdyn_validation(rigid_flexible)
 shotdyn_validation(rigid_flexible_spin)
 shotdyn_validation(precession)
 shotdyn_validation(convergence)
-# Not yet passing (issue 11, docs/firing.md §9): on its quick levels 80 / 160 / 320 the launch
-# rates are not monotone (80 + 24 is pre-asymptotic; from 160 + 48 on they converge at order
-# 2, which needs 640 + 192, too slow for ctest). Disabled in ctest (listed as "Not Run
-# (Disabled)") rather than hidden; run it with `tools/dev.sh validate` or check_convergence.
-set_tests_properties(validation.convergence validation.convergence.plot PROPERTIES DISABLED TRUE)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Plot of the convergence validation: each launch parameter of the default round at shot exit
-against the relative element size h (1 = the default 40 + 12 elements), the rtol/100 run at the
-finest mesh, and the Richardson value with its GCI band where the convergence is monotone.
+against the relative element size h (1 = the shipped 320 + 96 elements), the rtol/100 run at the
+shipped mesh, and the Richardson value with its GCI band where the convergence is monotone.
 
 Usage: plot_convergence.py DIR   (DIR holds levels.csv and analysis.csv from check_convergence)
 Writes convergence.png into DIR, drawn by the same function as `shotdyn plot` on a converge folder.
@@ -24,11 +24,11 @@ def main(d):
     with open(os.path.join(d, "analysis.csv"), newline="") as f:
         analysis = list(csv.DictReader(f))
     params = [{"name": a["parameter"], "values": [levels[a["parameter"]][i] for i in mesh],
-               "tolerance": levels[a["parameter"]][tol], "kind": a["kind"], "richardson": float(a["richardson"]),
+               "tolerance": levels[a["parameter"]][tol], "tolerance_h": levels["h"][tol], "kind": a["kind"], "richardson": float(a["richardson"]),
                "gci": float(a["gci_fine"]), "scale": float(a["scale"])} for a in analysis]
     written = []
     convergence_figure([levels["h"][i] for i in mesh], params,
-                       "Default round: launch parameters at exit against mesh size (h = 1: 40 + 12 elements)",
+                       "Default round: launch parameters at exit against mesh size (h = 1: the shipped 320 + 96 elements)",
                        d, "convergence.png", written)
     print("\n".join(written))
 
