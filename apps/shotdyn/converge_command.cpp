@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -20,6 +19,7 @@
 
 #include "apps/shotdyn/child_runs.h"
 #include "apps/shotdyn/default_case.h"
+#include "apps/shotdyn/ensemble.h"
 #include "apps/shotdyn/progress.h"
 #include "apps/shotdyn/run_command.h"
 #include "lib/analysis/grid_convergence.h"
@@ -101,7 +101,8 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
   std::vector<size_t> flexible;  // indices into base.parts
   std::vector<Job> plan;  // one per level, then the tolerance run
   std::vector<Job> jobs;  // what runs: each of plan once per ensemble member
-  std::vector<std::pair<CaseOverride, double>> perturb;  // key, base value; REL in .first.value
+  EnsembleSpec ensemble;
+  std::vector<double> base_values;  // of each perturbed key, in the case with the user's overrides
   try {
     if (options.levels < 3)
       throw OptionError("--levels", "a convergence study needs at least 3 meshes, got " + std::to_string(options.levels));
@@ -178,44 +179,15 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
     // An ensemble: every run of the plan once per member, member m with the same seeded
     // perturbations at every level (common random numbers: the members' sampling noise then
     // cancels from the differences between levels, which the analysis needs).
-    if (options.ensemble < 1 || options.ensemble > 1000)
-      throw OptionError("--ensemble", "expected 1 to 1000 members, got " + std::to_string(options.ensemble));
-    if (options.ensemble > 1 && options.perturb.empty())
-      throw OptionError("--ensemble", "an ensemble needs at least one --perturb KEY=REL (its members would be identical)");
-    if (options.ensemble == 1 && !options.perturb.empty())
-      throw OptionError("--perturb", "perturbations need an ensemble of at least 2 members (--ensemble M)");
-    if (!options.perturb.empty()) {
-      const std::string text = ApplyOverridesToText(CaseText(options.case_path), source, user);
-      for (const std::string& item : options.perturb) {
-        const CaseOverride o = ParseOverride(item);
-        char* end = nullptr;
-        const double rel = std::strtod(o.value.c_str(), &end);
-        if (end == o.value.c_str() || *end != '\0' || !(rel > 0 && rel <= 0.5))
-          throw OptionError("--perturb", "'" + item + "': expected KEY=REL with 0 < REL <= 0.5 (a relative amplitude)");
-        if (IsIntegerAtKey(text, source, o.key))
-          throw OptionError("--perturb", "'" + o.key + "' is an integer: only real values are perturbed");
-        const double value = NumberAtKey(text, source, o.key);
-        if (value == 0)
-          throw OptionError("--perturb", "'" + o.key + "' is 0 in the case: a relative perturbation of it is 0");
-        perturb.emplace_back(o, value);
-      }
-    }
-    for (int m = 0; m < options.ensemble; ++m) {
-      std::mt19937_64 rng(options.seed * 1000003ULL + static_cast<unsigned long long>(m));
-      std::vector<CaseOverride> member;
-      for (const auto& [o, value] : perturb) {
-        // u uniform in [−1, 1) from the top 53 bits, the same on every platform.
-        const double u = 2.0 * std::ldexp(static_cast<double>(rng() >> 11), -53) - 1.0;
-        member.push_back({o.key, FormatDouble(value * (1.0 + std::strtod(o.value.c_str(), nullptr) * u))});
-      }
+    ensemble = ParseEnsemble(options.ensemble, options.perturb, options.seed);
+    if (!ensemble.perturb.empty())
+      base_values = EnsembleBaseValues(ensemble, ApplyOverridesToText(CaseText(options.case_path), source, user), source);
+    for (int m = 0; m < ensemble.members; ++m) {
+      const std::vector<CaseOverride> member = MemberOverrides(ensemble, base_values, m);
       for (const Job& p : plan) {
         Job job = p;
         job.member = m;
-        if (options.ensemble > 1) {
-          char suffix[16];
-          std::snprintf(suffix, sizeof suffix, "_m%03d", m);
-          job.name += suffix;
-        }
+        if (ensemble.members > 1) job.name += MemberSuffix(m);
         job.overrides.insert(job.overrides.end(), member.begin(), member.end());
         jobs.push_back(std::move(job));
       }
@@ -365,29 +337,18 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
     doc["safety_factor"] = GridConvergenceOptions{}.safety_factor;
     if (options.ensemble > 1) {
       doc["ensemble"] = {{"members", options.ensemble}, {"seed", options.seed}, {"perturb", json::array()}};
-      for (const auto& [o, value] : perturb)
-        doc["ensemble"]["perturb"].push_back({{"key", o.key}, {"relative_amplitude", std::strtod(o.value.c_str(), nullptr)},
-                                              {"base_value", value}});
+      for (size_t i = 0; i < ensemble.perturb.size(); ++i)
+        doc["ensemble"]["perturb"].push_back({{"key", ensemble.perturb[i].key},
+                                              {"relative_amplitude", ensemble.perturb[i].relative},
+                                              {"base_value", base_values[i]}});
     }
     // Per level (or the tolerance runs): the ensemble's mean and sample standard deviation
     // (0 for one member); NaN when a member has no value.
-    struct Stats {
-      double mean = 0, spread = 0;
-    };
     auto stats = [&](int level, bool tolerance, const Parameter& p) {
-      double sum = 0, sum2 = 0;
-      int n = 0;
+      std::vector<double> values;
       for (const Job& job : jobs)
-        if (job.level == level && job.tolerance == tolerance) {
-          const double v = value_of(job, p);
-          sum += v;
-          sum2 += v * v;
-          ++n;
-        }
-      Stats st;
-      st.mean = sum / n;
-      st.spread = n > 1 ? std::sqrt(std::max(0.0, (sum2 - n * st.mean * st.mean) / (n - 1))) : 0.0;
-      return st;
+        if (job.level == level && job.tolerance == tolerance) values.push_back(value_of(job, p));
+      return MemberStats(values);
     };
     std::map<std::string, double> finest;
     for (const Parameter& p : parameters) finest[p.name] = stats(options.levels - 1, false, p).mean;
@@ -406,7 +367,7 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
       row.name = p.name;
       std::vector<double> spread;
       for (int k = 0; k < options.levels; ++k) {
-        const Stats st = stats(k, false, p);
+        const EnsembleStats st = stats(k, false, p);
         row.values.push_back(st.mean);
         spread.push_back(st.spread);
       }

@@ -3,7 +3,7 @@
 //   shotdyn run [CASE.toml] [-o DIR] [--solver NAME] [--wall-clock-limit S] [--set KEY=VALUE]... [--paraview] [--quiet]
 //   shotdyn info [CASE.toml] [--set KEY=VALUE]... [--json] [--modes N]
 //   shotdyn plot DIR [-o OUT]
-//   shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--quiet]
+//   shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--ensemble M --perturb KEY=REL... [--seed S]] [--quiet]
 //   shotdyn converge [CASE.toml] [--levels N] [--factor F] [-j N] [-o DIR] [--set KEY=VALUE]... [--solver NAME]
 //                    [--ensemble M --perturb KEY=REL... [--seed S]] [--quiet]
 //
@@ -48,6 +48,12 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("sweep", sweep.sweep_path, "Sweep file (TOML)")->required();
   sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Runs at a time (default: the machine's cores)")->check(CLI::Range(1, 4096));
   sweep_cmd->add_option("-o,--output", sweep_output, "Sweep folder (default: out/<sweep name>)");
+  sweep_cmd->add_option("--ensemble", sweep.ensemble,
+                         "Members per variant: each run M times with seeded --perturb perturbations; ensemble.csv has their mean and spread");
+  sweep_cmd->add_option("--perturb", sweep.perturb,
+                        "KEY=REL: perturb a real case key by up to ±REL of its value in each member (repeatable)")
+      ->allow_extra_args(false);
+  sweep_cmd->add_option("--seed", sweep.seed, "Seed of the ensemble's perturbations (default 1)");
   sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "No progress line");
   shotdyn::ConvergeCommandOptions converge;
   std::string converge_case, converge_output, converge_solver;

@@ -1,13 +1,20 @@
 #pragma once
-// `shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--quiet]`: runs every variant of a base
-// case (docs/workflows.md), each as its own `shotdyn run` process writing
-// DIR/run_NNNN/, in parallel on N workers (and across MPI ranks when started by
-// mpirun in a build with SHOTDYN_MPI), then writes DIR/sweep.csv: one row per run,
-// the swept values and the summary results.
+// `shotdyn sweep SWEEP.toml [-j N] [-o DIR] [--ensemble M --perturb KEY=REL... [--seed S]]
+// [--quiet]`: runs every variant of a base case (docs/workflows.md), each as its own
+// `shotdyn run` process writing DIR/run_NNNN/, in parallel on N workers (and across MPI
+// ranks when started by mpirun in a build with SHOTDYN_MPI), then writes DIR/sweep.csv: one
+// row per run, the swept values and the summary results.
+//
+// With an ensemble (issue 11 item 6, apps/shotdyn/ensemble.h) every variant runs M times,
+// member m in DIR/run_NNNN_mMMM/ with the same seeded perturbations in every variant;
+// sweep.csv then has a row per member (column `member`), and DIR/ensemble.csv one row per
+// variant with each result's mean, spread (sample standard deviation) and standard error
+// over its complete members, which the report prints for the launch rates.
 
 #include <atomic>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace shotdyn {
 
@@ -16,6 +23,9 @@ struct SweepCommandOptions {
   std::optional<std::string> output_dir;  ///< none = out/<sweep file stem>
   int jobs = 0;                           ///< workers per process; 0 = the machine's cores
   bool quiet = false;
+  int ensemble = 1;                       ///< members per variant (1 = no ensemble)
+  std::vector<std::string> perturb;       ///< KEY=REL, each member's key within ±REL of its value
+  unsigned long long seed = 1;            ///< seed of the members' draws
   std::string program;                    ///< the shotdyn executable to run each case with
   /// Stop request (normally InterruptFlag(), with a handler that counts signals): once
   /// set, no new run starts and each running one is sent SIGTERM, so it stops at its next
