@@ -12,6 +12,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <sys/types.h>
@@ -81,6 +82,16 @@ struct ChildRunOutcome {
                                            const std::vector<CaseOverride>& overrides,
                                            const std::filesystem::path& dir, const std::filesystem::path& log,
                                            const std::function<bool()>& stop_requested);
+
+/// The results read back from a run's summary.json (the schema models/output/run_summary.cpp
+/// writes), as (column name, JSON pointer): the sweep's result columns, in sweep.csv's order;
+/// `converge` reads its steps and wall time through the same pointers. apps_tests checks
+/// that every pointer resolves in a complete run's summary.json.
+[[nodiscard]] const std::vector<std::pair<std::string, std::string>>& RunResultColumns();
+
+/// The JSON pointer of the result column `name` of RunResultColumns (throws std::out_of_range
+/// for an unknown name).
+[[nodiscard]] const std::string& RunResultPointer(const std::string& name);
 
 /// summary.json in `dir`, parsed; nullopt when missing or unreadable.
 [[nodiscard]] std::optional<nlohmann::json> ReadRunSummary(const std::filesystem::path& dir);

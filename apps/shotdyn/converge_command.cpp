@@ -310,8 +310,8 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
       for (const Parameter& p : parameters) csv << "," << Quoted(value_of(job, p));
       const json none;
       const json& s = job.outcome.summary ? *job.outcome.summary : none;
-      csv << "," << (s.is_null() ? "" : JsonFieldText(s, "/solver_summary/steps")) << ","
-          << (s.is_null() ? "" : JsonFieldText(s, "/timing/solver_wall_time_s")) << "," << CsvField(job.outcome.message)
+      csv << "," << (s.is_null() ? "" : JsonFieldText(s, RunResultPointer("steps"))) << ","
+          << (s.is_null() ? "" : JsonFieldText(s, RunResultPointer("wall_time_s"))) << "," << CsvField(job.outcome.message)
           << "\n";
     }
     WriteTextFileAtomically(out.Path("converge.csv"), csv.str());

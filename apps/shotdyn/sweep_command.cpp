@@ -31,34 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// Summary results copied into sweep.csv, as (column, JSON pointer into summary.json).
-const std::vector<std::pair<std::string, std::string>> kResultColumns = {
-    {"shot_exited", "/launch/shot_exited"},
-    {"t_exit_s", "/launch/at_exit/t_s"},
-    {"travel_m", "/launch/at_exit/travel_m"},
-    {"axial_velocity_m_s", "/launch/at_exit/axial_velocity_m_s"},
-    {"pitch_rad", "/launch/at_exit/pitch_rad"},
-    {"yaw_rad", "/launch/at_exit/yaw_rad"},
-    {"pitch_rate_rad_s", "/launch/at_exit/pitch_rate_rad_s"},
-    {"yaw_rate_rad_s", "/launch/at_exit/yaw_rate_rad_s"},
-    {"pitch_axis_rate_rad_s", "/launch/at_exit/pitch_axis_rate_rad_s"},
-    {"yaw_axis_rate_rad_s", "/launch/at_exit/yaw_axis_rate_rad_s"},
-    {"bounce_y_m", "/launch/at_exit/bounce_y_m"},
-    {"bounce_z_m", "/launch/at_exit/bounce_z_m"},
-    {"bounce_velocity_y_m_s", "/launch/at_exit/bounce_velocity_y_m_s"},
-    {"bounce_velocity_z_m_s", "/launch/at_exit/bounce_velocity_z_m_s"},
-    {"spin_rate_rad_s", "/launch/at_exit/spin_rate_rad_s"},
-    {"bend_at_exit_m", "/launch/at_exit/bend_m"},
-    {"max_bend_in_bore_m", "/launch/max_bend_in_bore_m"},
-    {"t_reached_s", "/solver_summary/t_reached_s"},
-    {"steps", "/solver_summary/steps"},
-    {"residual_evaluations", "/solver_summary/residual_evaluations"},
-    {"jacobian_evaluations", "/solver_summary/jacobian_evaluations"},
-    {"newton_iterations", "/solver_summary/newton_iterations"},
-    {"error_test_failures", "/solver_summary/error_test_failures"},
-    {"convergence_failures", "/solver_summary/convergence_failures"},
-    {"wall_time_s", "/solver_summary/wall_time_s"},
-};
+const std::vector<std::pair<std::string, std::string>>& kResultColumns = RunResultColumns();
 
 // A swept value for the CSV: TOML strings lose their quotes, numbers stay as written.
 std::string PlainValue(const std::string& toml_value) {

@@ -101,6 +101,13 @@ TEST(SweepEnsemble, MembersShareTheirDrawsAcrossVariantsAndTheStatisticsAreTheMe
   ASSERT_EQ(rows.size(), 2u * members) << "a row per variant and member";
   std::map<std::pair<int, int>, std::map<std::string, std::string>> by;  // (run, member)
   for (const auto& row : rows) by[{std::stoi(row.at("run")), std::stoi(row.at("member"))}] = row;
+  // One schema: every result column is read from the run's summary.json, so a complete run
+  // fills each of them (a pointer the run does not write would leave its column empty).
+  for (const auto& row : rows)
+    for (const auto& [column, value] : row)
+      if (column != "error") {
+        EXPECT_FALSE(value.empty()) << column << " of run " << row.at("run") << " member " << row.at("member");
+      }
   const double e_case = 205e9;
   for (int m = 0; m < members; ++m) {
     const auto& a = by.at({0, m});
