@@ -153,10 +153,15 @@ def plot_run(run, out):
 def plot_sweep(sweep, out):
     written = []
     header, c, body = read_csv(os.path.join(sweep, "sweep.csv"))
+    # run, [member (an ensemble)], status, the swept keys, the results up to wall_time_s, then
+    # in an ensemble each perturbed key's drawn value, and error (docs/workflows.md).
+    status = header.index("status")
     first_result = header.index("shot_exited") if "shot_exited" in header else len(header)
-    keys = header[2:first_result]
-    ok = np.array([r[1] == "ok" for r in body]) if body else np.array([], dtype=bool)
-    results = [h for h in header[first_result:] if h not in ("error", "shot_exited")]
+    end_results = header.index("wall_time_s") + 1 if "wall_time_s" in header else len(header)
+    end_perturbed = header.index("error") if "error" in header else len(header)
+    keys = header[status + 1:first_result] + header[end_results:end_perturbed]
+    ok = np.array([r[status] == "ok" for r in body]) if body else np.array([], dtype=bool)
+    results = [h for h in header[first_result:end_results] if h != "shot_exited"]
     results = [h for h in results if np.any(np.isfinite(c[h][ok])) and np.nanstd(c[h][ok]) > 0]
     for key in keys:
         x = c[key][ok]
