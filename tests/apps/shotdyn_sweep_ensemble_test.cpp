@@ -6,6 +6,7 @@
 // 6 elements and rtol 1e-5 (about 0.3 s a run): the statistics, not the physics, are tested.
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -151,6 +152,13 @@ TEST(SweepEnsemble, MembersShareTheirDrawsAcrossVariantsAndTheStatisticsAreTheMe
       EXPECT_GT(sd, 0) << q << ": the perturbations move it";
     }
   }
+
+  // `plot` reads the ensemble's sweep.csv: the swept key and each perturbed key as keys.
+  if (std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") != 0) return;
+  const ProgramResult p = RunProgram("plot " + out.string());
+  ASSERT_EQ(p.exit_code, 0) << p.output;
+  for (const std::string key : {"part.projectile.material.E", "band.bourrelet.clearance"})
+    EXPECT_TRUE(fs::exists(out / "plots" / ("sensitivity_" + key + ".png"))) << key << ": " << p.output;
 }
 
 }  // namespace
