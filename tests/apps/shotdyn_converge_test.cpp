@@ -41,6 +41,7 @@ TEST(Converge, BadInputIsExit2NamingTheOptionOrKeyAndWritesNothing) {
       {kRifled + " --ensemble 2 --perturb 'band.bourrelet.offset[1]=0.1'", "band.bourrelet.offset[1]"},
       {kRifled + " --ensemble 2 --perturb band.bourrelet.clearance=2", "--perturb"},
       {kRifled + " --ensemble 2 --perturb band.nonesuch.clearance=0.1", "nonesuch"},
+      {kRifled + " --ensemble 2 --perturb band.bourrelet.clearance=0.1 --perturb band.bourrelet.clearance=0.2", "twice"},
   };
   for (const auto& c : cases) {
     const fs::path out = AbsentDir("converge-bad-out");
