@@ -153,10 +153,15 @@ def plot_run(run, out):
 def plot_sweep(sweep, out):
     written = []
     header, c, body = read_csv(os.path.join(sweep, "sweep.csv"))
+    # run, [member (an ensemble)], status, the swept keys, the results up to wall_time_s, then
+    # in an ensemble each perturbed key's drawn value, and error (docs/workflows.md).
+    status = header.index("status")
     first_result = header.index("shot_exited") if "shot_exited" in header else len(header)
-    keys = header[2:first_result]
-    ok = np.array([r[1] == "ok" for r in body]) if body else np.array([], dtype=bool)
-    results = [h for h in header[first_result:] if h not in ("error", "shot_exited")]
+    end_results = header.index("wall_time_s") + 1 if "wall_time_s" in header else len(header)
+    end_perturbed = header.index("error") if "error" in header else len(header)
+    keys = header[status + 1:first_result] + header[end_results:end_perturbed]
+    ok = np.array([r[status] == "ok" for r in body]) if body else np.array([], dtype=bool)
+    results = [h for h in header[first_result:end_results] if h != "shot_exited"]
     results = [h for h in results if np.any(np.isfinite(c[h][ok])) and np.nanstd(c[h][ok]) > 0]
     for key in keys:
         x = c[key][ok]
@@ -188,8 +193,8 @@ def plot_sweep(sweep, out):
 
 
 def convergence_figure(h, params, title, out, name, written):
-    """params: dicts with name, values (one per h), tolerance (the rtol/100 run at min h),
-    kind, richardson, gci (relative to scale) and scale."""
+    """params: dicts with name, values (one per h), tolerance (the rtol/100 run, at
+    tolerance_h when given, else at min h), kind, richardson, gci (relative to scale) and scale."""
     n = len(params)
     if n == 0:
         return
@@ -200,7 +205,7 @@ def convergence_figure(h, params, title, out, name, written):
     for i, p in enumerate(params):
         ax = axes[i // cols][i % cols]
         ax.plot(h, p["values"], "o-", markersize=4, label="meshes")
-        ax.plot([h.min()], [p["tolerance"]], "x", color="C3", markersize=7, label="rtol/100")
+        ax.plot([p.get("tolerance_h", h.min())], [p["tolerance"]], "x", color="C3", markersize=7, label="rtol/100")
         r = p.get("richardson")
         if p["kind"] == "monotone" and r is not None and np.isfinite(r):
             band = (p.get("gci") or 0.0) * (p.get("scale") or 0.0)

@@ -83,9 +83,9 @@ std::string NumberText(double v, bool integer) {
 
 }  // namespace
 
-std::vector<CaseOverride> RunOverrides(const SweepSpec& sweep, const SweepRun& run) {
+std::vector<CaseOverride> OverridesWithSet(const SweepSpec& sweep, const std::vector<CaseOverride>& own) {
   std::vector<CaseOverride> all = sweep.fixed_overrides;
-  all.insert(all.end(), run.overrides.begin(), run.overrides.end());
+  all.insert(all.end(), own.begin(), own.end());
   return all;
 }
 

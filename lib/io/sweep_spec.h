@@ -35,7 +35,7 @@ struct SweepSpec {
 };
 
 /// The overrides a run applies to the base case: the sweep's `set`, then the run's own.
-[[nodiscard]] std::vector<CaseOverride> RunOverrides(const SweepSpec& sweep, const SweepRun& run);
+[[nodiscard]] std::vector<CaseOverride> OverridesWithSet(const SweepSpec& sweep, const std::vector<CaseOverride>& own);
 
 /// Reads and expands a sweep file. A factor multiplies the base case's value (rounded
 /// for an integer key); random samples come from a 64-bit Mersenne twister seeded with

@@ -118,7 +118,7 @@ TEST_F(SweepReader, SetFixesKeysForEveryRunBeforeTheSweptValues) {
   ASSERT_EQ(s.fixed_overrides.size(), 2u);
   ASSERT_EQ(s.runs.size(), 1u);
   EXPECT_EQ(Values(s, 0), "1e+11") << "the swept key alone is the run's own override";
-  const std::vector<CaseOverride> all = RunOverrides(s, s.runs[0]);
+  const std::vector<CaseOverride> all = OverridesWithSet(s, s.runs[0].overrides);
   ASSERT_EQ(all.size(), 3u);
   EXPECT_EQ(all[1].Text(), "part[0].elements=4");
   EXPECT_EQ(all[2].Text(), "part.rod.material.E=1e+11");
