@@ -6,6 +6,7 @@ add_library(shotdyn_solvers
   ida/ida_solver.cpp
   common/solver_support.cpp
   common/sundials_support.cpp
+  common/fast_serial_ops.cpp
   common/ode_form_run.cpp
   cvode/cvode_solver.cpp
   arkode/arkode_solver.cpp

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <vector>
 
+#include "solvers/common/fast_serial_ops.h"
 #include "solvers/common/solver_support.h"
 #include "solvers/common/sundials_handles.h"
 #include "solvers/common/sundials_support.h"
@@ -409,6 +410,8 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     context = sundials::MakeContext();
     y = sundials::MakeSerialVector(y0, context);
     yp = sundials::MakeSerialVector(yp0, context);
+    // Before IDAInit: IDA clones its history and work vectors from y (fast_serial_ops.h).
+    sundials::UseFastSerialOps(y.Get());
 
     ida = CheckCreated(IdaMemory(IDACreate(context.Get())), "IDACreate");
     Check(IDASetErrHandlerFn(ida.Get(), sundials::ErrorHandlerCallback<IDA_WARNING>, &data.diagnostics),
