@@ -4,6 +4,7 @@ add_library(shotdyn_solvers
   solver_factory.cpp
   case_refusal.cpp
   ida/ida_solver.cpp
+  ida/cj_shifted_jacobian.cpp
   common/solver_support.cpp
   common/sundials_support.cpp
   common/fast_serial_ops.cpp

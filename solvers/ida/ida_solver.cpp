@@ -23,6 +23,7 @@
 #include "solvers/common/sundials_handles.h"
 #include "solvers/common/sundials_support.h"
 #include "solvers/common/timed_linear_solver.h"
+#include "solvers/ida/cj_shifted_jacobian.h"
 
 namespace shotdyn {
 namespace {
@@ -43,6 +44,12 @@ using IdaMemory = sundials::UniqueHandle<void*, IdaMemoryDeleter>;
 // by the differential components, whose accuracy the multipliers only serve.
 constexpr double kMultiplierAtol = 1e6;
 
+// Newton matrices shifted to a new cj (cj_shifted_jacobian.h) before the model is evaluated
+// again. Measured on the fired round (160 + 48, rtol 1e-6): 2 or 3 keep IDA's 2651 steps and
+// cut 15 evaluations to 6 or 4; at 5 and beyond the steps rose to ≈ 9800 (the held matrix
+// had grown too stale for Newton's first correction), so 2 leaves a margin.
+constexpr int kMaxCjShifts = 2;
+
 /// Shared with the C callbacks through IDA's user_data pointer (`diagnostics`: eh_data).
 struct CallbackData {
   const DaeSystem* system = nullptr;
@@ -50,6 +57,8 @@ struct CallbackData {
   size_t n = 0;
   IdaLinearSolverKind kind = IdaLinearSolverKind::kKlu;
   std::vector<double> jacobian_values;  // dense variant: pattern values before scattering
+  void* ida = nullptr;                   // IDA's memory, for its step count in the Jacobian callback
+  CjShiftedJacobian* shifted = nullptr;  // held Newton matrix shifted to a new cj (may be disabled)
   sundials::CallbackDiagnostics diagnostics;  // assigned only when something went wrong
   double residual_s = 0.0;         // time in the residual callback
   double jacobian_s = 0.0;         // time in the Jacobian callback (evaluation and copy into IDA's matrix)
@@ -145,11 +154,16 @@ int JacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_V
     } else {
       values = data.jacobian_values;
     }
-    const EvalStatus status = data.system->Jacobian(t, ConstView(y, data.n), ConstView(yp, data.n), cj, values);
-    if (status != EvalStatus::kOk) return sundials::ToSundials(status);
-    if (const auto bad = FirstNonFinite(values); bad >= 0) {
-      RecordNonFinite(data, "Jacobian", t, JacobianEntryLabel(*data.system, pattern, bad));
-      return 1;
+    long steps = 0;
+    IDAGetNumSteps(data.ida, &steps);
+    if (!data.shifted->TryShift(steps, cj, values)) {
+      const EvalStatus status = data.system->Jacobian(t, ConstView(y, data.n), ConstView(yp, data.n), cj, values);
+      if (status != EvalStatus::kOk) return sundials::ToSundials(status);
+      if (const auto bad = FirstNonFinite(values); bad >= 0) {
+        RecordNonFinite(data, "Jacobian", t, JacobianEntryLabel(*data.system, pattern, bad));
+        return 1;
+      }
+      data.shifted->Hold(steps, cj, values);
     }
     if (data.kind == IdaLinearSolverKind::kDense) {
       // Column-major dense storage, already zeroed by IDA; the pattern has no duplicates.
@@ -381,6 +395,10 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   sundials::LinearSolver timed_solver;  // wraps linear_solver; released before it
   IdaMemory ida;
   const std::unique_ptr<ErrorLog> error_log = ErrorLog::FromEnvironment(system);
+  // Without multipliers only: on the driven whirl rod (a spin drive's multiplier) shifts
+  // doubled Newton's convergence failures (69 → 138 at 200 elements, rtol 1e-5) for no gain.
+  CjShiftedJacobian shifted(system, pattern, system.HasAlgebraic() ? 0 : kMaxCjShifts);
+  data.shifted = &shifted;
 
   const auto StopMessage = [&](TerminationReason reason, double t) {
     return (reason == TerminationReason::kWallClockLimit
@@ -390,6 +408,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   };
   const auto finish = [&](TerminationReason reason, const std::string& what) {
     if (ida) CollectStatistics(ida.Get(), summary);
+    summary.jacobian_evaluations -= shifted.Shifts();  // IDA counts requests; these are model evaluations
     // Diagnostics of recovered trouble (a cut step after a NaN) would only confuse a success,
     // and a requested stop is not trouble (IDA reports it as a failed residual).
     const bool failed = solver_support::IsFailure(reason) && reason != TerminationReason::kWallClockLimit &&
@@ -418,6 +437,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
           "IDASetErrHandlerFn");
     Check(IDAInit(ida.Get(), ResidualCallback, t0, y.Get(), yp.Get()), "IDAInit");
     Check(IDASetUserData(ida.Get(), &data), "IDASetUserData");
+    data.ida = ida.Get();
 
     const sundials::Vector atol = sundials::MakeToleranceVector(system, options_, kMultiplierAtol, context);
     Check(IDASVtolerances(ida.Get(), options_.rtol, atol.Get()), "IDASVtolerances");  // IDA keeps a copy
