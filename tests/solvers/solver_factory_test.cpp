@@ -83,11 +83,12 @@ TEST_P(SummaryTest, EveryFieldIsFilled) {
   // Every step needs at least one Newton iteration, each of which evaluates the residual.
   EXPECT_GE(s.newton_iterations, s.steps);
   EXPECT_GE(s.residual_evaluations, s.newton_iterations);
-  // Exact Jacobian: one evaluation per factorisation, and at least the first one; the
-  // Jacobian is reused across steps (5 s of oscillation needs several re-evaluations as cj
+  // Exact Jacobian, reused across steps (5 s of oscillation needs several re-evaluations as cj
   // changes, far fewer than steps) — this also exercises the KLU pattern being rewritten.
+  // The bank's ∂F/∂y' is the constant diagonal I, so IDA shifts a held matrix to a new cj
+  // (solvers/ida/cj_shifted_jacobian.h) for some factorisations instead of evaluating the model.
   EXPECT_GT(s.jacobian_evaluations, 1);
-  EXPECT_EQ(s.jacobian_evaluations, s.linear_setups);
+  EXPECT_LT(s.jacobian_evaluations, s.linear_setups);
   EXPECT_LT(s.jacobian_evaluations, s.steps);
   EXPECT_GE(s.error_test_failures, 0);
   EXPECT_GE(s.convergence_failures, 0);
