@@ -11,7 +11,10 @@
 // exact in cj, and as stale in the state as IDA's own held matrix between set-ups.
 // The model is evaluated afresh when there is nothing held, when IDA asks again with no
 // step accepted since its last request (a Newton failure or a rejected step at this step:
-// the held matrix may be what failed), or after `max_shifts` shifts in a row.
+// the held matrix may be what failed), after `max_shifts` shifts in a row, or once the
+// state has turned too far since the held evaluation: the matrix is assembled in gun axes,
+// so a node spinning at ω turns its blocks by ω (t − t₀). The bound is
+// |ω|max (t − t₀) ≤ kMaxTurn_rad, with |ω|max the largest angular-velocity component of y.
 
 #include <span>
 #include <vector>
@@ -26,11 +29,18 @@ class CjShiftedJacobian {
   /// diagonal whose non-zeros all lie on `pattern`'s diagonal, or if `max_shifts` is 0.
   CjShiftedJacobian(const DaeSystem& system, const CscPattern& pattern, int max_shifts);
 
+  /// Largest turn of the state since the held evaluation that a shift may bridge [rad].
+  /// Measured (docs/solvers.md): on the spinning whirl rod (127 rad/s, steps ≈ 80 µs) shifts
+  /// without this bound cost 25 % more Newton iterations; 0.01 rad is about one of its steps,
+  /// while the fired round (|ω| ≲ 1 rad/s) is not limited by it.
+  static constexpr double kMaxTurn_rad = 0.01;
+
   /// The Newton matrix for `cj` into `values` (pattern order) from the held one, if allowed
-  /// now; `steps` is IDA's count of accepted steps. False: evaluate the model, then Hold().
-  bool TryShift(long steps, double cj, std::span<double> values);
-  /// Keeps a fresh evaluation at `cj` (pattern order) as the held matrix.
-  void Hold(long steps, double cj, std::span<const double> values);
+  /// now; `steps` is IDA's count of accepted steps, `y` the state at time `t`. False:
+  /// evaluate the model, then Hold().
+  bool TryShift(long steps, double t, std::span<const double> y, double cj, std::span<double> values);
+  /// Keeps a fresh evaluation at `cj` and time `t` (pattern order) as the held matrix.
+  void Hold(long steps, double t, double cj, std::span<const double> values);
 
   [[nodiscard]] bool Enabled() const { return max_shifts_ > 0; }
   /// Requests answered by a shift (no model evaluation).
@@ -40,8 +50,10 @@ class CjShiftedJacobian {
   int max_shifts_ = 0;
   std::vector<CscPattern::Index> diagonal_entry_;  // value position of (i, i) where D_ii ≠ 0
   std::vector<double> diagonal_;                   // that D_ii
+  std::vector<size_t> angular_velocity_;           // components of kind kAngularVelocity
   std::vector<double> held_;                       // J(cj₀), pattern order
   double held_cj_ = 0.0;
+  double held_t_ = 0.0;
   bool holding_ = false;
   long steps_at_last_request_ = -1;
   int shifts_in_a_row_ = 0;

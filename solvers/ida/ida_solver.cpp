@@ -156,14 +156,14 @@ int JacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_V
     }
     long steps = 0;
     IDAGetNumSteps(data.ida, &steps);
-    if (!data.shifted->TryShift(steps, cj, values)) {
+    if (!data.shifted->TryShift(steps, t, ConstView(y, data.n), cj, values)) {
       const EvalStatus status = data.system->Jacobian(t, ConstView(y, data.n), ConstView(yp, data.n), cj, values);
       if (status != EvalStatus::kOk) return sundials::ToSundials(status);
       if (const auto bad = FirstNonFinite(values); bad >= 0) {
         RecordNonFinite(data, "Jacobian", t, JacobianEntryLabel(*data.system, pattern, bad));
         return 1;
       }
-      data.shifted->Hold(steps, cj, values);
+      data.shifted->Hold(steps, t, cj, values);
     }
     if (data.kind == IdaLinearSolverKind::kDense) {
       // Column-major dense storage, already zeroed by IDA; the pattern has no duplicates.
