@@ -7,7 +7,7 @@
 // test, the Newton convergence test and IDA's tolsf check, about six per step). Its loop
 // adds into one accumulator, so every element waits for the previous addition. And the
 // linear combinations of IDA's predictor and history update ran as chains of N_VLinearSum
-// (another ≈ 12 %), because SUNDIALS leaves the serial vector's fused operations off.
+// (another ≈ 10 %), because SUNDIALS leaves the serial vector's fused operations off.
 
 #include <nvector/nvector_serial.h>
 
