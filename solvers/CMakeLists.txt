@@ -4,8 +4,10 @@ add_library(shotdyn_solvers
   solver_factory.cpp
   case_refusal.cpp
   ida/ida_solver.cpp
+  ida/cj_shifted_jacobian.cpp
   common/solver_support.cpp
   common/sundials_support.cpp
+  common/fast_serial_ops.cpp
   common/ode_form_run.cpp
   cvode/cvode_solver.cpp
   arkode/arkode_solver.cpp
