@@ -22,6 +22,8 @@ add_library(shotdyn_models
   output/launch_scale.cpp
   output/run_summary.cpp
   output/case_run.cpp
+  energy/energy_audit_system.cpp
+  energy/energy_balance.cpp
   analysis/modal.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)

@@ -120,9 +120,21 @@ int RunCommand(const RunCommandOptions& options) {
     else
       std::printf("  energy change max %.3g (relative%s), quaternion drift max %.3g\n", r.max_energy_error_rel,
                   work_done ? "; drives, loads or damping do work" : "; conserved by the model", r.max_quaternion_drift);
+    if (const EnergyAuditResults& a = r.energy_audit; a.enabled) {
+      const EnergyBalance& b = a.has_exit ? a.at_exit : a.final;
+      std::printf("  energy audit %s (t = %.6g s): kinetic %.6g J, strain %.6g J\n", a.has_exit ? "at exit" : "at the end",
+                  b.t_s, b.kinetic_j, b.strain_j);
+      for (size_t i = 0; i < a.term_names.size(); ++i)
+        std::printf("    %s %-34s %.6g J\n", a.in_balance[i] ? "work    " : "(inside)", a.term_names[i].c_str(), b.work_j[i]);
+      std::printf("    balance residual %.3g J = %.3g of the work done (max over the run %.3g of the total work)\n", b.residual_j,
+                  b.residual_rel, a.max_residual_rel);
+    } else if (model->GetBore()) {
+      std::printf("  energy audit off (output.energy_audit = true turns it on)\n");
+    }
     PrintLaunch(*model, r);
-    std::printf("shotdyn: outputs written to %s (summary.json, history.csv, launch.csv, snapshots/%s)%s\n",
-                out_path.string().c_str(), spec.output.paraview ? ", paraview/run.pvd" : "",
+    std::printf("shotdyn: outputs written to %s (summary.json, history.csv, launch.csv%s, snapshots/%s)%s\n",
+                out_path.string().c_str(), spec.output.energy_audit ? ", energy.csv" : "",
+                spec.output.paraview ? ", paraview/run.pvd" : "",
                 summary.Succeeded() ? "" : "; incomplete: they end at the time reached");
     std::fflush(stdout);  // before the stderr line, so the two read in order when merged
     switch (summary.reason) {

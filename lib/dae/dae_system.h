@@ -20,8 +20,9 @@ enum class EvalStatus { kOk = 0, kRecoverable = 1, kFatal = -1 };
 
 /// What kind of quantity a state component is, so a solver can give it a
 /// tolerance in the right unit (m, rad, m/s, rad/s, or a dimensionless
-/// quaternion component) and leave algebraic multipliers out of its error test.
-enum class ComponentKind { kPosition, kVelocity, kOrientation, kAngularVelocity, kMultiplier };
+/// quaternion component, J for an appended work state of the energy audit) and leave
+/// algebraic multipliers out of its error test.
+enum class ComponentKind { kPosition, kVelocity, kOrientation, kAngularVelocity, kMultiplier, kEnergy };
 
 class DaeSystem {
  public:

@@ -669,6 +669,7 @@ OutputSpec ReadOutput(const Table& t, const std::vector<PartSpec>& parts, double
     output.snapshot_times_s = std::move(*times);
   }
   output.paraview = t.OptionalBool("paraview").value_or(false);
+  output.energy_audit = t.OptionalBool("energy_audit").value_or(false);
   if (output.paraview && output.snapshot_times_s.empty())
     t.Fail("paraview", "ParaView frames are written at the snapshot times: expected output.snapshot_times to list "
                        "at least one time when paraview = true");
@@ -1170,7 +1171,7 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
   }
 
   spec.initial = ReadInitial(root.TableOrEmpty("initial", {"spin_rate", "velocity", "angular_velocity", "seated"}));
-  spec.output = ReadOutput(root.TableOrEmpty("output", {"interval", "snapshot_times", "nodes", "paraview"}), spec.parts,
+  spec.output = ReadOutput(root.TableOrEmpty("output", {"interval", "snapshot_times", "nodes", "paraview", "energy_audit"}), spec.parts,
                            spec.run.t_end_s);
   return spec;
 }

@@ -232,6 +232,11 @@ struct OutputSpec {
   /// `paraview` (default false): also write each snapshot as VTK XML (paraview/*.vtu, run.pvd);
   /// needs snapshot_times.
   bool paraview = false;
+  /// `energy_audit` (default false): integrate the work of every load, the constraints and
+  /// the damping beside the state and report the energy balance (energy.csv, summary.json
+  /// results.energy_audit; docs/theory.md §3.5). Off by default: the work states join the
+  /// solver's error test, so they change the step sequence, and they cost residual work.
+  bool energy_audit = false;
 };
 
 struct RunSpec {

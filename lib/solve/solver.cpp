@@ -25,6 +25,7 @@ SolverOptions WithRtol(const SolverOptions& options, double rtol) {
   o.atol_velocity_m_s *= scale;
   o.atol_orientation *= scale;
   o.atol_angular_velocity_rad_s *= scale;
+  o.atol_energy_j *= scale;
   return o;
 }
 

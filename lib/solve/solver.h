@@ -22,6 +22,9 @@ struct SolverOptions {
   /// rod excites the nodes' rotary-inertia modes (~1e5 rad/s at 10 elements) at ~5e-4 rad/s;
   /// a tolerance below that forces IDA to resolve them (measured: 1e4 steps per 0.05 s at 1e-5).
   double atol_angular_velocity_rad_s = 1e-3;
+  /// On energies [J]: the work states the energy audit appends (models/energy). 1e-3 J is
+  /// the work of a 1e5 N force over the position tolerance 1e-8 m of the fired cases.
+  double atol_energy_j = 1e-3;
   /// Maximum BDF order (1..5). BDF3–5 are not A-stable near the imaginary axis, where the
   /// undamped high beam modes sit: on the 1 s whirl case order 5 took 3.7e5–1.4e6 steps,
   /// order 2 (A-stable) 1.7e4–2.0e4 (docs/theory.md, "Integrator settings").

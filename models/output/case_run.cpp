@@ -7,6 +7,7 @@
 
 #include "lib/io/output_dir.h"
 #include "lib/solve/simulate.h"
+#include "models/energy/energy_audit_system.h"
 #include "models/output/run_summary.h"
 
 namespace shotdyn {
@@ -56,11 +57,22 @@ CaseRun RunCase(const CaseSpec& spec, const ShotModel& model, Solver& solver, co
     fs::create_directories(ro.paraview_dir);
   }
   Recorder recorder(model, ro);
+  // With the audit, the solver integrates the model with the work states appended; the
+  // recorder sees the model's part of the state, unchanged.
+  std::unique_ptr<EnergyAuditSystem> audit;
+  std::unique_ptr<EnergyAuditLog> audit_log;
+  if (spec.output.energy_audit) {
+    audit = std::make_unique<EnergyAuditSystem>(model);
+    audit_log = std::make_unique<EnergyAuditLog>(*audit, out.Path("energy.csv"));
+  }
+  const auto n = static_cast<size_t>(model.Size());
 
   const std::vector<double> times = CaseOutputTimes(spec);
   CaseRun run;
-  run.summary = Simulate(model, solver, times, [&](double t, std::span<const double> y, std::span<const double> yp) {
-    recorder.Observe(t, y, yp);
+  const DaeSystem& system = audit ? static_cast<const DaeSystem&>(*audit) : model;
+  run.summary = Simulate(system, solver, times, [&](double t, std::span<const double> y, std::span<const double> yp) {
+    recorder.Observe(t, y.first(n), yp.empty() ? yp : yp.first(n));
+    if (audit_log) audit_log->Observe(t, y);
     if (options.on_output) options.on_output(t);
     return !recorder.Done();
   });
@@ -70,6 +82,9 @@ CaseRun RunCase(const CaseSpec& spec, const ShotModel& model, Solver& solver, co
   }
   recorder.Close();
   run.results = recorder.Results();
+  if (audit_log)
+    run.results.energy_audit =
+        audit_log->Finish(run.results.shot_exited ? std::optional<double>(run.results.at_exit.t_s) : std::nullopt);
 
   run.summary_json = RunSummaryJson(
       spec, model, run.summary, run.results,

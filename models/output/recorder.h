@@ -12,6 +12,7 @@
 
 #include "lib/io/csv_writer.h"
 #include "lib/io/vtk_xml.h"
+#include "models/energy/energy_balance.h"
 #include "models/output/contact_onsets.h"
 #include "models/output/launch_parameters.h"
 #include "models/shot/diagnostics.h"
@@ -45,7 +46,9 @@ struct RunResults {
   double t_final_s = 0.0;
   long outputs = 0;
   ShotInvariants initial, final;
-  double max_energy_error_rel = 0.0;            ///< max |E(t) − E(0)| / |E(0)|
+  /// max |E(t) − E(0)| / |E(0)|: meaningful only for a shot on which nothing does work (free
+  /// flight without damping or drives); fired rounds report the energy audit instead.
+  double max_energy_error_rel = 0.0;
   double max_angular_momentum_x_error_rel = 0.0;///< max |H_x(t) − H_x(0)| / |H_x(0)|
   double max_linear_momentum_error = 0.0;       ///< max |P(t) − P(0)| [kg m/s]
   double max_quaternion_drift = 0.0;
@@ -59,6 +62,7 @@ struct RunResults {
   LaunchState last_launch;  ///< at the last output
   double max_bend_m = 0.0;  ///< largest bend over the run (up to exit when it exits)
   std::vector<BandOnsets> band_onsets;  ///< each band's contact onsets in bore (sampled at the outputs)
+  EnergyAuditResults energy_audit;      ///< with output.energy_audit (filled by RunCase)
 };
 
 class Recorder {

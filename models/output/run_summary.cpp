@@ -83,6 +83,33 @@ json ResultsJson(const RunResults& r) {
           {"nodes", nodes}};
 }
 
+json BalanceJson(const EnergyAuditResults& a, const EnergyBalance& b) {
+  json works = json::object(), friction = json::object();
+  for (size_t i = 0; i < a.term_names.size() && i < b.work_j.size(); ++i)
+    (a.in_balance[i] ? works : friction)[a.term_names[i]] = b.work_j[i];
+  return {{"t_s", b.t_s},
+          {"kinetic_energy_j", b.kinetic_j},
+          {"strain_energy_j", b.strain_j},
+          {"work_j", works},
+          {"friction_work_j", friction},
+          {"total_work_j", b.total_work_j},
+          {"abs_work_j", b.work_scale_j},
+          {"residual_j", b.residual_j},
+          {"residual_rel", b.residual_rel}};
+}
+
+/// The energy audit (docs/theory.md §3.5), or null when output.energy_audit is off.
+json EnergyAuditJson(const EnergyAuditResults& a) {
+  if (!a.enabled) return nullptr;
+  json j = {{"balance", "KE + SE - KE0 - SE0 - sum(work_j) = residual_j; residual_rel = |residual_j| / max(abs_work_j, KE0 + SE0); max_residual_rel = max over the run of |residual_j| / that scale at exit (else at the end)"},
+            {"initial", BalanceJson(a, a.initial)},
+            {"final", BalanceJson(a, a.final)},
+            {"max_residual_rel", a.max_residual_rel},
+            {"max_residual_j", a.max_residual_j}};
+  j["at_exit"] = a.has_exit ? BalanceJson(a, a.at_exit) : json(nullptr);
+  return j;
+}
+
 json LaunchJson(const ShotModel& model, const RunResults& r) {
   json j;
   j["shot_exited"] = r.shot_exited;
@@ -141,6 +168,9 @@ std::string RunSummaryJson(const CaseSpec& spec, const ShotModel& model, const S
   doc["inputs"] = InputsJson(spec, model);
   doc["solver_summary"] = SummaryJson(summary);
   doc["results"] = ResultsJson(results);
+  // A fired round's total energy is not conserved (the gas does work): no drift to report.
+  if (model.GetBore()) doc["results"]["max_energy_error_rel"] = nullptr;
+  doc["results"]["energy_audit"] = EnergyAuditJson(results.energy_audit);
   doc["launch"] = LaunchJson(model, results);
   // Everything that differs between two runs of the same case is here and only here.
   doc["timing"] = {{"solver_wall_time_s", summary.wall_time_s}, {"total_wall_time_s", total_wall_time_s}};

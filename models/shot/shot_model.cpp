@@ -823,4 +823,30 @@ double ShotModel::LoadPotential(std::span<const double> y) const {
   return u;
 }
 
+std::vector<ShotModel::SupportForce> ShotModel::SupportForces() const {
+  std::vector<SupportForce> out;
+  for (const auto& pin : impl_->pins)
+    for (size_t j = 0; j < pin.components.size(); ++j) {
+      SupportForce f;
+      f.node = pin.node;
+      f.component = pin.components[j];
+      if (pin.constraint) {
+        f.kind = SupportForce::Kind::kPinMultiplier;
+        f.multiplier = pin.lambda0 + static_cast<int>(j);
+      } else {
+        f.kind = SupportForce::Kind::kPinDamper;
+        f.damping_n_s_m = pin.damping;
+      }
+      out.push_back(f);
+    }
+  for (const auto& d : impl_->drives) {
+    SupportForce f;
+    f.kind = SupportForce::Kind::kDriveMultiplier;
+    f.node = d.node;
+    f.multiplier = d.lambda;
+    out.push_back(f);
+  }
+  return out;
+}
+
 }  // namespace shotdyn

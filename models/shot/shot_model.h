@@ -104,6 +104,19 @@ class ShotModel final : public DaeSystem {
 
   /// Strain energy of all elements plus penalty springs [J] (for diagnostics).
   [[nodiscard]] double PotentialEnergy(std::span<const double> y) const;
+  /// A support's force on the state, as the energy audit (models/energy) needs it: a
+  /// constraint multiplier that is a force on one velocity component of a pinned node
+  /// (power λ v_k) or a drive's torque λ about x_G (power λ x_Gᵀ ω), or a penalty pin's
+  /// damper (power −c v_k²; its spring is in PotentialEnergy).
+  struct SupportForce {
+    enum class Kind { kPinMultiplier, kDriveMultiplier, kPinDamper };
+    Kind kind = Kind::kPinMultiplier;
+    int node = 0;
+    int component = 0;      ///< 0 = x, 1 = y, 2 = z (pins)
+    int multiplier = -1;    ///< state index of λ (multipliers)
+    double damping_n_s_m = 0.0;  ///< (dampers)
+  };
+  [[nodiscard]] std::vector<SupportForce> SupportForces() const;
   /// Work potential of the constant nodal forces, −Σ F·p [J].
   [[nodiscard]] double LoadPotential(std::span<const double> y) const;
 

@@ -148,6 +148,7 @@ const char* KindName(ComponentKind k) {
     case ComponentKind::kOrientation: return "orientation";
     case ComponentKind::kAngularVelocity: return "angular_velocity";
     case ComponentKind::kMultiplier: return "multiplier";
+    case ComponentKind::kEnergy: return "energy";
   }
   return "?";
 }

@@ -31,6 +31,7 @@ void ValidateCommonOptions(const SolverOptions& options) {
   RequirePositive(options.atol_velocity_m_s, "atol_velocity_m_s");
   RequirePositive(options.atol_orientation, "atol_orientation");
   RequirePositive(options.atol_angular_velocity_rad_s, "atol_angular_velocity_rad_s");
+  RequirePositive(options.atol_energy_j, "atol_energy_j");
   RequireNonNegative(options.initial_step_s, "initial_step_s");
   RequireNonNegative(options.max_step_s, "max_step_s");
   RequireNonNegative(options.max_wall_time_s, "max_wall_time_s");
@@ -84,6 +85,7 @@ std::vector<double> AbsoluteTolerances(const DaeSystem& system, const SolverOpti
       case ComponentKind::kOrientation: atol[i] = options.atol_orientation; break;
       case ComponentKind::kAngularVelocity: atol[i] = options.atol_angular_velocity_rad_s; break;
       case ComponentKind::kMultiplier: atol[i] = multiplier_atol; break;
+      case ComponentKind::kEnergy: atol[i] = options.atol_energy_j; break;
     }
   }
   return atol;
