@@ -34,7 +34,7 @@ CaseSpec LoadCase(const CheckArgs& args, const std::string& relative_path) {
   return ReadCaseFile(args.source_dir + "/" + relative_path, SolverNames());
 }
 
-SolverSummary Simulate(const CaseSpec& spec, const ShotModel& model, double interval_s, const StateObserver& observe) {
+SolverSummary Simulate(const CaseSpec& spec, const DaeSystem& model, double interval_s, const StateObserver& observe) {
   std::vector<double> y0(static_cast<size_t>(model.Size())), yp0(y0.size());
   model.InitialState(0.0, y0, yp0);
   std::vector<double> times;

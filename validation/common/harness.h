@@ -32,7 +32,8 @@ using StateObserver = std::function<void(double t, std::span<const double> y)>;
 
 /// Integrates the case from its initial state to run.t_end with outputs every
 /// `interval_s`, calling `observe` at each; returns the solver summary.
-SolverSummary Simulate(const CaseSpec& spec, const ShotModel& model, double interval_s, const StateObserver& observe);
+/// `system` is the case's ShotModel or, with output.energy_audit, its EnergyAuditSystem.
+SolverSummary Simulate(const CaseSpec& spec, const DaeSystem& system, double interval_s, const StateObserver& observe);
 
 /// Runs `jobs` on up to `threads` threads (each job builds its own model and solver).
 void RunParallel(std::vector<std::function<void()>> jobs, int threads = 2);

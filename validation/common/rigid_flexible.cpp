@@ -4,7 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
+#include <optional>
 
+#include "models/energy/energy_audit_system.h"
+#include "models/energy/energy_balance.h"
 #include "models/output/launch_parameters.h"
 #include "models/shot/shot_model.h"
 #include "validation/common/harness.h"
@@ -44,9 +48,18 @@ void FireToExit(FiredRun& run, double interval_s) {
   run.columns = launch.Columns();
   const double muzzle = model.GetBore()->MuzzleX_m();
   bool exited = false;
-  const SolverSummary s = Simulate(run.spec, model, interval_s, [&](double t, std::span<const double> y) {
+  std::unique_ptr<EnergyAuditSystem> audit;
+  std::unique_ptr<EnergyAuditLog> audit_log;
+  if (run.spec.output.energy_audit) {
+    audit = std::make_unique<EnergyAuditSystem>(model);
+    audit_log = std::make_unique<EnergyAuditLog>(*audit, "");
+  }
+  const auto n = static_cast<size_t>(model.Size());
+  const DaeSystem& system = audit ? static_cast<const DaeSystem&>(*audit) : model;
+  const SolverSummary s = Simulate(run.spec, system, interval_s, [&](double t, std::span<const double> y) {
     if (exited) return;
-    const LaunchState ls = launch.Compute(t, y, {});
+    if (audit_log) audit_log->Observe(t, y);
+    const LaunchState ls = launch.Compute(t, y.first(n), {});
     run.rows.push_back(launch.Values(ls));
     if (ls.base_x_m >= muzzle) {
       exited = true;
@@ -54,6 +67,11 @@ void FireToExit(FiredRun& run, double interval_s) {
       run.exit_velocity_m_s = ls.axial_velocity_m_s;
     }
   });
+  if (audit_log) {
+    const EnergyAuditResults a = audit_log->Finish(exited ? std::optional<double>(run.exit_t_s) : std::nullopt);
+    run.energy_residual_rel = a.max_residual_rel;
+    run.energy_residual_at_exit_rel = a.has_exit ? a.at_exit.residual_rel : a.final.residual_rel;
+  }
   run.steps = s.steps;
   run.wall_s = s.wall_time_s;
   run.ok = s.Succeeded() && exited;
@@ -80,6 +98,15 @@ double Departure(const FiredRun& ref, const FiredRun& other, const std::string& 
     worst = std::max(worst, std::abs(ref.rows[i][ca] - other.rows[i][cb]));
   }
   return peak > 0 ? worst / peak : 0.0;
+}
+
+void ReportEnergyAudits(Report& report, const std::vector<FiredRun>& runs) {
+  // The bound: the balance closes within 1e-4 of the total work done.
+  for (const FiredRun& r : runs) {
+    if (r.energy_residual_rel < 0.0) continue;
+    report.CheckLess(r.name + " energy balance residual at exit / total work", r.energy_residual_at_exit_rel, 1e-4, "");
+    report.CheckLess(r.name + " energy balance residual, max over the run / total work", r.energy_residual_rel, 1e-4, "");
+  }
 }
 
 void WriteHistories(const std::string& out_dir, const std::vector<FiredRun>& runs) {

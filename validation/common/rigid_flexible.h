@@ -20,6 +20,9 @@ struct FiredRun {
   std::vector<std::vector<double>> rows;
   std::vector<std::string> columns;
   double exit_t_s = 0.0, exit_velocity_m_s = 0.0;
+  /// With output.energy_audit: the largest balance residual over the run and at exit, each
+  /// relative to the run's total work Σ|W_k| (models/energy/energy_balance.h); −1 without.
+  double energy_residual_rel = -1.0, energy_residual_at_exit_rel = -1.0;
   long steps = 0;
   double wall_s = 0.0;
   bool ok = false;
@@ -42,6 +45,11 @@ void FireAll(std::vector<FiredRun>& runs, double interval_s);
 /// max_t |ref(t) − other(t)| / max_t |ref(t)| for one launch-parameter column over the
 /// reference's outputs up to its exit (both share one output grid, so no interpolation).
 [[nodiscard]] double Departure(const FiredRun& ref, const FiredRun& other, const std::string& quantity);
+
+class Report;
+/// For every run with the energy audit on: its balance closes within 1e-4 of the total work
+/// (the bound), at exit and at every output.
+void ReportEnergyAudits(Report& report, const std::vector<FiredRun>& runs);
 
 /// Writes history_<name>.csv for each run into out_dir.
 void WriteHistories(const std::string& out_dir, const std::vector<FiredRun>& runs);

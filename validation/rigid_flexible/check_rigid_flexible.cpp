@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
 
   Report report("V2 rigid vs flexible shot");
   for (const FiredRun& r : runs) report.CheckTrue(r.name + " runs to shot exit", r.ok, r.name);
+  ReportEnergyAudits(report, runs);
   WriteHistories(args.out_dir, runs);
   const FiredRun& rigid = runs[0];
   auto by_factor = [&](double f) -> const FiredRun& {

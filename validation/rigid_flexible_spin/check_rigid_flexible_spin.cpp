@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
 
   Report report("V2 spinning rigid vs flexible shot");
   for (const FiredRun& r : runs) report.CheckTrue(r.name + " runs to shot exit", r.ok, r.name);
+  ReportEnergyAudits(report, runs);
   WriteHistories(args.out_dir, runs);
   const FiredRun& rigid = runs[0];
   if (!rigid.ok) return report.Finish();
