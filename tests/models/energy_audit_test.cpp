@@ -197,6 +197,35 @@ TEST(EnergyAudit, ConstantForceWorkIsForceTimesDisplacementAndGravityMgDeltaZ) {
   EXPECT_LT(run.results.max_residual_rel, 1e-5);
 }
 
+TEST(EnergyAudit, EverySolverIntegratesTheWorkStates) {
+  // The audited system through the ODE-form solvers (cvode, arkode: rate diagonal 1 on the
+  // work rows) and generalised-α: each is a linear method (multistep, Runge–Kutta, α), so
+  // each keeps the linear invariant W_F − F·p of a constant force to its nonlinear solver's
+  // tolerance (none for the explicit one), as IDA does above.
+  CaseSpec c = testing::RodCase(4);
+  c.run.t_end_s = 5e-4;
+  NodalForceSpec f;
+  f.at = testing::NodeAt(0);
+  f.fx_n = 5e3;
+  f.fy_n = -2e3;
+  c.forces.push_back(f);
+  c.solver.rtol = 1e-8;
+  c.solver.fixed_step_s = 1e-6;  // genalpha only
+  for (const char* solver : {"ida-dense", "cvode-klu", "arkode-dopri5", "genalpha"}) {
+    c.run.solver = solver;
+    const AuditRun run = Fire(c, std::nullopt, 1e-4);
+    ASSERT_TRUE(run.summary.Succeeded()) << solver << ": " << run.summary.message;
+    const double w_f = Vec3<double>(f.fx_n, f.fy_n, 0.0).dot(NodePosition(run.y_final, 0) - NodePosition(run.y0, 0));
+    ASSERT_EQ(run.results.term_names.size(), 1u);
+    std::printf("%s: force work audit %.12g J, F·Δp %.12g J, balance residual %.3g of the work\n", solver,
+                run.results.final.work_j[0], w_f, run.results.max_residual_rel);
+    EXPECT_GT(std::abs(w_f), 0.1) << solver;
+    EXPECT_NEAR(run.results.final.work_j[0], w_f, 1e-7 * std::abs(w_f)) << solver;
+    // The balance: integration error of KE and SE (rtol 1e-8; genalpha h = 1e-6 s, second order).
+    EXPECT_LT(run.results.max_residual_rel, 1e-4) << solver;
+  }
+}
+
 TEST(EnergyAudit, FreeSpinningRigidBodyKeepsItsKineticEnergy) {
   // A torque-free rigid body spinning at 500 rad/s and coning (ω_y ≠ 0): no load, no
   // damping, so no work term, and KE is constant; the residual is its integration drift.
