@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <random>
 #include <string>
@@ -18,6 +20,7 @@
 #include "lib/io/input_error.h"
 #include "lib/solve/simulate.h"
 #include "models/energy/energy_balance.h"
+#include "models/output/case_run.h"
 #include "models/output/launch_parameters.h"
 #include "models/shot/diagnostics.h"
 #include "solvers/solver_factory.h"
@@ -287,6 +290,35 @@ TEST(EnergyAudit, LoadsPerNodeAreOneTerm) {
   const std::vector<std::string> expected = {"gravity", "pressure on part 'sabot'", "band 'driving'", "band 'front'",
                                              "interface[0]", "damping", "friction band 'driving'", "friction band 'front'"};
   EXPECT_EQ(names, expected);
+}
+
+TEST(EnergyAudit, CaseRunWritesEnergyCsvAndTheSummary) {
+  CaseSpec c = testing::RodCase(4);
+  c.run.t_end_s = 2e-4;
+  c.output.interval_s = 2e-5;
+  NodalForceSpec f;
+  f.at = testing::NodeAt(0);
+  f.fx_n = 1e3;
+  c.forces.push_back(f);
+  c.output.energy_audit = true;
+  const ShotModel model(c);
+  auto solver = CreateSolver(c.run.solver, c.solver);
+  const auto dir = std::filesystem::temp_directory_path() / "shotdyn_energy_audit_case_run";
+  std::filesystem::remove_all(dir);
+  CaseRunOptions options;
+  options.output_dir = dir;
+  const CaseRun run = RunCase(c, model, *solver, options);
+  ASSERT_TRUE(run.summary.Succeeded()) << run.summary.message;
+  std::ifstream csv(dir / "energy.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t,kinetic_energy_j,strain_energy_j,work_", 0), 0u) << header;
+  EXPECT_NE(header.find("residual_rel"), std::string::npos) << header;
+  EXPECT_NE(run.summary_json.find("\"energy_audit\": {"), std::string::npos);
+  EXPECT_NE(run.summary_json.find("\"max_residual_rel\""), std::string::npos);
+  EXPECT_TRUE(run.results.energy_audit.enabled);
+  EXPECT_LT(run.results.energy_audit.max_residual_rel, 1e-4);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(EnergyAudit, CaseKeyIsABoolean) {
