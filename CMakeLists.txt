@@ -35,7 +35,7 @@ if(SHOTDYN_FUZZ)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida cvode arkode sunlinsolklu sunmatrixsparse sunmatrixdense sunlinsoldense nvecserial)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS idas cvode arkode sunlinsolklu sunmatrixsparse sunmatrixdense sunlinsoldense nvecserial)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -14,5 +14,5 @@ add_library(shotdyn_solvers
 add_library(shotdyn::solvers ALIAS shotdyn_solvers)
 target_link_libraries(shotdyn_solvers
   PUBLIC shotdyn::core
-  PRIVATE SUNDIALS::ida SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::sunmatrixdense
+  PRIVATE SUNDIALS::idas SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::nvecserial SUNDIALS::KLU shotdyn_warnings)
