@@ -2,6 +2,7 @@
 # the DAE system and solver interfaces, case-file reading, output writers.
 add_library(shotdyn_core
   dae/dae_system.cpp
+  dae/affine_sensitivity.cpp
   sparse/csc_pattern.cpp
   solve/solver.cpp
   solve/simulate.cpp

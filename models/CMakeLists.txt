@@ -23,6 +23,7 @@ add_library(shotdyn_models
   output/run_summary.cpp
   output/case_run.cpp
   analysis/modal.cpp
+  sensitivity/case_parameters.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)
 target_link_libraries(shotdyn_models

@@ -4,6 +4,7 @@ add_library(shotdyn_solvers
   solver_factory.cpp
   case_refusal.cpp
   ida/ida_solver.cpp
+  ida/ida_sensitivity.cpp
   common/solver_support.cpp
   common/sundials_support.cpp
   common/ode_form_run.cpp

@@ -21,6 +21,7 @@
 #include "solvers/common/solver_support.h"
 #include "solvers/common/sundials_handles.h"
 #include "solvers/common/sundials_support.h"
+#include "solvers/ida/ida_sensitivity_run.h"
 #include "solvers/common/timed_linear_solver.h"
 
 namespace shotdyn {
@@ -60,7 +61,13 @@ struct CallbackData {
   bool has_deadline = false;
   std::chrono::steady_clock::time_point deadline;
   TerminationReason stop = TerminationReason::kSuccess;
+  const ida_sensitivity::Run* sensitivity = nullptr;  // forward sensitivities, when requested
 };
+
+int SensitivityResidualCallback(int, sunrealtype t, N_Vector y, N_Vector yp, N_Vector, N_Vector* ys, N_Vector* yps,
+                                N_Vector* rs, void* user, N_Vector, N_Vector, N_Vector) {
+  return static_cast<CallbackData*>(user)->sensitivity->Residual(t, y, yp, ys, yps, rs);
+}
 
 /// True (and `data.stop` set) once an interrupt is flagged or the wall-clock budget is spent.
 bool StopRequested(CallbackData& data) noexcept {
@@ -347,6 +354,8 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
                                const OutputObserver& observer) {
   const auto wall_start = std::chrono::steady_clock::now();
   solver_support::ValidateProblem(system, t0, y0, yp0, output_times);
+  if (sensitivity_.system != nullptr && &sensitivity_.system->System() != &system)
+    throw std::invalid_argument("IdaSolver: the sensitivity request is for another system than the one solved");
 
   SolverSummary summary;
   summary.solver = name_;
@@ -379,6 +388,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   timed_linear_solver::Timings linear_timings;  // factorisation and solve times of linear_solver
   sundials::LinearSolver timed_solver;  // wraps linear_solver; released before it
   IdaMemory ida;
+  std::unique_ptr<ida_sensitivity::Run> sensitivity;  // released before the IDAS memory
   const std::unique_ptr<ErrorLog> error_log = ErrorLog::FromEnvironment(system);
 
   const auto StopMessage = [&](TerminationReason reason, double t) {
@@ -449,6 +459,11 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
       // Constraints are in stabilised index-2 (GGL) form: keep the multipliers out of the error test.
       Check(IDASetSuppressAlg(ida.Get(), SUNTRUE), "IDASetSuppressAlg");
     }
+    if (sensitivity_.system != nullptr) {
+      sensitivity = std::make_unique<ida_sensitivity::Run>(ida.Get(), context.Get(), sensitivity_, t0, y.Get(),
+                                                           SensitivityResidualCallback);
+      data.sensitivity = sensitivity.get();
+    }
   } catch (const sundials::SundialsError& e) {
     return finish(TerminationReason::kSetupFailure, std::string("set-up failed: ") + e.what());
   }
@@ -467,6 +482,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
       return finish(TerminationReason::kSetupFailure, "IDAGetConsistentIC returned " + FlagName(get));
   }
 
+  if (sensitivity) sensitivity->Observe(ida.Get(), t0, true);
   if (!observer(t0, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
     return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t0));
 
@@ -493,6 +509,8 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
         what += "; likely cause: " + cause;
       return finish(ReasonFor(flag), what);
     }
+    if (sensitivity && sensitivity->Observe(ida.Get(), t_returned, false) < 0)
+      return finish(TerminationReason::kSetupFailure, "IDAGetSens failed at t = " + FormatDouble(t_returned) + " s");
     if (!observer(t_returned, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
       return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t_returned));
   }

@@ -7,8 +7,10 @@
 
 #include <span>
 #include <string>
+#include <utility>
 
 #include "lib/solve/solver.h"
+#include "solvers/ida/ida_sensitivity.h"
 
 namespace shotdyn {
 
@@ -33,10 +35,16 @@ class IdaSolver final : public Solver {
                                     std::span<const double> yp0, std::span<const double> output_times,
                                     const OutputObserver& observer) override;
 
+  /// Integrates the forward sensitivities of `request.system` too (IDAS) in the next
+  /// Solve calls, handing them to `request.observer`; the system solved must be
+  /// request.system->System(). A default request turns them off.
+  void RequestSensitivities(SensitivityRequest request) { sensitivity_ = std::move(request); }
+
  private:
   IdaLinearSolverKind kind_;
   SolverOptions options_;
   std::string name_;
+  SensitivityRequest sensitivity_;
 };
 
 }  // namespace shotdyn

@@ -1,0 +1,212 @@
+// Exact parameter derivatives ∂F/∂p of the shot model for case keys (models/sensitivity/
+// case_parameters.h, lib/dae/affine_sensitivity.h): each checked against a central finite
+// difference of the residual, as every Jacobian piece of the model is; the sensitivity
+// residual's state part (∂F/∂y) s + (∂F/∂y') s' against a directional difference; keys the
+// residual is not affine in refused with the key named; and the IDAS forward sensitivity of
+// the steady whirl radius of a bowed rod driven below its critical speed against the
+// analytic derivative.
+
+#include "models/sensitivity/case_parameters.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "lib/io/case_input.h"
+#include "lib/io/input_error.h"
+#include "solvers/ida/ida_solver.h"
+#include "solvers/solver_factory.h"
+
+namespace shotdyn {
+namespace {
+
+std::string WhirlCaseText() {
+  std::ifstream in(std::string(SHOTDYN_SOURCE_DIR) + "/cases/whirl_rod_driven.toml");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The driven whirl rod, coarse, as the text a run takes (overrides applied).
+std::string CoarseWhirl(const std::vector<CaseOverride>& extra = {}) {
+  std::vector<CaseOverride> o = {{"part.rod.elements", "10"}, {"output.nodes", "[0, 5, 10]"},
+                                 {"output.snapshot_times", "[]"}};
+  o.insert(o.end(), extra.begin(), extra.end());
+  return ApplyOverridesToText(WhirlCaseText(), "whirl_rod_driven.toml", o);
+}
+
+ShotModel ModelOf(const std::string& text, const std::vector<CaseOverride>& o = {}) {
+  return ShotModel(ReadCaseInputString(text, "whirl", SolverNames(), o).spec);
+}
+
+std::string Full(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+/// A state away from the stress-free one: the initial state with every component moved
+/// by a deterministic amount of the size of its unit.
+void DisturbedState(const ShotModel& m, std::vector<double>& y, std::vector<double>& yp) {
+  y.assign(static_cast<size_t>(m.Size()), 0.0);
+  yp.assign(y.size(), 0.0);
+  m.InitialState(0.0, y, yp);
+  for (size_t j = 0; j < y.size(); ++j) {
+    y[j] += 2e-4 * std::cos(0.37 * static_cast<double>(j));
+    yp[j] += 0.3 * std::sin(0.91 * static_cast<double>(j));
+  }
+}
+
+class ParameterDerivative : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ParameterDerivative, MatchesCentralDifferenceOfResidual) {
+  const std::string key = GetParam();
+  const std::string text = CoarseWhirl({{"part.rod.damping.nodal_linear", "5.0"},
+                                        {"part.rod.damping.stiffness_proportional", "1e-5"}});
+  const ShotModel base = ModelOf(text);
+  const auto sens = MakeCaseSensitivity(base, text, "whirl", SolverNames(), {key}, 0.0);
+  std::vector<double> y, yp;
+  DisturbedState(base, y, yp);
+  std::vector<double> exact(y.size()), rp(y.size()), rm(y.size());
+  ASSERT_EQ(sens->ParameterDerivative(0, 0.3, y, yp, exact), EvalStatus::kOk);
+  const double p = NumberAtKey(text, "whirl", key), h = 1e-4 * p;
+  ASSERT_EQ(ModelOf(text, {{key, Full(p + h)}}).Residual(0.3, y, yp, rp), EvalStatus::kOk);
+  ASSERT_EQ(ModelOf(text, {{key, Full(p - h)}}).Residual(0.3, y, yp, rm), EvalStatus::kOk);
+  double scale = 0.0, worst = 0.0, size = 0.0;
+  for (size_t j = 0; j < y.size(); ++j) {
+    const double fd = (rp[j] - rm[j]) / (2.0 * h);
+    scale = std::max(scale, std::abs(fd));
+    size = std::max(size, std::abs(rp[j]));
+    worst = std::max(worst, std::abs(exact[j] - fd));
+  }
+  ASSERT_GT(scale, 0.0) << key << " does not enter the residual at the disturbed state";
+  // The central difference of an affine function has no truncation error; what is left is
+  // rounding of both quotients, |F| eps / h (difference) and |F| eps / (p/4) (the exact
+  // secant), with a factor 16 for the sums inside F. A wrong derivative is off by O(scale).
+  const double rounding = 16.0 * std::numeric_limits<double>::epsilon() * size * (1.0 / h + 4.0 / p);
+  EXPECT_LT(worst, 1e-9 * scale + rounding) << key;
+  EXPECT_LT(rounding, 1e-3 * scale) << key << ": the check would be too weak";
+}
+
+INSTANTIATE_TEST_SUITE_P(CaseKeys, ParameterDerivative,
+                         ::testing::Values("part.rod.material.E", "part.rod.material.rho",
+                                           "part.rod.damping.nodal_linear"));
+
+TEST(SensitivityResidual, StatePartMatchesDirectionalDifference) {
+  const std::string text = CoarseWhirl({{"part.rod.damping.stiffness_proportional", "1e-5"}});
+  const ShotModel base = ModelOf(text);
+  const auto sens = MakeCaseSensitivity(base, text, "whirl", SolverNames(), {"part.rod.material.E"}, 0.0);
+  std::vector<double> y, yp;
+  DisturbedState(base, y, yp);
+  const size_t n = y.size();
+  std::vector<double> s(n), sp(n), exact(n), rp(n), rm(n), yh(n), yph(n);
+  for (size_t j = 0; j < n; ++j) {
+    s[j] = 1e-3 * std::sin(1.7 * static_cast<double>(j) + 0.2);
+    sp[j] = 1e-1 * std::cos(2.3 * static_cast<double>(j));
+  }
+  ASSERT_EQ(sens->JacobianAction(0.3, y, yp, s, sp, exact), EvalStatus::kOk);
+  const double h = 1e-5;  // relative to s: the state moves by ≤ 1e-8 m, well inside the quadratic range
+  for (const double sign : {1.0, -1.0}) {
+    for (size_t j = 0; j < n; ++j) {
+      yh[j] = y[j] + sign * h * s[j];
+      yph[j] = yp[j] + sign * h * sp[j];
+    }
+    ASSERT_EQ(base.Residual(0.3, yh, yph, sign > 0 ? rp : rm), EvalStatus::kOk);
+  }
+  double scale = 0.0, worst = 0.0;
+  for (size_t j = 0; j < n; ++j) {
+    const double fd = (rp[j] - rm[j]) / (2.0 * h);
+    scale = std::max(scale, std::abs(fd));
+    worst = std::max(worst, std::abs(exact[j] - fd));
+  }
+  // Central difference: truncation O(h²) and rounding |F| eps / h; 1e-6 of the scale, as the
+  // model's own Jacobian checks (tests/models/shot_model_test.cpp) allow.
+  EXPECT_LT(worst, 1e-6 * scale);
+}
+
+TEST(SensitivityParameters, KeysTheResidualIsNotAffineInAreRefusedByName) {
+  const std::string text = CoarseWhirl();
+  const ShotModel base = ModelOf(text);
+  for (const char* key : {"part.rod.material.nu", "part.rod.bow.amplitude_y"}) {
+    try {
+      (void)MakeCaseSensitivity(base, text, "whirl", SolverNames(), {key}, 0.0);
+      ADD_FAILURE() << key << " was accepted";
+    } catch (const NotAffineError& e) {
+      EXPECT_EQ(e.key(), key);
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW((void)MakeCaseSensitivity(base, text, "whirl", SolverNames(), {"part.rod.material.Q"}, 0.0),
+               InputError);
+  EXPECT_THROW((void)MakeCaseSensitivity(base, text, "whirl", SolverNames(), {"part.rod.elements"}, 0.0),
+               InputError);  // an integer count
+}
+
+// The bowed pinned–pinned rod driven at Ω below its first bending frequency ω₁, with
+// mass-proportional (external) damping c, settles into synchronous whirl; for the first
+// mode q'' + c q' + ω₁² (q − d₀ e^{iΩt}) = 0 (complex transverse displacement at mid-span)
+// the steady radius is
+//   a = d₀ W / √D,  W = ω₁²,  D = (W − Ω²)² + c² Ω²   (→ d₀ / (1 − Ω²/ω₁²) as c → 0),
+// and with W ∝ E:  E ∂a/∂E = W ∂a/∂W = a (1 − W (W − Ω²) / D).
+TEST(WhirlSensitivity, SteadyRadiusSensitivityToEMatchesAnalytic) {
+  const double omega1_ref = 127.549;  // rad/s, the case's analytic π²/L² √(EI/ρA)
+  const double spin = 0.6 * omega1_ref, c = 20.0, d0 = 1e-3, t_end = 1.0;
+  const std::string text = CoarseWhirl({{"spin_drive[0].spin_rate", Full(spin)},
+                                        {"initial.spin_rate", Full(spin)},
+                                        {"part.rod.damping.nodal_linear", Full(c)},
+                                        {"run.t_end", Full(t_end)}});
+  const CaseInput input = ReadCaseInputString(text, "whirl", SolverNames());
+  const ShotModel model(input.spec);
+  const double e = NumberAtKey(text, "whirl", "part.rod.material.E");
+  const auto sens = MakeCaseSensitivity(model, text, "whirl", SolverNames(), {"part.rod.material.E"}, 0.0);
+  const int mid = model.GlobalNode(0, 5);
+  const size_t iy = static_cast<size_t>(kNodeStateSize * mid + node_offset::kPosition + 1);
+
+  std::vector<double> y0(static_cast<size_t>(model.Size())), yp0(y0.size());
+  model.InitialState(0.0, y0, yp0);
+  std::vector<double> times;
+  for (int k = 1; k <= 100; ++k) times.push_back(t_end * k / 100.0);
+  double radius = 0.0, d_radius_de = 0.0;
+  std::vector<double> s_last;
+  IdaSolver solver(IdaLinearSolverKind::kKlu, input.spec.solver);
+  solver.RequestSensitivities({sens.get(), [&](double, std::span<const std::span<const double>> s) {
+                                 s_last.assign(s[0].begin(), s[0].end());
+                               }});
+  const SolverSummary summary = solver.Solve(model, 0.0, y0, yp0, times, [&](double, std::span<const double> y,
+                                                                            std::span<const double>) {
+    const double yy = y[iy], zz = y[iy + 1];
+    radius = std::hypot(yy, zz);
+    d_radius_de = (yy * s_last[iy] + zz * s_last[iy + 1]) / radius;
+    return true;
+  });
+  ASSERT_TRUE(summary.Succeeded()) << summary.message;
+
+  // ω₁ of the discretised rod from its own steady radius (inverting a(W) above), so the
+  // check is on the derivative, not on the 10-element frequency; that frequency must still
+  // be the analytic one within 2 % (lumped-mass 10-element rod).
+  const double o2 = spin * spin;
+  // a² D = d0² W²  ⇔  (a² − d0²) W² − 2 a² Ω² W + a² (Ω⁴ + c² Ω²) = 0, larger root (W > Ω²).
+  const double qa = radius * radius - d0 * d0, qb = -2.0 * radius * radius * o2,
+               qc = radius * radius * (o2 * o2 + c * c * o2);
+  const double w = (-qb + std::sqrt(qb * qb - 4.0 * qa * qc)) / (2.0 * qa);
+  EXPECT_NEAR(std::sqrt(w), omega1_ref, 0.02 * omega1_ref);
+  const double dd = (w - o2) * (w - o2) + c * c * o2;
+  const double analytic = radius * (1.0 - w * (w - o2) / dd) / e;
+  RecordProperty("radius_m", std::to_string(radius));
+  RecordProperty("da_dE_ids", std::to_string(d_radius_de));
+  RecordProperty("da_dE_analytic", std::to_string(analytic));
+  std::printf("whirl: a = %.6e m, omega1 = %.4f rad/s, da/dE IDAS %.6e, analytic %.6e (ratio %.5f), %ld steps\n",
+              radius, std::sqrt(w), d_radius_de, analytic, d_radius_de / analytic, summary.steps);
+  // The 1 %: the transient has decayed as e^{−c t/2} = e^{−10} by t_end and IDAS
+  // holds the sensitivities to the state's tolerances (rtol 1e-6).
+  EXPECT_NEAR(d_radius_de, analytic, 0.01 * std::abs(analytic));
+}
+
+}  // namespace
+}  // namespace shotdyn
