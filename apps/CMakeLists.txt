@@ -16,6 +16,7 @@ add_executable(shotdyn
   shotdyn/sweep_command.cpp
   shotdyn/child_runs.cpp
   shotdyn/converge_command.cpp
+  shotdyn/sensitivity_command.cpp
   shotdyn/sweep_comm.cpp
 )
 target_link_libraries(shotdyn PRIVATE shotdyn::models shotdyn::solvers CLI11::CLI11 nlohmann_json::nlohmann_json shotdyn_warnings)

@@ -21,6 +21,7 @@
 #include "apps/shotdyn/plot_command.h"
 #include "apps/shotdyn/interrupt.h"
 #include "apps/shotdyn/run_command.h"
+#include "apps/shotdyn/sensitivity_command.h"
 #include "apps/shotdyn/sweep_comm.h"
 #include "apps/shotdyn/sweep_command.h"
 
@@ -80,12 +81,19 @@ int main(int argc, char** argv) {
   auto* plot_cmd = app.add_subcommand("plot", "Draw PNG figures of a run, sweep or converge folder (python3-matplotlib)");
   plot_cmd->add_option("dir", plot.dir, "Run folder (history.csv), sweep folder (sweep.csv) or converge folder (converge.csv)")->required();
   plot_cmd->add_option("-o,--output", plot_output, "Figure folder (default: DIR/plots)");
+  shotdyn::SensitivityCommandOptions sensitivity;
+  auto* sens_cmd = app.add_subcommand("sensitivity", "Exact IDAS forward sensitivities to case keys (ida-klu)");
+  sens_cmd->add_option("case", sensitivity.case_path, "Case file")->required();
+  sens_cmd->add_option("--param", sensitivity.params, "Case key to differentiate (repeatable), e.g. part.rod.material.E")
+      ->allow_extra_args(false);
+  sens_cmd->add_option("-o,--output", sensitivity.output_dir, "Output folder (default: out/<case name>_sensitivity)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : shotdyn::kExitBadInput;
   }
+  if (sens_cmd->parsed()) return shotdyn::SensitivityCommand(sensitivity);
   if (plot_cmd->parsed()) {
     if (!plot_output.empty()) plot.output_dir = plot_output;
     std::error_code ec;
