@@ -24,6 +24,7 @@ add_library(shotdyn_models
   output/case_run.cpp
   analysis/modal.cpp
   sensitivity/case_parameters.cpp
+  sensitivity/launch_sensitivity.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)
 target_link_libraries(shotdyn_models

@@ -87,13 +87,19 @@ int main(int argc, char** argv) {
   sens_cmd->add_option("--param", sensitivity.params, "Case key to differentiate (repeatable), e.g. part.rod.material.E")
       ->allow_extra_args(false);
   sens_cmd->add_option("-o,--output", sensitivity.output_dir, "Output folder (default: out/<case name>_sensitivity)");
+  bool no_sens_error_control = false;
+  sens_cmd->add_flag("--no-sensitivity-error-test", no_sens_error_control,
+                     "Leave the sensitivities out of IDAS' error test (the plain run's steps; faster, less controlled)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : shotdyn::kExitBadInput;
   }
-  if (sens_cmd->parsed()) return shotdyn::SensitivityCommand(sensitivity);
+  if (sens_cmd->parsed()) {
+    sensitivity.error_control = !no_sens_error_control;
+    return shotdyn::SensitivityCommand(sensitivity);
+  }
   if (plot_cmd->parsed()) {
     if (!plot_output.empty()) plot.output_dir = plot_output;
     std::error_code ec;

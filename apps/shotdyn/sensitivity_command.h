@@ -1,10 +1,10 @@
 #pragma once
 // `shotdyn sensitivity CASE --param KEY [--param KEY]... [-o DIR]`: exact forward
-// sensitivities (IDAS, ida-klu) of the history nodes' positions and velocities at t_end
-// to case keys the residual is affine in (models/sensitivity/case_parameters.h); writes
-// DIR/sensitivity.csv (parameter, quantity, value, dq/dp, elasticity p/q dq/dp) and
-// DIR/summary.json. Not yet: launch values at shot exit with the exit-time correction, so a
-// case with a bore (a fired round) is refused.
+// sensitivities (IDAS, ida-klu) to case keys the residual is affine in
+// (models/sensitivity/case_parameters.h) of the launch values at shot exit, with the
+// exit-time correction (models/sensitivity/launch_sensitivity.h), or for a case without a
+// bore of the history nodes' positions and velocities at t_end; writes DIR/sensitivity.csv
+// (parameter, quantity, value, dq/dp, elasticity p/q dq/dp) and DIR/summary.json.
 
 #include <string>
 #include <vector>
@@ -15,10 +15,14 @@ struct SensitivityCommandOptions {
   std::string case_path;
   std::vector<std::string> params;     ///< --param
   std::string output_dir;              ///< empty = out/<case stem>_sensitivity
+  /// Sensitivities in IDAS' local error test (SensitivityRequest::error_control); off, they
+  /// ride on the state's steps (the plain run's), cheaper and less controlled.
+  bool error_control = true;
 };
 
 /// Exit 0; 2 (kExitBadInput, nothing written) for an unknown, non-numeric or
-/// non-differentiable key, a solver other than ida-klu, or a fired case; 3 when IDAS fails.
+/// non-differentiable key or a solver other than ida-klu; 3 when IDAS fails or the shot
+/// does not leave the bore.
 [[nodiscard]] int SensitivityCommand(const SensitivityCommandOptions& options);
 
 }  // namespace shotdyn

@@ -137,11 +137,25 @@ EvalStatus AffineSensitivity::ParameterDerivative(int i, double t, std::span<con
 
 EvalStatus AffineSensitivity::EvaluateJacobians(double t, std::span<const double> y,
                                                 std::span<const double> yp) const {
+  // IDAS' staggered corrector calls the sensitivity residual several times at the same
+  // converged (t, y, y'): the Jacobian there is the same, so it is kept (an exact reuse).
+  if (jacobian_valid_ && t == jacobian_t_ && std::equal(y.begin(), y.end(), jacobian_y_.begin()) &&
+      std::equal(yp.begin(), yp.end(), jacobian_yp_.begin())) {
+    ++jacobian_reuses_;
+    return EvalStatus::kOk;
+  }
+  jacobian_valid_ = false;
+  ++jacobian_evaluations_;
   if (const EvalStatus st = base_.Jacobian(t, y, yp, 0.0, jac_y_); st != EvalStatus::kOk) return st;
-  if (has_rate_diagonal_) return EvalStatus::kOk;
-  // ∂F/∂y' = J(1) − J(0): J is affine in cj by definition.
-  if (const EvalStatus st = base_.Jacobian(t, y, yp, 1.0, jac_one_); st != EvalStatus::kOk) return st;
-  for (size_t k = 0; k < jac_yp_.size(); ++k) jac_yp_[k] = jac_one_[k] - jac_y_[k];
+  jacobian_t_ = t;
+  jacobian_y_.assign(y.begin(), y.end());
+  jacobian_yp_.assign(yp.begin(), yp.end());
+  if (!has_rate_diagonal_) {
+    // ∂F/∂y' = J(1) − J(0): J is affine in cj by definition.
+    if (const EvalStatus st = base_.Jacobian(t, y, yp, 1.0, jac_one_); st != EvalStatus::kOk) return st;
+    for (size_t k = 0; k < jac_yp_.size(); ++k) jac_yp_[k] = jac_one_[k] - jac_y_[k];
+  }
+  jacobian_valid_ = true;
   return EvalStatus::kOk;
 }
 

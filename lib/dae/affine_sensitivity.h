@@ -67,6 +67,9 @@ class AffineSensitivity final : public SensitivitySystem {
   /// ∂F/∂p_i at (t, y, y') into `out` (the piece the unit tests check on its own).
   [[nodiscard]] EvalStatus ParameterDerivative(int i, double t, std::span<const double> y, std::span<const double> yp,
                                                std::span<double> out) const;
+  /// Jacobians evaluated for the sensitivity residual, and reused at an unchanged (t, y, y').
+  [[nodiscard]] long JacobianEvaluations() const { return jacobian_evaluations_; }
+  [[nodiscard]] long JacobianReuses() const { return jacobian_reuses_; }
   /// (∂F/∂y) s + (∂F/∂y') s' at (t, y, y').
   [[nodiscard]] EvalStatus JacobianAction(double t, std::span<const double> y, std::span<const double> yp,
                                           std::span<const double> s, std::span<const double> sp,
@@ -83,6 +86,10 @@ class AffineSensitivity final : public SensitivitySystem {
   std::vector<double> rate_diagonal_;
   // Scratch (mutable: evaluations are const, as DaeSystem's are).
   mutable std::vector<double> jac_y_, jac_yp_, jac_one_, r_base_, r_shifted_;
+  mutable bool jacobian_valid_ = false;
+  mutable double jacobian_t_ = 0.0;
+  mutable std::vector<double> jacobian_y_, jacobian_yp_;
+  mutable long jacobian_evaluations_ = 0, jacobian_reuses_ = 0;
 };
 
 }  // namespace shotdyn

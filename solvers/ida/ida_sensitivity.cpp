@@ -67,11 +67,16 @@ int Run::Observe(void* ida, double t, bool initial) {
     sunrealtype t_returned = t;
     flag = IDAGetSens(ida, &t_returned, ys_);
     if (flag < 0) return flag;
+    flag = IDAGetSensDky(ida, t, 1, yps_);  // s'_i at t, from the same interpolating polynomial
+    if (flag < 0) return flag;
   }
   if (request_.observer) {
-    std::vector<std::span<const double>> s;
-    for (int i = 0; i < count_; ++i) s.emplace_back(View(ys_[i], n_));
-    request_.observer(t, s);
+    std::vector<std::span<const double>> s, sp;
+    for (int i = 0; i < count_; ++i) {
+      s.emplace_back(View(ys_[i], n_));
+      sp.emplace_back(View(yps_[i], n_));
+    }
+    request_.observer(t, s, sp);
   }
   return flag;
 }

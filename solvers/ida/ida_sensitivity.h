@@ -9,9 +9,10 @@
 
 namespace shotdyn {
 
-/// Receives s_i = ∂y/∂p_i (every parameter) at t0 and at each output time, just before the
-/// state's OutputObserver is called for the same time.
-using SensitivityObserver = std::function<void(double t, std::span<const std::span<const double>> s)>;
+/// Receives s_i = ∂y/∂p_i and s'_i (every parameter) at t0 and at each output time, just
+/// before the state's OutputObserver is called for the same time.
+using SensitivityObserver = std::function<void(double t, std::span<const std::span<const double>> s,
+                                               std::span<const std::span<const double>> sp)>;
 
 struct SensitivityRequest {
   const SensitivitySystem* system = nullptr;  ///< null: no sensitivities (a plain run)

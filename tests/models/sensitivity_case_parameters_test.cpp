@@ -175,7 +175,8 @@ TEST(WhirlSensitivity, SteadyRadiusSensitivityToEMatchesAnalytic) {
   double radius = 0.0, d_radius_de = 0.0;
   std::vector<double> s_last;
   IdaSolver solver(IdaLinearSolverKind::kKlu, input.spec.solver);
-  solver.RequestSensitivities({sens.get(), [&](double, std::span<const std::span<const double>> s) {
+  solver.RequestSensitivities({sens.get(), [&](double, std::span<const std::span<const double>> s,
+                                   std::span<const std::span<const double>>) {
                                  s_last.assign(s[0].begin(), s[0].end());
                                }});
   const SolverSummary summary = solver.Solve(model, 0.0, y0, yp0, times, [&](double, std::span<const double> y,
