@@ -87,6 +87,8 @@ int main(int argc, char** argv) {
   sens_cmd->add_option("--param", sensitivity.params, "Case key to differentiate (repeatable), e.g. part.rod.material.E")
       ->allow_extra_args(false);
   sens_cmd->add_option("-o,--output", sensitivity.output_dir, "Output folder (default: out/<case name>_sensitivity)");
+  sens_cmd->add_option("--set", sensitivity.overrides, "Override a case key first: KEY=VALUE (repeatable)")
+      ->allow_extra_args(false);
   bool no_sens_error_control = false;
   sens_cmd->add_flag("--no-sensitivity-error-test", no_sens_error_control,
                      "Leave the sensitivities out of IDAS' error test (the plain run's steps; faster, less controlled)");

@@ -38,7 +38,9 @@ int SensitivityCommand(const SensitivityCommandOptions& options) {
   std::unique_ptr<ShotModel> model;
   std::unique_ptr<AffineSensitivity> sens;
   try {
-    input = ReadCaseInputFile(options.case_path, SolverNames());
+    std::vector<CaseOverride> overrides;
+    for (const std::string& o : options.overrides) overrides.push_back(ParseOverride(o));
+    input = ReadCaseInputFile(options.case_path, SolverNames(), overrides);
     if (input.spec.run.solver != "ida-klu")
       throw InputError(options.case_path, "run.solver", 0,
                        "ida-klu for sensitivities (IDAS forward sensitivities with the KLU Newton matrix), got " +

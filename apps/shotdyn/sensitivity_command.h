@@ -1,5 +1,5 @@
 #pragma once
-// `shotdyn sensitivity CASE --param KEY [--param KEY]... [-o DIR]`: exact forward
+// `shotdyn sensitivity CASE --param KEY [--param KEY]... [--set KEY=VALUE]... [-o DIR]`: exact forward
 // sensitivities (IDAS, ida-klu) to case keys the residual is affine in
 // (models/sensitivity/case_parameters.h) of the launch values at shot exit, with the
 // exit-time correction (models/sensitivity/launch_sensitivity.h), or for a case without a
@@ -14,6 +14,7 @@ namespace shotdyn {
 struct SensitivityCommandOptions {
   std::string case_path;
   std::vector<std::string> params;     ///< --param
+  std::vector<std::string> overrides;  ///< --set KEY=VALUE, applied before the keys are read
   std::string output_dir;              ///< empty = out/<case stem>_sensitivity
   /// Sensitivities in IDAS' local error test (SensitivityRequest::error_control); off, they
   /// ride on the state's steps (the plain run's), cheaper and less controlled.

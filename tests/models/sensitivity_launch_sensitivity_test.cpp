@@ -105,3 +105,42 @@ TEST(LaunchSensitivity, RifledRoundMatchesCentralDifferencesOfTwoRuns) {
 
 }  // namespace
 }  // namespace shotdyn
+
+namespace shotdyn {
+namespace {
+
+// AffineSensitivity takes ∂F/∂y' from RateDiagonal where the model has one: on the fired
+// rifled round (bands, rifling coupling, pressure) that diagonal must be J(1) − J(0).
+TEST(LaunchSensitivity, RateDiagonalIsTheJacobianInYpOnTheRifledRound) {
+  const CaseInput input =
+      ReadCaseInputString(RifledText({{"part.projectile.elements", "6"}}), "rifled", SolverNames());
+  const ShotModel model(input.spec);
+  const size_t n = static_cast<size_t>(model.Size());
+  std::vector<double> y(n), yp(n), d(n);
+  model.InitialState(0.0, y, yp);
+  for (size_t j = 0; j < n; ++j) {
+    y[j] += 1e-5 * std::cos(0.37 * static_cast<double>(j));
+    yp[j] += 0.3 * std::sin(0.91 * static_cast<double>(j));
+  }
+  ASSERT_TRUE(model.RateDiagonal(d));
+  const auto nnz = static_cast<size_t>(model.JacobianPattern().NonZeros());
+  std::vector<double> j0(nnz), j1(nnz);
+  const double t = 1.5e-3;  // in bore, pressure and band loads on
+  ASSERT_EQ(model.Jacobian(t, y, yp, 0.0, j0), EvalStatus::kOk);
+  ASSERT_EQ(model.Jacobian(t, y, yp, 1.0, j1), EvalStatus::kOk);
+  const auto cols = model.JacobianPattern().ColumnPointers();
+  const auto rows = model.JacobianPattern().RowIndices();
+  double worst = 0.0, scale = 0.0;
+  for (size_t c = 0; c < n; ++c)
+    for (auto k = cols[c]; k < cols[c + 1]; ++k) {
+      const auto uk = static_cast<size_t>(k);
+      const double expected = static_cast<size_t>(rows[uk]) == c ? d[c] : 0.0;
+      scale = std::max(scale, std::abs(expected));
+      worst = std::max(worst, std::abs(j1[uk] - j0[uk] - expected));
+    }
+  // J(1) − J(0) differs from the diagonal only by rounding of J(0)'s entries (EA/l ~ 1e9).
+  EXPECT_LT(worst, 1e-9 * scale + 1e-6) << "dF/dy' is not RateDiagonal's diagonal";
+}
+
+}  // namespace
+}  // namespace shotdyn
