@@ -11,7 +11,9 @@
 // Below 3e-3 the differences are dominated by the runs' integration noise (different step
 // sequences: the launch values move by ~1e-3 relative between runs at rtol 1e-8); 1e-2 and
 // 3e-3 agree within 0.1 %, so the check uses 1e-2 (the launch values are smooth over ±1 %
-// of E on this round: no contact onset moves across the exit).
+// of E on this round: no contact onset moves across the exit). The differences' tolerance
+// error is ~1 % at rtol 1e-8 (at rtol 1e-9 they come within 0.2–0.6 % of IDAS, docs/
+// workflows.md); the yaw rate (6 % apart) is left out as rough.
 
 #include "models/sensitivity/launch_sensitivity.h"
 
