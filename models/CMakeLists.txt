@@ -25,6 +25,8 @@ add_library(shotdyn_models
   energy/energy_audit_system.cpp
   energy/energy_balance.cpp
   analysis/modal.cpp
+  sensitivity/case_parameters.cpp
+  sensitivity/launch_sensitivity.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)
 target_link_libraries(shotdyn_models

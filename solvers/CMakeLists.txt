@@ -5,6 +5,7 @@ add_library(shotdyn_solvers
   case_refusal.cpp
   ida/ida_solver.cpp
   ida/cj_shifted_jacobian.cpp
+  ida/ida_sensitivity.cpp
   common/solver_support.cpp
   common/sundials_support.cpp
   common/fast_serial_ops.cpp
@@ -16,5 +17,5 @@ add_library(shotdyn_solvers
 add_library(shotdyn::solvers ALIAS shotdyn_solvers)
 target_link_libraries(shotdyn_solvers
   PUBLIC shotdyn::core
-  PRIVATE SUNDIALS::ida SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::sunmatrixdense
+  PRIVATE SUNDIALS::idas SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::nvecserial SUNDIALS::KLU shotdyn_warnings)
