@@ -83,13 +83,16 @@ case "$cmd" in
     BUILD="${SHOTDYN_BUILD_DIR:-$ROOT/build/sanitize}"
     configure_sanitizer_build
     cmake --build "$BUILD" -j "$JOBS" >&2
-    # Skipped here only: the firing of the built-in default at its shipped converged mesh
-    # (320 + 96 elements, rtol 1e-7; about 5 min under the sanitizers). The release step runs
-    # it, and the same code paths (bands, interface, pressure, recorder, outputs) run under
-    # the sanitizers on the coarse meshes of the other program tests (paraview, converge, sweep).
+    # Skipped here only (the release step runs them):
+    # - the firing of the built-in default at its shipped converged mesh (320 + 96 elements,
+    #   rtol 1e-7; about 5 min under the sanitizers); the same code paths (bands, interface,
+    #   pressure, recorder, outputs) run here on the coarse meshes of the other program tests;
+    # - the finite-difference check of launch sensitivities (three rifled-round runs, one with
+    #   IDAS sensitivities at ~160x a plain run's cost: ~50 s in release); the sensitivity code
+    #   runs here in the whirl and command tests.
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" \
-        -E '^ShotdynProgram\.DefaultRunFiresTheRoundAndPrintsLaunchParameters$' "$@"
+        -E '^(ShotdynProgram\.DefaultRunFiresTheRoundAndPrintsLaunchParameters|LaunchSensitivity\.RifledRoundMatchesCentralDifferencesOfTwoRuns)$' "$@"
     ;;
   fuzz)
     # The sanitizer step's clang build (coverage hooks + ASan + UBSan); builds the fuzz targets.

@@ -20,6 +20,7 @@ double Disturbance(ComponentKind kind, size_t i) {
     case ComponentKind::kOrientation: return 1e-3 * shape;      // ~2 mrad
     case ComponentKind::kAngularVelocity: return 1.0 * shape;   // 1 rad/s
     case ComponentKind::kMultiplier: return 1.0 * shape;
+    case ComponentKind::kEnergy: return 1.0 * shape;            // 1 J (an energy audit's work state)
   }
   return 0.0;
 }
