@@ -13,6 +13,14 @@ add_library(shotdyn_models
   contact/bore.cpp
   contact/band_contact.cpp
   shot/part_mesh.cpp
+  shot/shot_mesh.cpp
+  shot/assembler.cpp
+  shot/node_inertia.cpp
+  shot/beam_contribution.cpp
+  shot/pin.cpp
+  shot/spin_drive.cpp
+  shot/load_contribution.cpp
+  shot/shot_model_builder.cpp
   shot/shot_model.cpp
   shot/diagnostics.cpp
   output/launch_parameters.cpp

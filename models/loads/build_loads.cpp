@@ -11,10 +11,15 @@
 #include "models/loads/part_interface.h"
 #include "models/loads/rifling_coupling.h"
 #include "models/loads/timed_nodal_force.h"
-#include "models/shot/shot_model.h"
+#include "models/shot/shot_mesh.h"
 
 namespace shotdyn {
 namespace {
+
+void AddConstantForce(std::unique_ptr<ConstantNodalForce> force, CaseLoads& out) {
+  out.constant_forces.push_back(force.get());
+  out.loads.push_back(std::move(force));
+}
 
 /// Unit band axis in the part's local axes, tilted by small angles about y_L and z_L.
 Vec3<double> TiltedAxis(double tilt_y_rad, double tilt_z_rad) {
@@ -23,7 +28,7 @@ Vec3<double> TiltedAxis(double tilt_y_rad, double tilt_z_rad) {
   return QuatToMatrix<double>(q).col(0);
 }
 
-void AddBands(const CaseSpec& spec, const ShotModel& model, std::vector<std::unique_ptr<Load>>& loads) {
+void AddBands(const CaseSpec& spec, const ShotMesh& model, CaseLoads& out) {
   if (spec.bands.empty()) return;
   if (!model.GetBore()) throw std::invalid_argument("key 'band': bands need a [bore]");
   const TwistLaw twist = TwistLaw::FromSpec(spec.rifling, spec.bore);
@@ -46,7 +51,9 @@ void AddBands(const CaseSpec& spec, const ShotModel& model, std::vector<std::uni
     p.slip_velocity_m_s = b.slip_velocity_m_s;
     p.grooves_turn = spec.rifling.type == RiflingSpec::Type::kSlipping && spec.rifling.band == b.name;
     p.twist = twist;
-    loads.push_back(std::make_unique<BandContact>(std::move(p), model.GetBore()));
+    auto band = std::make_unique<BandContact>(std::move(p), model.GetBore());
+    out.bands.push_back(band.get());
+    out.loads.push_back(std::move(band));
   }
   if (spec.rifling.type == RiflingSpec::Type::kEngraved) {
     const BandSpec* band = nullptr;
@@ -54,15 +61,15 @@ void AddBands(const CaseSpec& spec, const ShotModel& model, std::vector<std::uni
       if (b.name == spec.rifling.band) band = &b;
     if (band == nullptr) throw std::invalid_argument("key 'bore.rifling.band': no band named '" + spec.rifling.band + "'");
     const double c = model.PolarInertia_kg_m2() / spec.rifling.coupling_time_s;
-    loads.push_back(std::make_unique<RiflingCoupling>(
+    out.loads.push_back(std::make_unique<RiflingCoupling>(
         band->name, model.PointAt(band->part, band->station_m, band->offset_y_m, band->offset_z_m), twist, c,
         spec.bore.muzzle_x_m, band->width_m));
   }
 }
 
-void AddPressure(const CaseSpec& spec, const ShotModel& model, std::vector<std::unique_ptr<Load>>& loads) {
+void AddPressure(const CaseSpec& spec, const ShotMesh& model, CaseLoads& out) {
   if (spec.pressure.curve == PressureSpec::Curve::kNone) return;
-  const ShotModel::Attachment at = model.Attach(spec.pressure.part, 0.0);
+  const ShotMesh::Attachment at = model.Attach(spec.pressure.part, 0.0);
   const PartSpec* part = &spec.parts.front();
   for (const PartSpec& p : spec.parts)
     if (p.name == spec.pressure.part) part = &p;
@@ -70,14 +77,14 @@ void AddPressure(const CaseSpec& spec, const ShotModel& model, std::vector<std::
   const double muzzle = model.GetBore() ? model.GetBore()->MuzzleX_m() : std::numeric_limits<double>::infinity();
   PressureSpec p = spec.pressure;
   if (p.area_m2 <= 0.0 && model.GetBore()) p.area_m2 = M_PI * spec.bore.radius_m * spec.bore.radius_m;
-  loads.push_back(std::make_unique<BasePressure>(p, at.node, at.offset_L, base_x0, muzzle));
+  out.loads.push_back(std::make_unique<BasePressure>(p, at.node, at.offset_L, base_x0, muzzle));
 }
 
-void AddBodyForces(const CaseSpec& spec, const ShotModel& model, std::vector<std::unique_ptr<Load>>& loads) {
+void AddBodyForces(const CaseSpec& spec, const ShotMesh& model, CaseLoads& out) {
   const Vec3<double> g(spec.gravity.gx, spec.gravity.gy, spec.gravity.gz);
   if (g.squaredNorm() > 0.0)
     for (int n = 0; n < model.NodeCount(); ++n)
-      loads.push_back(std::make_unique<ConstantNodalForce>("gravity at " + model.NodeLabel(n), n, model.Node(n).mass_kg * g));
+      AddConstantForce(std::make_unique<ConstantNodalForce>("gravity at " + model.NodeLabel(n), n, model.Node(n).mass_kg * g), out);
   for (const DistributedForceSpec& d : spec.distributed_forces) {
     const int part = model.PartIndex(d.part);
     const PartMesh& mesh = model.Parts()[static_cast<size_t>(part)];
@@ -86,7 +93,7 @@ void AddBodyForces(const CaseSpec& spec, const ShotModel& model, std::vector<std
       for (const PartSpec& p : spec.parts)
         if (p.name == d.part) length = PartLength(p);
       const int node = model.GlobalNode(part, 0);
-      loads.push_back(std::make_unique<TimedNodalForce>("distributed force on " + d.part, node,
+      out.loads.push_back(std::make_unique<TimedNodalForce>("distributed force on " + d.part, node,
                                                         Vec3<double>(d.force_per_length_n_m * length, 0, 0), d.table_t_s,
                                                         d.table_scale));
       continue;
@@ -98,7 +105,7 @@ void AddBodyForces(const CaseSpec& spec, const ShotModel& model, std::vector<std
       const double hi = i + 1 < mesh.NodeCount() ? st[static_cast<size_t>(i) + 1].station_m : st.back().station_m;
       const double l = 0.5 * (hi - lo);
       const int node = model.GlobalNode(part, i);
-      loads.push_back(std::make_unique<TimedNodalForce>("distributed force at " + model.NodeLabel(node), node,
+      out.loads.push_back(std::make_unique<TimedNodalForce>("distributed force at " + model.NodeLabel(node), node,
                                                         Vec3<double>(d.force_per_length_n_m * l, 0, 0), d.table_t_s,
                                                         d.table_scale));
     }
@@ -107,23 +114,24 @@ void AddBodyForces(const CaseSpec& spec, const ShotModel& model, std::vector<std
 
 }  // namespace
 
-std::vector<std::unique_ptr<Load>> BuildLoads(const CaseSpec& spec, const ShotModel& model) {
-  std::vector<std::unique_ptr<Load>> loads;
+CaseLoads BuildLoads(const CaseSpec& spec, const ShotMesh& model) {
+  CaseLoads out;
   for (size_t i = 0; i < spec.forces.size(); ++i) {
     const NodalForceSpec& fs = spec.forces[i];
     const int node = model.ResolveNode(fs.at);
-    loads.push_back(std::make_unique<ConstantNodalForce>("nodal_force[" + std::to_string(i) + "] at " + model.NodeLabel(node), node,
-                                                         Vec3<double>(fs.fx_n, fs.fy_n, fs.fz_n),
-                                                         Vec3<double>(fs.mx_n_m, fs.my_n_m, fs.mz_n_m)));
+    AddConstantForce(std::make_unique<ConstantNodalForce>("nodal_force[" + std::to_string(i) + "] at " + model.NodeLabel(node), node,
+                                                          Vec3<double>(fs.fx_n, fs.fy_n, fs.fz_n),
+                                                          Vec3<double>(fs.mx_n_m, fs.my_n_m, fs.mz_n_m)),
+                     out);
   }
-  AddBodyForces(spec, model, loads);
-  AddPressure(spec, model, loads);
-  AddBands(spec, model, loads);
+  AddBodyForces(spec, model, out);
+  AddPressure(spec, model, out);
+  AddBands(spec, model, out);
   // A fused rigid shot has its interfaces inside the one body.
   for (size_t i = 0; i < spec.interfaces.size() && !model.FusedRigid(); ++i)
-    for (auto& link : BuildPartInterface(spec.interfaces[i], i, model)) loads.push_back(std::move(link));
-  for (auto& user : BuildUserLoads(spec, model)) loads.push_back(std::move(user));
-  return loads;
+    for (auto& link : BuildPartInterface(spec.interfaces[i], i, model)) out.loads.push_back(std::move(link));
+  for (auto& user : BuildUserLoads(spec, model)) out.loads.push_back(std::move(user));
+  return out;
 }
 
 }  // namespace shotdyn

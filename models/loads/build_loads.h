@@ -1,7 +1,7 @@
 #pragma once
 // Builds the loads a case describes (nodal forces, gravity, base pressure, distributed
-// axial force, bands against the bore, rifling, sabot–penetrator interfaces) on a model
-// whose parts and nodes already exist.
+// axial force, bands against the bore, rifling, sabot–penetrator interfaces, user loads) on
+// a complete mesh (models/shot/shot_mesh.h); called by BuildShotModel.
 
 #include <memory>
 #include <vector>
@@ -11,8 +11,18 @@
 
 namespace shotdyn {
 
-class ShotModel;
+class BandContact;
+class ConstantNodalForce;
+class ShotMesh;
 
-[[nodiscard]] std::vector<std::unique_ptr<Load>> BuildLoads(const CaseSpec& spec, const ShotModel& model);
+/// The loads in build order, and typed views of the kinds the model queries (the seating
+/// shift reads the bands, the load potential the constant forces), so nothing casts.
+struct CaseLoads {
+  std::vector<std::unique_ptr<Load>> loads;
+  std::vector<const BandContact*> bands;
+  std::vector<const ConstantNodalForce*> constant_forces;
+};
+
+[[nodiscard]] CaseLoads BuildLoads(const CaseSpec& spec, const ShotMesh& mesh);
 
 }  // namespace shotdyn

@@ -57,7 +57,7 @@ std::vector<std::string> RegisteredLoads() {
   return names;
 }
 
-std::vector<std::unique_ptr<Load>> BuildUserLoads(const CaseSpec& spec, const ShotModel& model) {
+std::vector<std::unique_ptr<Load>> BuildUserLoads(const CaseSpec& spec, const ShotMesh& model) {
   std::vector<std::unique_ptr<Load>> loads;
   for (size_t i = 0; i < spec.user_loads.size(); ++i) {
     const UserLoadSpec& u = spec.user_loads[i];

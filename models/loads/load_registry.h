@@ -22,12 +22,13 @@
 
 namespace shotdyn {
 
-class ShotModel;
+class ShotMesh;
 
-/// What a factory gets: the model under construction (parts, nodes, ResolveNode,
-/// Attach; not yet its loads or state layout) and the case's `[[user_load]]` entry.
+/// What a factory gets: the shot's complete mesh (models/shot/shot_mesh.h: parts, nodes,
+/// ResolveNode, Attach, PointAt, the bore; the model's loads and state layout come after)
+/// and the case's `[[user_load]]` entry.
 struct UserLoadContext {
-  const ShotModel& model;
+  const ShotMesh& model;  ///< named `model` as before the builder split; the mesh the model is built on
   const UserLoadSpec& spec;
   int index;  ///< position among the case's [[user_load]] tables
 
@@ -49,6 +50,6 @@ void RegisterLoad(const std::string& name, LoadFactory factory);
 
 /// Builds the loads of every `[[user_load]]` of `spec` (called by BuildLoads). Throws
 /// std::invalid_argument for a type that is not registered, listing those that are.
-[[nodiscard]] std::vector<std::unique_ptr<Load>> BuildUserLoads(const CaseSpec& spec, const ShotModel& model);
+[[nodiscard]] std::vector<std::unique_ptr<Load>> BuildUserLoads(const CaseSpec& spec, const ShotMesh& model);
 
 }  // namespace shotdyn

@@ -7,7 +7,7 @@
 #include "models/loads/part_interface_adjoint.h"
 #include "models/loads/part_interface_deformation.h"
 #include "models/loads/smooth.h"
-#include "models/shot/shot_model.h"
+#include "models/shot/shot_mesh.h"
 
 namespace shotdyn {
 
@@ -90,7 +90,7 @@ void PartInterfaceLink::Channels(double /*t*/, std::span<const NodeKinematics<do
   out[1] = d(3);
 }
 
-std::vector<std::unique_ptr<Load>> BuildPartInterface(const InterfaceSpec& spec, size_t index, const ShotModel& model) {
+std::vector<std::unique_ptr<Load>> BuildPartInterface(const InterfaceSpec& spec, size_t index, const ShotMesh& model) {
   const std::string key = "key 'interface[" + std::to_string(index) + "]";
   auto part_index = [&](const std::string& name, const char* field) {
     const auto& parts = model.Parts();

@@ -28,7 +28,7 @@
 
 namespace shotdyn {
 
-class ShotModel;
+class ShotMesh;
 
 /// Constants of one link, fixed at build time.
 struct InterfaceLinkData {
@@ -73,6 +73,6 @@ class PartInterfaceLink final : public AutoDiffLoad<PartInterfaceLink, 3> {
 /// std::invalid_argument (naming the key) for unknown parts, an empty range or an inner
 /// node outside the outer part.
 [[nodiscard]] std::vector<std::unique_ptr<Load>> BuildPartInterface(const InterfaceSpec& spec, size_t index,
-                                                                    const ShotModel& model);
+                                                                    const ShotMesh& model);
 
 }  // namespace shotdyn

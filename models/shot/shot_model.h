@@ -1,6 +1,8 @@
 #pragma once
-// ShotModel: the immutable assembled model of a shot (its parts, supports,
-// drives and loads) and its residual DAE F(t, y, y') = 0 on a fixed sparse pattern.
+// ShotModel: the immutable assembled model of a shot (its parts, supports, drives and
+// loads) and its residual DAE F(t, y, y') = 0 on a fixed sparse pattern: an Assembler
+// (models/shot/assembler.h) over the contributions BuildShotModel resolved and checked
+// (models/shot/shot_model_builder.h), on the ShotMesh they were built on.
 //
 // State per node N (13 values, docs/theory.md §2):
 //   p_GN_G (3)  position in gun axes G                       residual  p' − v (+ μ for pins)
@@ -21,18 +23,18 @@
 #include "models/contact/bore.h"
 #include "models/loads/load.h"
 #include "models/loads/material_point.h"
+#include "models/shot/assembler.h"
 #include "models/shot/part_mesh.h"
+#include "models/shot/shot_mesh.h"
+#include "models/shot/shot_model_builder.h"
 
 namespace shotdyn {
 
-inline constexpr int kNodeStateSize = 13;
-namespace node_offset {
-inline constexpr int kPosition = 0, kVelocity = 3, kOrientation = 6, kAngularVelocity = 10;
-}
-
 class ShotModel final : public DaeSystem {
  public:
-  /// Builds the model from a validated case. Node references are resolved here.
+  /// The model of contents built and checked by BuildShotModel.
+  explicit ShotModel(ShotModelContents contents);
+  /// Builds the model from a validated case: ShotModel(BuildShotModel(spec, extra_loads)).
   /// `extra_loads` are added to those the case describes (user-defined loads built in C++).
   explicit ShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loads = {});
   ~ShotModel() override;
@@ -40,71 +42,68 @@ class ShotModel final : public DaeSystem {
   ShotModel& operator=(const ShotModel&) = delete;
 
   // DaeSystem.
-  [[nodiscard]] int Size() const override { return size_; }
+  [[nodiscard]] int Size() const override { return assembler_.Size(); }
   [[nodiscard]] const std::vector<ComponentKind>& Kinds() const override { return kinds_; }
-  [[nodiscard]] const CscPattern& JacobianPattern() const override { return pattern_; }
+  [[nodiscard]] const CscPattern& JacobianPattern() const override { return assembler_.Pattern(); }
   void InitialState(double t0, std::span<double> y0, std::span<double> yp0) const override;
   [[nodiscard]] std::string ComponentName(int i) const override;
   bool RateDiagonal(std::span<double> d) const override;
 
   // The model as built.
-  [[nodiscard]] const std::vector<PartMesh>& Parts() const { return parts_; }
-  [[nodiscard]] int NodeCount() const { return node_count_; }
+  /// The mesh the model is built on (parts, node numbering, node and point resolution).
+  [[nodiscard]] const ShotMesh& Mesh() const { return mesh_; }
+  /// The contributions in summation order (nodes, elements, pins, drives, loads).
+  [[nodiscard]] const Assembler& GetAssembler() const { return assembler_; }
+  [[nodiscard]] const std::vector<PartMesh>& Parts() const { return mesh_.Parts(); }
+  [[nodiscard]] int NodeCount() const { return mesh_.NodeCount(); }
   /// Global node index of node `node` of part `part`.
-  [[nodiscard]] int GlobalNode(int part, int node) const { return part_first_node_[static_cast<size_t>(part)] + node; }
-  [[nodiscard]] const MeshNode& Node(int global_node) const;
-  [[nodiscard]] int PartOfNode(int global_node) const;
+  [[nodiscard]] int GlobalNode(int part, int node) const { return mesh_.GlobalNode(part, node); }
+  [[nodiscard]] const MeshNode& Node(int global_node) const { return mesh_.Node(global_node); }
+  [[nodiscard]] int PartOfNode(int global_node) const { return mesh_.PartOfNode(global_node); }
   /// "part.node[i]" of a global node, for messages and output columns.
-  [[nodiscard]] std::string NodeLabel(int global_node) const;
+  [[nodiscard]] std::string NodeLabel(int global_node) const { return mesh_.NodeLabel(global_node); }
   /// Resolves a case-file node reference (throws std::invalid_argument if it does not resolve).
-  [[nodiscard]] int ResolveNode(const NodeRef& ref) const;
+  [[nodiscard]] int ResolveNode(const NodeRef& ref) const { return mesh_.ResolveNode(ref); }
   /// Global node whose spin angle turns the spin axes S (paper eq. 11).
   [[nodiscard]] int SpinReferenceNode() const { return spin_reference_node_; }
-  [[nodiscard]] int MultiplierCount() const { return size_ - kNodeStateSize * node_count_; }
-  [[nodiscard]] double TotalMass_kg() const;
+  [[nodiscard]] int MultiplierCount() const { return Size() - kNodeStateSize * NodeCount(); }
+  [[nodiscard]] double TotalMass_kg() const { return mesh_.TotalMass_kg(); }
   /// Prescribed spin rate of drive `i` at time t [rad/s].
   [[nodiscard]] double DriveRate(size_t i, double t) const;
-  [[nodiscard]] size_t DriveCount() const;
 
   /// Index of the part named `name` ("" = the first part); throws std::invalid_argument.
-  [[nodiscard]] int PartIndex(const std::string& name) const;
-  /// A point of a part as a lever from one node: the node nearest `station_m` (from the
-  /// part's rear end) and the point's offset from that node in its local axes, (station −
-  /// node station, y_L, z_L); exact where the station is a node's (a part's base, a required
-  /// station of BuildPartMesh) and on a rigid part. Loads between nodes use PointAt.
-  struct Attachment {
-    int node = 0;
-    Vec3<double> offset_L = Vec3<double>::Zero();
-  };
-  /// `part` is a case-file part name ("" = the first); on a fused rigid shot
-  /// (run.shot_model = "rigid") the point attaches to the one body at its reference place.
-  [[nodiscard]] Attachment Attach(const std::string& part, double station_m, double y_L = 0.0, double z_L = 0.0) const;
-  /// The material point of a part at `station_m` (from the part's rear end), (y_L, z_L) off
-  /// its axis: carried by the element under it on a flexible part, by the body's node on a
-  /// rigid one (models/loads/material_point.h). What every load between nodes attaches to.
-  [[nodiscard]] MaterialPoint PointAt(const std::string& part, double station_m, double y_L = 0.0, double z_L = 0.0) const;
+  [[nodiscard]] int PartIndex(const std::string& name) const { return mesh_.PartIndex(name); }
+  using Attachment = ShotMesh::Attachment;
+  /// ShotMesh::Attach.
+  [[nodiscard]] Attachment Attach(const std::string& part, double station_m, double y_L = 0.0, double z_L = 0.0) const {
+    return mesh_.Attach(part, station_m, y_L, z_L);
+  }
+  /// ShotMesh::PointAt.
+  [[nodiscard]] MaterialPoint PointAt(const std::string& part, double station_m, double y_L = 0.0, double z_L = 0.0) const {
+    return mesh_.PointAt(part, station_m, y_L, z_L);
+  }
   /// A node at rest in its reference (stress-free) place.
-  [[nodiscard]] NodeKinematics<double> ReferenceKinematics(int global_node) const;
+  [[nodiscard]] NodeKinematics<double> ReferenceKinematics(int global_node) const { return mesh_.ReferenceKinematics(global_node); }
   /// True when the whole shot is one fused rigid body.
-  [[nodiscard]] bool FusedRigid() const { return !fused_part_names_.empty(); }
+  [[nodiscard]] bool FusedRigid() const { return mesh_.FusedRigid(); }
   /// The bore, or null when the case has none.
-  [[nodiscard]] const std::shared_ptr<const Bore>& GetBore() const { return bore_; }
+  [[nodiscard]] const std::shared_ptr<const Bore>& GetBore() const { return mesh_.GetBore(); }
   /// The y, z translation that centres the seated bands (clearance ≤ 0) in the bore on
   /// average at t0 (zero without such bands); applied to the initial state when
   /// initial.seated is set.
   [[nodiscard]] Vec3<double> SeatingShift(double t0) const;
   /// Sum of the nodes' polar moments of inertia [kg m²].
-  [[nodiscard]] double PolarInertia_kg_m2() const;
+  [[nodiscard]] double PolarInertia_kg_m2() const { return mesh_.PolarInertia_kg_m2(); }
 
   /// The loads acting on the shot (bands, pressure, gravity, interfaces, nodal forces…).
-  [[nodiscard]] size_t LoadCount() const;
-  [[nodiscard]] const Load& LoadAt(size_t i) const;
+  [[nodiscard]] size_t LoadCount() const { return loads_.size(); }
+  [[nodiscard]] const Load& LoadAt(size_t i) const { return *loads_[i]; }
   /// Gathers the states of a load's nodes from y (into x, one per load node).
   void GatherLoadState(const Load& load, std::span<const double> y, std::span<NodeKinematics<double>> x) const;
 
   /// Strain energy of all elements plus penalty springs [J] (for diagnostics).
   [[nodiscard]] double PotentialEnergy(std::span<const double> y) const;
-  /// Work potential of the constant nodal forces, −Σ F·p [J].
+  /// Work potential of the case's constant nodal forces (gravity, [[nodal_force]]), −Σ F·p [J].
   [[nodiscard]] double LoadPotential(std::span<const double> y) const;
 
  protected:
@@ -114,19 +113,14 @@ class ShotModel final : public DaeSystem {
                         std::span<double> values) const override;
 
  private:
-  struct Impl;
-  std::vector<PartMesh> parts_;
-  std::vector<int> part_first_node_;
-  int node_count_ = 0;
-  int size_ = 0;
-  int spin_reference_node_ = 0;
+  ShotMesh mesh_;
+  Assembler assembler_;
   std::vector<ComponentKind> kinds_;
-  CscPattern pattern_;
-  std::unique_ptr<Impl> impl_;
-  std::shared_ptr<const Bore> bore_;
-  // Fused rigid shot: the case's part names and their rear ends' reference positions.
-  std::vector<std::string> fused_part_names_;
-  std::vector<Vec3<double>> fused_part_base_G_;
+  std::vector<const Load*> loads_;
+  std::vector<const BandContact*> bands_;
+  std::vector<const ConstantNodalForce*> constant_forces_;
+  std::vector<const SpinDrive*> drives_;
+  int spin_reference_node_ = 0;
   InitialSpec initial_;
 };
 

@@ -1,0 +1,89 @@
+#include "models/shot/assembler.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace shotdyn {
+
+void Footprint::AddNodeRows(int node, int block, int count) {
+  for (int k = 0; k < count; ++k) AddRow(StateRow(node, block, k));
+}
+
+void Footprint::AddBlock(std::span<const Index> rows, std::span<const Index> cols) {
+  for (Index r : rows)
+    for (Index c : cols) AddEntry(r, c);
+}
+
+std::vector<CscPattern::Index> NodeRows(int node, int block, int count) {
+  std::vector<CscPattern::Index> rows;
+  for (int k = 0; k < count; ++k) rows.push_back(StateRow(node, block, k));
+  return rows;
+}
+
+Assembler::Assembler(int size, std::vector<std::unique_ptr<Contribution>> contributions)
+    : size_(size), contributions_(std::move(contributions)) {
+  std::vector<Footprint> footprints(contributions_.size());
+  PatternBuilder pb(size_);
+  for (size_t i = 0; i < contributions_.size(); ++i) {
+    const Contribution& c = *contributions_[i];
+    Footprint& f = footprints[i];
+    c.Declare(f);
+    auto inside = [&](Index k) { return k >= 0 && k < size_; };
+    if (f.Rows().size() > static_cast<size_t>(kMaxLocalRows) || f.Entries().size() > static_cast<size_t>(kMaxLocalEntries))
+      throw std::invalid_argument(c.Name() + " declares " + std::to_string(f.Rows().size()) + " rows and " +
+                                  std::to_string(f.Entries().size()) + " Jacobian entries; at most " +
+                                  std::to_string(kMaxLocalRows) + " and " + std::to_string(kMaxLocalEntries));
+    if (!std::all_of(f.Rows().begin(), f.Rows().end(), inside) ||
+        !std::all_of(f.Entries().begin(), f.Entries().end(), [&](const auto& e) { return inside(e.first) && inside(e.second); }))
+      throw std::invalid_argument(c.Name() + " declares a row or column outside the model's " + std::to_string(size_) +
+                                  " unknowns");
+    for (const auto& [row, col] : f.Entries()) pb.Add(row, col);
+  }
+  pattern_ = pb.Build();
+  row_begin_.push_back(0);
+  entry_begin_.push_back(0);
+  for (const Footprint& f : footprints) {
+    rows_.insert(rows_.end(), f.Rows().begin(), f.Rows().end());
+    for (const auto& [row, col] : f.Entries()) scatter_.push_back(pattern_.At(row, col));
+    row_begin_.push_back(rows_.size());
+    entry_begin_.push_back(scatter_.size());
+  }
+}
+
+EvalStatus Assembler::Residual(double t, std::span<const double> y, std::span<const double> yp,
+                               std::span<double> r) const {
+  // −0 is the identity of IEEE addition (−0 + x = x for every x, signed zeros included), so
+  // the first contribution to a row lands in it exactly as if it were assigned.
+  std::fill(r.begin(), r.end(), -0.0);
+  const EvalPoint at{t, y, yp};
+  std::array<double, kMaxLocalRows> local;
+  for (size_t i = 0; i < contributions_.size(); ++i) {
+    const size_t begin = row_begin_[i], n = row_begin_[i + 1] - begin;
+    contributions_[i]->Residual(at, std::span(local.data(), n));
+    for (size_t k = 0; k < n; ++k) r[static_cast<size_t>(rows_[begin + k])] += local[k];
+  }
+  for (double v : r)
+    if (!std::isfinite(v)) return EvalStatus::kRecoverable;
+  return EvalStatus::kOk;
+}
+
+EvalStatus Assembler::Jacobian(double t, std::span<const double> y, std::span<const double> yp, double cj,
+                               std::span<double> values) const {
+  std::fill(values.begin(), values.end(), 0.0);
+  const EvalPoint at{t, y, yp};
+  std::array<double, kMaxLocalEntries> local;
+  for (size_t i = 0; i < contributions_.size(); ++i) {
+    const size_t begin = entry_begin_[i], n = entry_begin_[i + 1] - begin;
+    if (n == 0) continue;
+    contributions_[i]->Jacobian(at, cj, std::span(local.data(), n));
+    for (size_t k = 0; k < n; ++k) values[static_cast<size_t>(scatter_[begin + k])] += local[k];
+  }
+  for (double v : values)
+    if (!std::isfinite(v)) return EvalStatus::kRecoverable;
+  return EvalStatus::kOk;
+}
+
+}  // namespace shotdyn

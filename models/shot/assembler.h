@@ -1,0 +1,47 @@
+#pragma once
+// Assembler: the residual F(t, y, y') and the Jacobian ∂F/∂y + cj ∂F/∂y' of a list of
+// contributions (models/shot/contribution.h) on one fixed CSC pattern. The pattern and every
+// scatter map (local row → global row, local entry → position in the value array) are built
+// once, from the contributions' footprints, in the constructor; an evaluation only adds the
+// local arrays through them, in list order, and neither searches nor allocates.
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "lib/dae/dae_system.h"
+#include "lib/sparse/csc_pattern.h"
+#include "models/shot/contribution.h"
+
+namespace shotdyn {
+
+class Assembler {
+ public:
+  /// `size` unknowns (= equations). Throws std::invalid_argument for a footprint outside the
+  /// state or larger than kMaxLocalRows / kMaxLocalEntries.
+  Assembler(int size, std::vector<std::unique_ptr<Contribution>> contributions);
+
+  [[nodiscard]] int Size() const { return size_; }
+  [[nodiscard]] const CscPattern& Pattern() const { return pattern_; }
+  [[nodiscard]] size_t ContributionCount() const { return contributions_.size(); }
+  [[nodiscard]] const Contribution& ContributionAt(size_t i) const { return *contributions_[i]; }
+
+  /// r = Σ contributions, each row summed in list order; kRecoverable if any value is not finite.
+  [[nodiscard]] EvalStatus Residual(double t, std::span<const double> y, std::span<const double> yp,
+                                    std::span<double> r) const;
+  /// values = Σ local Jacobians on Pattern(); kRecoverable if any value is not finite.
+  [[nodiscard]] EvalStatus Jacobian(double t, std::span<const double> y, std::span<const double> yp, double cj,
+                                    std::span<double> values) const;
+
+ private:
+  using Index = CscPattern::Index;
+  int size_;
+  std::vector<std::unique_ptr<Contribution>> contributions_;
+  CscPattern pattern_;
+  // Contribution i's rows are rows_[row_begin_[i] .. row_begin_[i + 1]), its entries'
+  // positions in the value array scatter_[entry_begin_[i] .. entry_begin_[i + 1]).
+  std::vector<Index> rows_, scatter_;
+  std::vector<size_t> row_begin_, entry_begin_;
+};
+
+}  // namespace shotdyn

@@ -1,0 +1,31 @@
+#pragma once
+// BeamContribution: one co-rotational Timoshenko element (models/beam/beam_element.h) between
+// nodes a and b: its internal forces and moments, with stiffness-proportional damping when
+// the part has it, subtracted from the v and ω rows of both nodes.
+
+#include "models/beam/beam_element.h"
+#include "models/shot/contribution.h"
+
+namespace shotdyn {
+
+class BeamContribution final : public Contribution {
+ public:
+  /// `rates_in_residual`: whether the residual passes the nodes' rates to the element (true
+  /// when any part of the model is damped, so undamped elements see the same arguments as
+  /// before the split); the Jacobian uses them only when the element itself is damped.
+  BeamContribution(std::string name, const BeamElementData& data, int node_a, int node_b, bool damped,
+                   bool rates_in_residual);
+  [[nodiscard]] std::string Name() const override { return name_; }
+  void Declare(Footprint& footprint) const override;
+  void Residual(const EvalPoint& at, std::span<double> r) const override;
+  void Jacobian(const EvalPoint& at, double cj, std::span<double> jac) const override;
+  void AddStoredEnergy(std::span<const double> y, double& u_j) const override;
+
+ private:
+  std::string name_;
+  BeamElementData data_;
+  int a_, b_;
+  bool damped_, rates_in_residual_;
+};
+
+}  // namespace shotdyn

@@ -1,0 +1,148 @@
+#include "models/shot/shot_model_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "models/loads/build_loads.h"
+#include "models/shot/beam_contribution.h"
+#include "models/shot/load_contribution.h"
+#include "models/shot/node_inertia.h"
+#include "models/shot/pin.h"
+#include "models/shot/spin_drive.h"
+
+namespace shotdyn {
+namespace {
+
+void AddNodesAndElements(const CaseSpec& spec, ShotModelContents& c) {
+  const ShotMesh& mesh = c.mesh;
+  int node = 0;
+  for (const PartMesh& p : mesh.Parts())
+    for (const MeshNode& n : p.nodes)
+      c.contributions.push_back(std::make_unique<NodeInertia>(NodeInertiaData{
+          node++, n.mass_kg, n.inertia_L_kg_m2, p.damping.nodal_linear_per_s,
+          p.damping.nodal_angular_per_s, spec.run.test_only_gyroscopic_factor}));
+  // The residual passes the nodes' rates to every element once any part is damped.
+  const bool any_damped = std::any_of(mesh.Parts().begin(), mesh.Parts().end(), [](const PartMesh& p) {
+    return p.ElementCount() > 0 && p.damping.stiffness_proportional_s > 0.0;
+  });
+  for (size_t p = 0; p < mesh.Parts().size(); ++p) {
+    const PartMesh& part = mesh.Parts()[p];
+    for (int e = 0; e < part.ElementCount(); ++e) {
+      const int a = mesh.GlobalNode(static_cast<int>(p), e);
+      c.contributions.push_back(std::make_unique<BeamContribution>(
+          "beam element " + part.name + "[" + std::to_string(e) + "]", part.elements[static_cast<size_t>(e)], a, a + 1,
+          part.damping.stiffness_proportional_s > 0.0, any_damped));
+    }
+  }
+}
+
+PinData ResolvePin(const PinSpec& ps, size_t index, const ShotMesh& mesh, int& size) {
+  PinData pin;
+  pin.node = mesh.ResolveNode(ps.at);
+  pin.name = "pin[" + std::to_string(index) + "] at " + mesh.NodeLabel(pin.node);
+  pin.components = ps.mode == PinSpec::Mode::kPoint ? std::vector<int>{0, 1, 2} : std::vector<int>{1, 2};
+  pin.target = mesh.Node(pin.node).p0_GN_G;
+  if (ps.mode == PinSpec::Mode::kAxis) {
+    // The initial-condition computation moves only multipliers, so the node must start on the axis.
+    const double off_axis = pin.target.tail<2>().norm();
+    if (off_axis > 1e-12 * std::max(1.0, std::abs(pin.target(0))))
+      throw std::invalid_argument("key 'pin[" + std::to_string(index) + "]': mode \"axis\" at " + mesh.NodeLabel(pin.node) +
+                                  ": the node starts " + std::to_string(off_axis) +
+                                  " m off the bore axis (its bow offset); an axis pin needs a node on the axis");
+    pin.target.tail<2>().setZero();
+  }
+  pin.constraint = ps.method == PinSpec::Method::kConstraint;
+  pin.stiffness_n_m = ps.stiffness_n_m;
+  pin.damping_n_s_m = ps.damping_n_s_m;
+  if (!pin.constraint && pin.stiffness_n_m <= 0.0) {
+    // Default penalty: 1e4 × the bending stiffness 12 EI / l³ of the stiffest adjacent element,
+    // so the support yields ~1e-4 of the element's own deflection; ζ = 0.5 keeps its mode quiet.
+    const int part = mesh.PartOfNode(pin.node);
+    const PartMesh& pm = mesh.Parts()[static_cast<size_t>(part)];
+    const int local = pin.node - mesh.GlobalNode(part, 0);
+    double k = 0.0;
+    for (int e : {local - 1, local})
+      if (e >= 0 && e < pm.ElementCount()) {
+        const auto& s = pm.elements[static_cast<size_t>(e)].stiffness;
+        k = std::max(k, 12.0 * s.ei_n_m2 / (s.length_m * s.length_m * s.length_m));
+      }
+    pin.stiffness_n_m = 1e4 * k;
+    if (pin.damping_n_s_m <= 0.0) pin.damping_n_s_m = 2.0 * 0.5 * std::sqrt(pin.stiffness_n_m * mesh.Node(pin.node).mass_kg);
+  }
+  if (pin.constraint) {
+    pin.lambda0 = size;
+    size += static_cast<int>(pin.components.size());
+    pin.mu0 = size;
+    size += static_cast<int>(pin.components.size());
+  }
+  return pin;
+}
+
+void AddSupports(const CaseSpec& spec, ShotModelContents& c) {
+  for (size_t i = 0; i < spec.pins.size(); ++i)
+    c.contributions.push_back(std::make_unique<Pin>(ResolvePin(spec.pins[i], i, c.mesh, c.size)));
+  for (size_t i = 0; i < spec.drives.size(); ++i) {
+    const int node = c.mesh.ResolveNode(spec.drives[i].at);
+    auto drive = std::make_unique<SpinDrive>("spin_drive[" + std::to_string(i) + "] at " + c.mesh.NodeLabel(node), node,
+                                             spec.drives[i], c.size++);
+    c.drives.push_back(drive.get());
+    c.contributions.push_back(std::move(drive));
+  }
+  for (size_t i = 0; i < c.drives.size(); ++i) {
+    const double rate0 = spec.initial.spin_rate_rad_s + spec.initial.angular_velocity_x_rad_s;
+    const double drive0 = c.drives[i]->Rate(0.0);
+    if (std::abs(drive0 - rate0) > 1e-9 * std::max(1.0, std::abs(drive0)))
+      throw std::invalid_argument("key 'spin_drive[" + std::to_string(i) + "].spin_rate': its rate at t = 0 (" + std::to_string(drive0) +
+                                  " rad/s) differs from the initial spin rate (" + std::to_string(rate0) +
+                                  " rad/s); set initial.spin_rate to match");
+  }
+}
+
+void AddLoads(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loads, ShotModelContents& c) {
+  CaseLoads built = BuildLoads(spec, c.mesh);
+  c.bands = std::move(built.bands);
+  c.constant_forces = std::move(built.constant_forces);
+  for (auto& load : extra_loads) built.loads.push_back(std::move(load));
+  for (auto& load : built.loads) {
+    if (load->Nodes().size() > static_cast<size_t>(kMaxLoadNodes))
+      throw std::invalid_argument(load->Name() + " acts on " + std::to_string(load->Nodes().size()) +
+                                  " nodes; a load may act on at most " + std::to_string(kMaxLoadNodes));
+    for (int n : load->Nodes())
+      if (n < 0 || n >= c.mesh.NodeCount())
+        throw std::invalid_argument(load->Name() + " refers to node " + std::to_string(n) + ", outside the model");
+    c.loads.push_back(load.get());
+    c.contributions.push_back(std::make_unique<LoadContribution>(std::move(load)));
+  }
+}
+
+/// Spin reference: explicit (by node or x), else the first drive on the reference part,
+/// else that part's rear node.
+int SpinReferenceNode(const CaseSpec& spec, const ShotModelContents& c) {
+  const std::string& reference_part =
+      spec.run.spin_reference_part.empty() ? spec.parts.front().name : spec.run.spin_reference_part;
+  if (spec.run.spin_reference_node || spec.run.spin_reference_x_m)
+    return c.mesh.ResolveNode(NodeRef{reference_part, spec.run.spin_reference_x_m ? std::nullopt : spec.run.spin_reference_node,
+                                      spec.run.spin_reference_x_m});
+  const auto drive = std::find_if(spec.drives.begin(), spec.drives.end(), [&](const SpinDriveSpec& d) {
+    return d.at.part == reference_part || (d.at.part.empty() && spec.parts.size() == 1);
+  });
+  return drive != spec.drives.end() ? c.drives[static_cast<size_t>(drive - spec.drives.begin())]->Node()
+                                    : c.mesh.ResolveNode(NodeRef{reference_part, 0, std::nullopt});
+}
+
+}  // namespace
+
+ShotModelContents BuildShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loads) {
+  ShotModelContents c(ShotMesh{spec});
+  c.initial = spec.initial;
+  c.size = kNodeStateSize * c.mesh.NodeCount();
+  AddNodesAndElements(spec, c);
+  AddSupports(spec, c);
+  AddLoads(spec, std::move(extra_loads), c);
+  c.spin_reference_node = SpinReferenceNode(spec, c);
+  return c;
+}
+
+}  // namespace shotdyn

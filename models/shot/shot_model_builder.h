@@ -1,0 +1,48 @@
+#pragma once
+// BuildShotModel: everything a ShotModel is made of, resolved and cross-checked before the
+// model exists, so the model is immutable and valid by construction (docs/architecture.md).
+//   1. the mesh (ShotMesh: parts, required stations, node numbering, the bore);
+//   2. the contributions, in the order their terms are summed into each residual entry:
+//      every node's inertia, the beam elements (parts in case order), the pins, the spin
+//      drives, then the loads (the case's, BuildLoads, then `extra_loads`), each load through
+//      the LoadContribution adapter;
+//   3. the state layout: 13 values per node, then the pins' multipliers (λ then μ per pin)
+//      and one per drive; and the spin reference node.
+// The checks the reader cannot do are here: an axis pin's node on the axis, a drive's rate
+// at t = 0 against the initial spin, bands that need a bore, a load's nodes.
+
+#include <memory>
+#include <vector>
+
+#include "lib/io/case_spec.h"
+#include "models/loads/load.h"
+#include "models/shot/contribution.h"
+#include "models/shot/shot_mesh.h"
+
+namespace shotdyn {
+
+class BandContact;
+class ConstantNodalForce;
+class SpinDrive;
+
+struct ShotModelContents {
+  explicit ShotModelContents(ShotMesh m) : mesh(std::move(m)) {}
+  ShotMesh mesh;
+  int size = 0;  ///< unknowns: kNodeStateSize per node, then the multipliers
+  /// In summation order (above); the model's Assembler owns them.
+  std::vector<std::unique_ptr<Contribution>> contributions;
+  // Typed views into `contributions`, for the model's queries.
+  std::vector<const Load*> loads;
+  std::vector<const BandContact*> bands;
+  std::vector<const ConstantNodalForce*> constant_forces;
+  std::vector<const SpinDrive*> drives;
+  int spin_reference_node = 0;
+  InitialSpec initial;
+};
+
+/// Builds the contents of the model of a validated case; `extra_loads` (user loads built in
+/// C++) come after the case's. Throws std::invalid_argument for a reference that does not
+/// resolve or a failed cross-check, naming the case key.
+[[nodiscard]] ShotModelContents BuildShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loads = {});
+
+}  // namespace shotdyn
