@@ -41,10 +41,7 @@ ShotModel::ShotModel(ShotModelContents c)
     : mesh_(std::move(c.mesh)),
       assembler_(c.size, std::move(c.contributions)),
       kinds_(StateKinds(c.size, mesh_.NodeCount())),
-      loads_(std::move(c.loads)),
-      bands_(std::move(c.bands)),
-      constant_forces_(std::move(c.constant_forces)),
-      drives_(std::move(c.drives)),
+      views_(std::move(c.views)),
       spin_reference_node_(c.spin_reference_node),
       initial_(c.initial) {}
 
@@ -53,7 +50,7 @@ ShotModel::ShotModel(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> ex
 
 ShotModel::~ShotModel() = default;
 
-double ShotModel::DriveRate(size_t i, double t) const { return drives_[i]->Rate(t); }
+double ShotModel::DriveRate(size_t i, double t) const { return views_.drives[i]->Rate(t); }
 
 std::string ShotModel::ComponentName(int i) const {
   if (i < kNodeStateSize * NodeCount()) {
@@ -96,7 +93,7 @@ bool ShotModel::RateDiagonal(std::span<double> d) const {
 Vec3<double> ShotModel::SeatingShift(double t0) const {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   int count = 0;
-  for (const BandContact* band : bands_) {
+  for (const BandContact* band : views_.bands) {
     if (band->Params().clearance_m > 0.0) continue;
     const MaterialPoint& mp = band->Params().point;
     const Vec3<double> c =
@@ -156,7 +153,7 @@ double ShotModel::PotentialEnergy(std::span<const double> y) const {
 
 double ShotModel::LoadPotential(std::span<const double> y) const {
   double u = 0.0;
-  for (const ConstantNodalForce* force : constant_forces_)
+  for (const ConstantNodalForce* force : views_.constant_forces)
     u -= force->Force_G().dot(NodeVec3(y, force->Nodes()[0], off::kPosition));
   return u;
 }

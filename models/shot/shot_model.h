@@ -96,8 +96,8 @@ class ShotModel final : public DaeSystem {
   [[nodiscard]] double PolarInertia_kg_m2() const { return mesh_.PolarInertia_kg_m2(); }
 
   /// The loads acting on the shot (bands, pressure, gravity, interfaces, nodal forces…).
-  [[nodiscard]] size_t LoadCount() const { return loads_.size(); }
-  [[nodiscard]] const Load& LoadAt(size_t i) const { return *loads_[i]; }
+  [[nodiscard]] size_t LoadCount() const { return views_.loads.size(); }
+  [[nodiscard]] const Load& LoadAt(size_t i) const { return *views_.loads[i]; }
   /// Gathers the states of a load's nodes from y (into x, one per load node).
   void GatherLoadState(const Load& load, std::span<const double> y, std::span<NodeKinematics<double>> x) const;
 
@@ -116,10 +116,7 @@ class ShotModel final : public DaeSystem {
   ShotMesh mesh_;
   Assembler assembler_;
   std::vector<ComponentKind> kinds_;
-  std::vector<const Load*> loads_;
-  std::vector<const BandContact*> bands_;
-  std::vector<const ConstantNodalForce*> constant_forces_;
-  std::vector<const SpinDrive*> drives_;
+  ContributionViews views_;
   int spin_reference_node_ = 0;
   InitialSpec initial_;
 };

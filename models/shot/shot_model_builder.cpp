@@ -87,12 +87,12 @@ void AddSupports(const CaseSpec& spec, ShotModelContents& c) {
     const int node = c.mesh.ResolveNode(spec.drives[i].at);
     auto drive = std::make_unique<SpinDrive>("spin_drive[" + std::to_string(i) + "] at " + c.mesh.NodeLabel(node), node,
                                              spec.drives[i], c.size++);
-    c.drives.push_back(drive.get());
+    c.views.drives.push_back(drive.get());
     c.contributions.push_back(std::move(drive));
   }
-  for (size_t i = 0; i < c.drives.size(); ++i) {
+  for (size_t i = 0; i < c.views.drives.size(); ++i) {
     const double rate0 = spec.initial.spin_rate_rad_s + spec.initial.angular_velocity_x_rad_s;
-    const double drive0 = c.drives[i]->Rate(0.0);
+    const double drive0 = c.views.drives[i]->Rate(0.0);
     if (std::abs(drive0 - rate0) > 1e-9 * std::max(1.0, std::abs(drive0)))
       throw std::invalid_argument("key 'spin_drive[" + std::to_string(i) + "].spin_rate': its rate at t = 0 (" + std::to_string(drive0) +
                                   " rad/s) differs from the initial spin rate (" + std::to_string(rate0) +
@@ -102,8 +102,8 @@ void AddSupports(const CaseSpec& spec, ShotModelContents& c) {
 
 void AddLoads(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loads, ShotModelContents& c) {
   CaseLoads built = BuildLoads(spec, c.mesh);
-  c.bands = std::move(built.bands);
-  c.constant_forces = std::move(built.constant_forces);
+  c.views.bands = std::move(built.bands);
+  c.views.constant_forces = std::move(built.constant_forces);
   for (auto& load : extra_loads) built.loads.push_back(std::move(load));
   for (auto& load : built.loads) {
     if (load->Nodes().size() > static_cast<size_t>(kMaxLoadNodes))
@@ -112,7 +112,7 @@ void AddLoads(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loa
     for (int n : load->Nodes())
       if (n < 0 || n >= c.mesh.NodeCount())
         throw std::invalid_argument(load->Name() + " refers to node " + std::to_string(n) + ", outside the model");
-    c.loads.push_back(load.get());
+    c.views.loads.push_back(load.get());
     c.contributions.push_back(std::make_unique<LoadContribution>(std::move(load)));
   }
 }
@@ -128,7 +128,7 @@ int SpinReferenceNode(const CaseSpec& spec, const ShotModelContents& c) {
   const auto drive = std::find_if(spec.drives.begin(), spec.drives.end(), [&](const SpinDriveSpec& d) {
     return d.at.part == reference_part || (d.at.part.empty() && spec.parts.size() == 1);
   });
-  return drive != spec.drives.end() ? c.drives[static_cast<size_t>(drive - spec.drives.begin())]->Node()
+  return drive != spec.drives.end() ? c.views.drives[static_cast<size_t>(drive - spec.drives.begin())]->Node()
                                     : c.mesh.ResolveNode(NodeRef{reference_part, 0, std::nullopt});
 }
 

@@ -25,17 +25,22 @@ class BandContact;
 class ConstantNodalForce;
 class SpinDrive;
 
+/// Typed views into the contributions, for the model's queries (loads by index, the bands'
+/// seating shift, the constant forces' potential, the drives' rates).
+struct ContributionViews {
+  std::vector<const Load*> loads;
+  std::vector<const BandContact*> bands;
+  std::vector<const ConstantNodalForce*> constant_forces;
+  std::vector<const SpinDrive*> drives;
+};
+
 struct ShotModelContents {
   explicit ShotModelContents(ShotMesh m) : mesh(std::move(m)) {}
   ShotMesh mesh;
   int size = 0;  ///< unknowns: kNodeStateSize per node, then the multipliers
   /// In summation order (above); the model's Assembler owns them.
   std::vector<std::unique_ptr<Contribution>> contributions;
-  // Typed views into `contributions`, for the model's queries.
-  std::vector<const Load*> loads;
-  std::vector<const BandContact*> bands;
-  std::vector<const ConstantNodalForce*> constant_forces;
-  std::vector<const SpinDrive*> drives;
+  ContributionViews views;
   int spin_reference_node = 0;
   InitialSpec initial;
 };
