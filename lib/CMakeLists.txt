@@ -7,6 +7,14 @@ add_library(shotdyn_core
   solve/simulate.cpp
   io/case_overrides.cpp
   io/case_reader.cpp
+  io/case/bands.cpp
+  io/case/bore.cpp
+  io/case/case_table.cpp
+  io/case/loads.cpp
+  io/case/output.cpp
+  io/case/parts.cpp
+  io/case/run.cpp
+  io/case/solver.cpp
   io/case_input.cpp
   io/csv_table.cpp
   io/csv_writer.cpp
