@@ -1,6 +1,53 @@
 #include "lib/solve/solver.h"
 
+#include <cmath>
+#include <cstdio>
+
 namespace shotdyn {
+namespace {
+
+std::string Text(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.9g", value);
+  return buffer;
+}
+
+// Each returns false and sets *error (when given) on the first option out of range.
+bool Fails(std::string* error, std::string message) {
+  if (error != nullptr) *error = "SolverOptions::" + std::move(message);
+  return false;
+}
+bool Positive(double value, const char* name, std::string* error) {
+  if (value > 0.0 && std::isfinite(value)) return true;
+  return Fails(error, std::string(name) + " = " + Text(value) + ": expected a finite value > 0");
+}
+bool NonNegative(double value, const char* name, std::string* error) {
+  if (value >= 0.0 && std::isfinite(value)) return true;
+  return Fails(error, std::string(name) + " = " + Text(value) + ": expected a finite value >= 0");
+}
+
+}  // namespace
+
+bool SolverOptions::IsValid(std::string* error) const {
+  if (!Positive(rtol, "rtol", error) || !Positive(atol_position_m, "atol_position_m", error) ||
+      !Positive(atol_velocity_m_s, "atol_velocity_m_s", error) ||
+      !Positive(atol_orientation, "atol_orientation", error) ||
+      !Positive(atol_angular_velocity_rad_s, "atol_angular_velocity_rad_s", error) ||
+      !NonNegative(initial_step_s, "initial_step_s", error) || !NonNegative(max_step_s, "max_step_s", error) ||
+      !NonNegative(max_wall_time_s, "max_wall_time_s", error))
+    return false;
+  if (max_order < 1 || max_order > 5)
+    return Fails(error, "max_order = " + std::to_string(max_order) +
+                            ": expected 1..5 (the BDF orders SUNDIALS supports)");
+  if (klu_ordering < 0 || klu_ordering > 2)
+    return Fails(error, "klu_ordering = " + std::to_string(klu_ordering) +
+                            ": expected 0 (AMD), 1 (COLAMD) or 2 (natural)");
+  if (max_steps <= 0) return Fails(error, "max_steps = " + std::to_string(max_steps) + ": expected > 0");
+  if (!NonNegative(fixed_step_s, "fixed_step_s", error)) return false;
+  if (!(rho_infinity >= 0.0 && rho_infinity <= 1.0))
+    return Fails(error, "rho_infinity = " + Text(rho_infinity) + ": expected a value in [0, 1]");
+  return true;
+}
 
 std::string ToString(TerminationReason reason) {
   switch (reason) {

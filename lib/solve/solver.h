@@ -51,6 +51,14 @@ struct SolverOptions {
   /// 2 natural. Used by ida-klu, cvode-klu and genalpha. AMD: measured on the whirl rod, factorisations 4–6× faster than
   /// COLAMD at 800–3200 elements (docs/solvers.md).
   int klu_ordering = 0;
+
+  /// Whether every option lies in its range: tolerances finite and > 0; initial, largest and
+  /// fixed steps and the wall-clock budget finite and >= 0; max_order in 1..5; klu_ordering in
+  /// 0..2; max_steps > 0; rho_infinity in [0, 1]. When not, and `error` is not null, `*error`
+  /// names the first offending option, its value and what was expected, e.g.
+  /// "SolverOptions::rtol = -1: expected a finite value > 0". Every solver checks it when
+  /// created (and throws std::invalid_argument with that text); as Ceres' Options::IsValid.
+  [[nodiscard]] bool IsValid(std::string* error) const;
 };
 
 /// `options` with rtol set to `rtol` and every absolute tolerance scaled by the same factor,

@@ -13,36 +13,8 @@ std::string FormatDouble(double value) {
   return buffer;
 }
 
-void RequirePositive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value))
-    throw std::invalid_argument(std::string("SolverOptions::") + name + " = " + FormatDouble(value) +
-                                ": expected a finite value > 0");
-}
-
-void RequireNonNegative(double value, const char* name) {
-  if (!(value >= 0.0) || !std::isfinite(value))
-    throw std::invalid_argument(std::string("SolverOptions::") + name + " = " + FormatDouble(value) +
-                                ": expected a finite value >= 0");
-}
-
 void ValidateCommonOptions(const SolverOptions& options) {
-  RequirePositive(options.rtol, "rtol");
-  RequirePositive(options.atol_position_m, "atol_position_m");
-  RequirePositive(options.atol_velocity_m_s, "atol_velocity_m_s");
-  RequirePositive(options.atol_orientation, "atol_orientation");
-  RequirePositive(options.atol_angular_velocity_rad_s, "atol_angular_velocity_rad_s");
-  RequireNonNegative(options.initial_step_s, "initial_step_s");
-  RequireNonNegative(options.max_step_s, "max_step_s");
-  RequireNonNegative(options.max_wall_time_s, "max_wall_time_s");
-  if (options.max_order < 1 || options.max_order > 5)
-    throw std::invalid_argument("SolverOptions::max_order = " + std::to_string(options.max_order) +
-                                ": expected 1..5 (the BDF orders SUNDIALS supports)");
-  if (options.klu_ordering < 0 || options.klu_ordering > 2)
-    throw std::invalid_argument("SolverOptions::klu_ordering = " + std::to_string(options.klu_ordering) +
-                                ": expected 0 (AMD), 1 (COLAMD) or 2 (natural)");
-  if (options.max_steps <= 0)
-    throw std::invalid_argument("SolverOptions::max_steps = " + std::to_string(options.max_steps) +
-                                ": expected > 0");
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument(error);
 }
 
 void ValidateProblem(const DaeSystem& system, double t0, std::span<const double> y0, std::span<const double> yp0,

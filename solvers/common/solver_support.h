@@ -22,12 +22,7 @@ namespace shotdyn::solver_support {
 
 [[nodiscard]] std::string FormatDouble(double value);
 
-/// Throws std::invalid_argument naming SolverOptions::`name` unless value is finite and > 0 (≥ 0).
-void RequirePositive(double value, const char* name);
-void RequireNonNegative(double value, const char* name);
-
-/// Checks the options every solver reads: tolerances, max_order in 1..5, klu_ordering in
-/// 0..2, max_steps, steps, the wall-clock budget. Throws std::invalid_argument.
+/// Throws std::invalid_argument with SolverOptions::IsValid's message unless the options are valid.
 void ValidateCommonOptions(const SolverOptions& options);
 
 /// Throws std::invalid_argument on inconsistent sizes or output times that are empty,

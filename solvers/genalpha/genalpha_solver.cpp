@@ -128,10 +128,6 @@ const std::string& GenAlphaSolver::Name() {
 
 GenAlphaSolver::GenAlphaSolver(const SolverOptions& options) : options_(options) {
   solver_support::ValidateCommonOptions(options);
-  solver_support::RequireNonNegative(options.fixed_step_s, "fixed_step_s");
-  if (!(options.rho_infinity >= 0.0 && options.rho_infinity <= 1.0))
-    throw std::invalid_argument("SolverOptions::rho_infinity = " + FormatDouble(options.rho_infinity) +
-                                ": expected a value in [0, 1]");
 }
 
 std::string GenAlphaSolver::Refusal(const DaeSystem& /*system*/) const {

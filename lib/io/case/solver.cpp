@@ -1,5 +1,6 @@
 // [solver]: tolerances, order and step limits, generalised-alpha; run.wall_clock_limit.
 #include <limits>
+#include <string>
 
 #include "lib/io/case/case_sections.h"
 
@@ -38,6 +39,9 @@ SolverOptions ReadSolverOptions(const Table& root, const Table& run) {
   options.max_wall_time_s = run.NumberOr("wall_clock_limit", 0.0,
                                          "a number in (0, 1e9] [s] (the wall-clock budget of the run)",
                                          [](double v) { return v > 0.0 && v <= 1e9; });
+  // Each key above has its own range and message; this guard keeps the reader and the solvers
+  // from disagreeing should an option gain a rule the keys above do not state.
+  if (std::string error; !options.IsValid(&error)) root.Fail("solver", "expected valid solver options: " + error);
   return options;
 }
 
