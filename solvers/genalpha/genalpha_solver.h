@@ -29,8 +29,8 @@ namespace shotdyn {
 
 class GenAlphaSolver final : public Solver {
  public:
-  /// Throws std::invalid_argument if an option is out of range (tolerances, rho_infinity
-  /// outside [0, 1], a negative fixed_step_s, max_steps ≤ 0).
+  /// Throws std::invalid_argument if an option is out of range (SolverOptions::IsValid:
+  /// tolerances, rho_infinity outside [0, 1], a negative fixed_step_s, max_steps ≤ 0).
   explicit GenAlphaSolver(const SolverOptions& options);
 
   [[nodiscard]] static const std::string& Name();
@@ -39,7 +39,8 @@ class GenAlphaSolver final : public Solver {
   /// Refuses every system while fixed_step_s is 0 (no adaptive step control yet).
   [[nodiscard]] std::string Refusal(const DaeSystem& system) const override;
 
-  /// Throws std::invalid_argument on inconsistent inputs or when Refusal() is not empty.
+  /// Throws std::invalid_argument on inconsistent inputs or when Refusal() is not empty. The
+  /// stepping itself (state, Newton, step cuts, outputs) is one GenAlphaRun per call.
   [[nodiscard]] SolverSummary Solve(const DaeSystem& system, double t0, std::span<const double> y0,
                                     std::span<const double> yp0, std::span<const double> output_times,
                                     const OutputObserver& observer) override;
