@@ -2,7 +2,7 @@
 # shotdyn developer entry point; the README's quick start.
 #
 #   tools/dev.sh run [ARGS...]   install missing packages, build, run `shotdyn run ARGS` (default case)
-#   tools/dev.sh test            install missing packages, build with warnings as errors, run ctest
+#   tools/dev.sh test            install missing packages, build (the same build as run), run ctest
 #   tools/dev.sh sanitize        Debug build with ASan + UBSan, unit tests (not the validation runs)
 #   tools/dev.sh validate        full-size validation checks and their plots (minutes)
 #   tools/dev.sh fuzz [SECONDS]  clang + libFuzzer build; each fuzz target for SECONDS (default 60)
@@ -33,8 +33,10 @@ install_missing() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 }
 
+# run, test and validate share one build: the same flags (warnings as errors, as the release
+# preset and CI build), so `tools/dev.sh test` after `tools/dev.sh run` rebuilds nothing.
 configure_and_build() {
-  cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >&2
+  cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSHOTDYN_WARNINGS_AS_ERRORS=ON "$@" >&2
   cmake --build "$BUILD" -j "$JOBS" >&2
 }
 
@@ -57,7 +59,7 @@ case "$cmd" in
     ;;
   test)
     install_missing
-    configure_and_build -DSHOTDYN_WARNINGS_AS_ERRORS=ON
+    configure_and_build
     ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" "$@"
     ;;
   sanitize)
