@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/solve/simulate.h"
 #include "lib/io/case_reader.h"
 #include "models/output/launch_parameters.h"
 #include "models/shot/shot_model.h"
@@ -104,14 +105,12 @@ struct RunResult {
 /// Integrates `model` from its initial state to t_end with one output at t_end.
 inline RunResult RunToEnd(const ShotModel& model, double t_end_s, const std::string& solver,
                           const SolverOptions& options) {
-  std::vector<double> y0(static_cast<size_t>(model.Size())), yp0(y0.size());
-  model.InitialState(0.0, y0, yp0);
   RunResult result;
   const std::vector<double> times = {t_end_s};
   auto integrator = CreateSolver(solver, options);
   if (const std::string why = integrator->Refusal(model); !why.empty())
     throw std::invalid_argument(solver + " refuses the case: " + why);
-  result.summary = integrator->Solve(model, 0.0, y0, yp0, times, [&](double t, std::span<const double> y, auto) {
+  result.summary = Simulate(model, *integrator, times, [&](double t, std::span<const double> y, auto) {
     if (t >= t_end_s) result.y_end.assign(y.begin(), y.end());
     return true;
   });

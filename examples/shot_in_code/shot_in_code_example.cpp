@@ -43,6 +43,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/solve/simulate.h"
 #include "lib/io/case_reader.h"
 #include "lib/io/case_spec.h"
 #include "models/output/launch_parameters.h"
@@ -231,8 +232,6 @@ std::vector<double> OutputTimes(const shotdyn::CaseSpec& spec) {
 ExitRun RunToShotExit(const shotdyn::CaseSpec& spec, const std::string& solver_name) {
   const shotdyn::ShotModel model(spec);  // 2.
   const shotdyn::LaunchParameters launch(model);
-  std::vector<double> y0(static_cast<size_t>(model.Size())), yp0(y0.size());
-  model.InitialState(0.0, y0, yp0);
   const std::vector<double> times = OutputTimes(spec);
   const double muzzle_x_m = spec.bore.muzzle_x_m;
 
@@ -243,7 +242,7 @@ ExitRun RunToShotExit(const shotdyn::CaseSpec& spec, const std::string& solver_n
   auto solver = shotdyn::CreateSolver(solver_name, spec.solver);
   if (const std::string why = solver->Refusal(model); !why.empty())
     throw std::runtime_error("solver " + solver_name + " cannot take this case: " + why);
-  run.summary = solver->Solve(model, 0.0, y0, yp0, times,
+  run.summary = shotdyn::Simulate(model, *solver, times,
                               [&](double t, std::span<const double> y, std::span<const double> yp) {
                                 const shotdyn::LaunchState now = launch.Compute(t, y, yp);
                                 if (have_previous && now.base_x_m >= muzzle_x_m) {

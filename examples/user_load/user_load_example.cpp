@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/solve/simulate.h"
 #include "lib/io/case_reader.h"
 #include "models/loads/load_registry.h"
 #include "models/shot/shot_model.h"
@@ -72,15 +73,13 @@ int main(int argc, char** argv) {
     int failed = 0;
     for (const std::string solver_name : {"ida-klu", "ida-dense"}) {
       // 5.
-      std::vector<double> y0(static_cast<size_t>(model.Size())), yp0(y0.size());
-      model.InitialState(0.0, y0, yp0);
       const int node = model.Attach(spec.parts.front().name, 0.2).node;
       const double y_ref = model.Node(node).p0_GN_G(1);
       std::vector<double> times;
       for (int i = 1; i <= 400; ++i) times.push_back(spec.run.t_end_s * i / 400.0);
       double max_err = 0.0;
       auto solver = shotdyn::CreateSolver(solver_name, spec.solver);
-      const auto summary = solver->Solve(model, 0.0, y0, yp0, times,
+      const auto summary = shotdyn::Simulate(model, *solver, times,
                                          [&](double t, std::span<const double> y, std::span<const double>) {
                                            const double yy = y[static_cast<size_t>(node) * shotdyn::kNodeStateSize + 1] - y_ref;
                                            max_err = std::max(max_err, std::abs(yy - v0 / w * std::sin(w * t)));

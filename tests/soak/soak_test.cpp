@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/solve/simulate.h"
 #include "lib/io/case_reader.h"
 #include "models/output/recorder.h"
 #include "models/shot/shot_model.h"
@@ -62,13 +63,11 @@ SolverSummary OneRun(const std::string& solver_name) {
   RecorderOptions recorder_options;  // no files: history kept in memory
   recorder_options.history_nodes = {0, 2, 4};
   Recorder recorder(model, recorder_options);
-  std::vector<double> y0(static_cast<size_t>(model.Size())), yp0(y0.size());
-  model.InitialState(0.0, y0, yp0);
   std::vector<double> times;
   for (int i = 1; i <= 10; ++i) times.push_back(4e-4 * i);
   auto solver = CreateSolver(solver_name, spec.solver);
   const SolverSummary summary =
-      solver->Solve(model, 0.0, y0, yp0, times, [&](double t, std::span<const double> y, std::span<const double>) {
+      Simulate(model, *solver, times, [&](double t, std::span<const double> y, std::span<const double>) {
         recorder.Observe(t, y);
         return true;
       });

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <thread>
 
+#include "lib/solve/simulate.h"
 #include "lib/io/case_reader.h"
 #include "lib/io/csv_writer.h"
 #include "solvers/solver_factory.h"
@@ -35,13 +36,11 @@ CaseSpec LoadCase(const CheckArgs& args, const std::string& relative_path) {
 }
 
 SolverSummary Simulate(const CaseSpec& spec, const ShotModel& model, double interval_s, const StateObserver& observe) {
-  std::vector<double> y0(static_cast<size_t>(model.Size())), yp0(y0.size());
-  model.InitialState(0.0, y0, yp0);
   std::vector<double> times;
   const long n = std::lround(spec.run.t_end_s / interval_s);
   for (long i = 1; i <= n; ++i) times.push_back(std::min(spec.run.t_end_s, static_cast<double>(i) * interval_s));
   auto solver = CreateSolver(spec.run.solver, spec.solver);
-  return solver->Solve(model, 0.0, y0, yp0, times, [&](double t, std::span<const double> y, std::span<const double>) {
+  return shotdyn::Simulate(model, *solver, times, [&](double t, std::span<const double> y, std::span<const double>) {
     observe(t, y);
     return true;
   });

@@ -38,6 +38,7 @@
 #include <map>
 #include <string>
 
+#include "lib/solve/simulate.h"
 #include "lib/analysis/grid_convergence.h"
 #include "lib/solve/solver.h"
 #include "models/output/launch_scale.h"
@@ -74,13 +75,11 @@ void Fire(CaseSpec c, Run& run) {
   RecorderOptions ro;  // in memory: no files
   ro.stop_at_shot_exit = true;
   Recorder recorder(model, ro);
-  std::vector<double> y0(static_cast<size_t>(model.Size())), yp0(y0.size());
-  model.InitialState(0.0, y0, yp0);
   std::vector<double> times;
   const double dt = c.output.interval_s;
   for (long i = 1; static_cast<double>(i) * dt <= c.run.t_end_s * (1 + 1e-12); ++i) times.push_back(static_cast<double>(i) * dt);
   auto solver = CreateSolver(c.run.solver, c.solver);
-  const SolverSummary s = solver->Solve(model, 0.0, y0, yp0, times, [&](double t, std::span<const double> y, std::span<const double> yp) {
+  const SolverSummary s = shotdyn::Simulate(model, *solver, times, [&](double t, std::span<const double> y, std::span<const double> yp) {
     recorder.Observe(t, y, yp);
     return !recorder.Done();
   });
