@@ -104,7 +104,26 @@ set_target_properties(shotdyn_solvers PROPERTIES EXPORT_NAME solvers)
 set_target_properties(shotdyn_warnings PROPERTIES EXPORT_NAME warnings)
 install(TARGETS shotdyn_core shotdyn_models shotdyn_solvers shotdyn_warnings shotdyn_library EXPORT shotdynTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY lib models solvers DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shotdyn FILES_MATCHING PATTERN "*.h")
+# The public API: what a user needs to read a case, build the shot, add a user load, pick a
+# solver, run and record (the first block), and the headers those include (the second). Not
+# installed: the private seams (lib/io/case/*, lib/io/toml_overrides.h and the SUNDIALS
+# handles in solvers/common/*), which need toml++ or SUNDIALS headers. A header the first
+# block comes to include must be added to the second (the install test builds against them).
+set(SHOTDYN_PUBLIC_HEADERS
+  lib/io/case_spec.h lib/io/case_reader.h lib/analysis/jacobian_check.h
+  models/shot/shot_model.h models/loads/load.h models/loads/autodiff_load.h models/loads/load_registry.h
+  lib/solve/solver.h solvers/solver_factory.h lib/solve/simulate.h
+  models/output/recorder.h models/output/run_summary.h models/output/case_run.h
+  # included by the above
+  lib/dae/dae_system.h lib/io/case_overrides.h lib/io/csv_writer.h lib/io/input_error.h lib/io/vtk_xml.h
+  lib/math/rotation.h lib/sparse/csc_pattern.h
+  models/beam/beam_element.h models/beam/element_curve.h models/beam/section.h models/contact/bore.h
+  models/loads/body_point.h models/loads/material_point.h models/output/contact_onsets.h
+  models/output/launch_parameters.h models/shot/diagnostics.h models/shot/part_mesh.h)
+foreach(header ${SHOTDYN_PUBLIC_HEADERS})
+  get_filename_component(folder ${header} DIRECTORY)
+  install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shotdyn/${folder})
+endforeach()
 install(EXPORT shotdynTargets NAMESPACE shotdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shotdyn)
 configure_package_config_file(cmake/shotdynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/shotdynConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shotdyn)

@@ -24,6 +24,7 @@ add_library(shotdyn_core
   io/sweep_reader.cpp
   io/vtk_xml.cpp
   analysis/grid_convergence.cpp
+  analysis/jacobian_check.cpp
 )
 add_library(shotdyn::core ALIAS shotdyn_core)
 target_include_directories(shotdyn_core PUBLIC
