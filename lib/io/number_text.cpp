@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace shotdyn {
 
@@ -12,6 +13,12 @@ std::string FormatDouble(double value) {
   std::array<char, 32> buffer{};  // the longest shortest-form double is 24 characters
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
   return {buffer.data(), result.ptr};
+}
+
+std::string FormatSignificant(double value, int digits) {
+  std::array<char, 48> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "%.*g", digits, value);
+  return buffer.data();
 }
 
 }  // namespace shotdyn

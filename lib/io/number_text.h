@@ -12,4 +12,8 @@ namespace shotdyn {
 /// pandas.read_csv and Python's float() accept).
 [[nodiscard]] std::string FormatDouble(double value);
 
+/// `value` with `digits` significant digits (printf's %.Ng in the C locale's form, e.g.
+/// "1e-05" at 9), for messages that quote a value as people read it.
+[[nodiscard]] std::string FormatSignificant(double value, int digits);
+
 }  // namespace shotdyn

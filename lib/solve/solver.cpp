@@ -3,14 +3,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "lib/io/number_text.h"
+
 namespace shotdyn {
 namespace {
 
-std::string Text(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", value);
-  return buffer;
-}
+std::string Text(double value) { return FormatSignificant(value, 9); }
 
 // Each returns false and sets *error (when given) on the first option out of range.
 bool Fails(std::string* error, std::string message) {

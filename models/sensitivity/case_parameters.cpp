@@ -4,15 +4,12 @@
 
 #include "lib/io/case_input.h"
 #include "lib/io/input_error.h"
+#include "lib/io/number_text.h"
 
 namespace shotdyn {
 namespace {
 
-std::string FullPrecision(double v) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
+std::string FullPrecision(double v) { return FormatSignificant(v, 17); }
 
 std::unique_ptr<const DaeSystem> ModelAt(std::string_view case_text, const std::string& source_name,
                                          const std::vector<std::string>& solver_names, const std::string& key,

@@ -5,13 +5,11 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "lib/io/number_text.h"
+
 namespace shotdyn::solver_support {
 
-std::string FormatDouble(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", value);
-  return buffer;
-}
+std::string FormatDouble(double value) { return FormatSignificant(value, 9); }
 
 void ValidateCommonOptions(const SolverOptions& options) {
   if (std::string error; !options.IsValid(&error)) throw std::invalid_argument(error);
