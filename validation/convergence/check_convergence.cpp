@@ -21,6 +21,9 @@
 //  3. the tolerance run's difference from the shipped mesh below that mesh's discretisation
 //     error |f_shipped − f_Richardson| (or its difference from the finest mesh when there is
 //     no order).
+// Also, the issue-12 energy audit on this fired round: one more run at the shipped mesh and
+// tolerance with output.energy_audit, whose balance must close within 1e-4 of the total work
+// (the audit's work states change IDA's steps, so it is a run of its own, not a level).
 // A parameter whose mesh differences are already below the time-integration error is
 // "converged": 1 and 3 then pass when the tolerance error is below 0.2 % of the
 // parameter's scale (models/output/launch_scale.h), a tenth of the 2 % GCI the issue
@@ -37,11 +40,15 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 
-#include "lib/solve/simulate.h"
 #include "lib/analysis/grid_convergence.h"
+#include "lib/solve/simulate.h"
 #include "lib/solve/solver.h"
+#include "models/energy/energy_audit_system.h"
+#include "models/energy/energy_balance.h"
 #include "models/output/launch_scale.h"
 #include "models/output/recorder.h"
 #include "solvers/solver_factory.h"
@@ -63,6 +70,8 @@ const std::vector<std::string> kParameters = {
 struct Run {
   std::vector<int> elements;
   bool tolerance = false;
+  bool audit = false;  // with the energy audit: its balance residuals below
+  double energy_residual_at_exit_rel = -1, energy_residual_max_rel = -1;
   bool ok = false;
   std::map<std::string, double> at_exit;
   long steps = 0;
@@ -76,14 +85,29 @@ void Fire(CaseSpec c, Run& run) {
   RecorderOptions ro;  // in memory: no files
   ro.stop_at_shot_exit = true;
   Recorder recorder(model, ro);
+  std::unique_ptr<EnergyAuditSystem> audit;
+  std::unique_ptr<EnergyAuditLog> audit_log;
+  if (run.audit) {
+    audit = std::make_unique<EnergyAuditSystem>(model);
+    audit_log = std::make_unique<EnergyAuditLog>(*audit, "");
+  }
+  const DaeSystem& system = audit ? static_cast<const DaeSystem&>(*audit) : model;
+  const auto n = static_cast<size_t>(model.Size());
   std::vector<double> times;
   const double dt = c.output.interval_s;
   for (long i = 1; static_cast<double>(i) * dt <= c.run.t_end_s * (1 + 1e-12); ++i) times.push_back(static_cast<double>(i) * dt);
   auto solver = CreateSolver(c.run.solver, c.solver);
-  const SolverSummary s = shotdyn::Simulate(model, *solver, times, [&](double t, std::span<const double> y, std::span<const double> yp) {
-    recorder.Observe(t, y, yp);
+  const SolverSummary s = shotdyn::Simulate(system, *solver, times, [&](double t, std::span<const double> y, std::span<const double> yp) {
+    if (audit_log) audit_log->Observe(t, y);
+    recorder.Observe(t, y.first(n), yp.first(n));
     return !recorder.Done();
   });
+  if (audit_log) {
+    const RunResults& rr = recorder.Results();
+    const EnergyAuditResults a = audit_log->Finish(rr.shot_exited ? std::optional<double>(rr.at_exit.t_s) : std::nullopt);
+    run.energy_residual_max_rel = a.max_residual_rel;
+    run.energy_residual_at_exit_rel = a.has_exit ? a.at_exit.residual_rel : a.final.residual_rel;
+  }
   run.steps = s.steps;
   run.wall_s = s.wall_time_s;
   const RunResults& r = recorder.Results();
@@ -133,8 +157,12 @@ int main(int argc, char** argv) {
   const int shipped = coarsest_shift;
   runs.back().elements = runs[static_cast<size_t>(shipped)].elements;
   runs.back().tolerance = true;
+  Run audited;
+  audited.elements = runs[static_cast<size_t>(shipped)].elements;
+  audited.audit = true;
   std::vector<std::function<void()>> jobs;
   for (size_t i = runs.size(); i-- > 0;) jobs.push_back([&, i] { Fire(base, runs[i]); });  // costliest first
+  jobs.push_back([&] { Fire(base, audited); });
   RunParallel(std::move(jobs));
 
   Report report("V-convergence of the default round's launch parameters");
@@ -155,6 +183,10 @@ int main(int argc, char** argv) {
   columns.push_back("steps");
   columns.push_back("wall_time_s");
   WriteCsv(args.out_dir + "/levels.csv", columns, level_rows);
+  // Issue 12's bound: the balance closes within 1e-4 of the total work done.
+  report.CheckTrue("energy-audit run " + Mesh(audited.elements) + " reaches shot exit", audited.ok, "");
+  report.CheckLess("energy balance residual at exit / total work", audited.energy_residual_at_exit_rel, 1e-4, "");
+  report.CheckLess("energy balance residual, max over the run / total work", audited.energy_residual_max_rel, 1e-4, "");
   if (!std::all_of(runs.begin(), runs.end(), [](const Run& r) { return r.ok; })) return report.Finish();
 
   std::printf("%-24s", "parameter");
