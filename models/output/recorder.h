@@ -74,7 +74,6 @@ class Recorder {
   /// True once the run may stop: the shot has left the bore (plus the margin) and the
   /// options ask to stop there.
   [[nodiscard]] bool Done() const { return done_; }
-  [[nodiscard]] const LaunchParameters& Launch() const { return launch_; }
   /// Flushes and closes the history file; writes the ParaView collection.
   void Close();
   [[nodiscard]] const RunResults& Results() const { return results_; }

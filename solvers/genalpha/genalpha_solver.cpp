@@ -21,9 +21,7 @@ namespace {
 using solver_support::FormatDouble;
 using solver_support::ScopedTimer;
 
-// As in IdaSolver: multipliers have no common unit; a large atol keeps the Newton
-// convergence test driven by the differential components.
-constexpr double kMultiplierAtol = 1e6;
+using solver_support::kMultiplierAtol;
 // Newton: at most 4 iterations per attempt (as IDA); converged when the estimated
 // remaining error ss·‖δ‖ is below 0.1 in the WRMS norm of rtol / atol (IDA uses 0.33 with an
 // error test behind it; a fixed step has none, so Newton is held tighter); a rate above 0.9

@@ -39,11 +39,7 @@ struct IdaMemoryDeleter {
 };
 using IdaMemory = sundials::UniqueHandle<void*, IdaMemoryDeleter>;
 
-// Multipliers have no common unit and are algebraic: IDASetSuppressAlg leaves them
-// out of the local error test, but IDA's Newton convergence test and IDACalcIC
-// still weight them by 1/(rtol |λ| + atol). A large atol keeps those tests driven
-// by the differential components, whose accuracy the multipliers only serve.
-constexpr double kMultiplierAtol = 1e6;
+using solver_support::kMultiplierAtol;  // its reason: solvers/common/solver_support.h
 
 // Newton matrices shifted to a new cj (cj_shifted_jacobian.h) before the model is evaluated
 // again. Measured on the fired round (160 + 48, rtol 1e-6): 2 or 3 keep IDA's 2651 steps and
