@@ -17,12 +17,15 @@
 namespace shotdyn::test {
 namespace {
 
-// Eight variants of the rifled 30 mm round, each ~0.6 s (release build) at rtol 1e-7, run
-// one at a time so that a signal sent after the first completes lands mid-sweep.
+// Eight variants of the rifled 30 mm round on a coarse mesh (24 elements, rtol 1e-6: about
+// 0.2 s each in a release build, against the 20 ms at which the test polls; the shipped 96 at
+// 1e-8 take minutes each under the sanitizers), run one at a time so that a signal sent after
+// the first completes lands mid-sweep.
 fs::path WriteSweep(const fs::path& dir) {
   const fs::path file = dir / "sweep.toml";
   std::ofstream(file) << "base = \"" << SHOTDYN_TEST_DATA_DIR << "/../../cases/rifled_30mm.toml\"\n"
-                      << "[[vary]]\nkey = \"solver.rtol\"\nvalues = [1e-7]\n"
+                      << "set = [\"part.projectile.elements=24\"]\n"
+                      << "[[vary]]\nkey = \"solver.rtol\"\nvalues = [1e-6]\n"
                       << "[[vary]]\nkey = \"part.projectile.material.E\"\n"
                       << "factors = [0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5]\n";
   return file;
