@@ -8,7 +8,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-from plotting import plt, read_csv as read  # noqa: E402
+from plotting import plt, read_csv as read, save_figure, run_script  # noqa: E402
 
 
 def main(d):
@@ -29,13 +29,8 @@ def main(d):
     ax2.set_ylabel("error [% of the largest droop]")
     ax2.grid(True, lw=0.3)
     ax2.legend(fontsize=8)
-    fig.tight_layout()
-    out = os.path.join(d, "barrel_droop.png")
-    fig.savefig(out, dpi=120)
-    print("wrote", out)
+    save_figure(fig, d, "barrel_droop.png")
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    main(sys.argv[1])
+    run_script(main, __doc__)

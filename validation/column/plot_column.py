@@ -9,7 +9,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-from plotting import plt, read_csv as read  # noqa: E402
+from plotting import plt, read_csv as read, save_figure, run_script  # noqa: E402
 
 
 def main(d):
@@ -23,13 +23,8 @@ def main(d):
     ax.set_title("V3: pinned-pinned column, first bending frequency under end load")
     ax.grid(True, lw=0.3)
     ax.legend()
-    fig.tight_layout()
-    out = os.path.join(d, "column_frequency.png")
-    fig.savefig(out, dpi=120)
-    print("wrote", out)
+    save_figure(fig, d, "column_frequency.png")
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    main(sys.argv[1])
+    run_script(main, __doc__)

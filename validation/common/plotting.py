@@ -1,6 +1,8 @@
 """Shared helpers for the validation plot scripts (run under Debian's /usr/bin/python3,
 which has python3-matplotlib): a non-interactive pyplot and a CSV reader."""
 import csv
+import os
+import sys
 
 import matplotlib
 
@@ -13,3 +15,19 @@ def read_csv(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+
+
+def save_figure(fig, d, name, dpi=120):
+    """Lays out `fig`, writes it as DIR/name and says so; returns the path."""
+    fig.tight_layout()
+    out = os.path.join(d, name)
+    fig.savefig(out, dpi=dpi)
+    print("wrote", out)
+    return out
+
+
+def run_script(main, doc):
+    """The scripts' entry: `main(DIR)` with the one argument, else the usage (`doc`) and exit 1."""
+    if len(sys.argv) != 2:
+        sys.exit(doc)
+    main(sys.argv[1])

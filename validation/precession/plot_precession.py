@@ -10,7 +10,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-from plotting import plt, read_csv as read  # noqa: E402
+from plotting import plt, read_csv as read, save_figure, run_script  # noqa: E402
 
 # precession.toml: 0.1 m x 60 mm solid rod, p = 2000 rad/s, M = 0.4 N m about y_G.
 L, D, P, M, RHO = 0.1, 0.06, 2000.0, 0.4, 7850.0
@@ -41,10 +41,7 @@ def main(d):
     axes[1].set_ylabel("pitch [mrad]")
     axes[1].set_title("pitch against time")
     axes[1].legend()
-    fig.tight_layout()
-    out = os.path.join(d, "precession_axis.png")
-    fig.savefig(out, dpi=120)
-    print("wrote", out)
+    save_figure(fig, d, "precession_axis.png")
 
     h = runs["flexible"]
     ts = [1e3 * s for s in h["t"]]
@@ -61,13 +58,8 @@ def main(d):
         a.set_xlabel("t [ms]")
         a.set_ylabel("rate [rad/s]")
         a.legend()
-    fig.tight_layout()
-    out = os.path.join(d, "precession_rates.png")
-    fig.savefig(out, dpi=120)
-    print("wrote", out)
+    save_figure(fig, d, "precession_rates.png")
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    main(sys.argv[1])
+    run_script(main, __doc__)

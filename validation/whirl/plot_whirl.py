@@ -9,7 +9,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-from plotting import plt, read_csv as read  # noqa: E402
+from plotting import plt, read_csv as read, run_script  # noqa: E402
 
 
 def main(d):
@@ -67,6 +67,4 @@ def main(d):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    main(sys.argv[1])
+    run_script(main, __doc__)

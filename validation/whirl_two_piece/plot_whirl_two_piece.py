@@ -10,7 +10,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-from plotting import plt, read_csv as read  # noqa: E402
+from plotting import plt, read_csv as read, save_figure, run_script  # noqa: E402
 
 LABELS = {0: ("one-piece rod, 10 elements", "o-"),
           1: ("two-piece: tube + core, 10 + 10 elements", "s--"),
@@ -39,13 +39,8 @@ def main(d):
     ax_rel.axhline(0, color="k", lw=0.5)
     ax_rel.set_ylabel("two-piece / one-piece − 1 [%]")
     ax_rel.set_xlabel("spin speed [Hz]")
-    fig.tight_layout()
-    out = os.path.join(d, "whirl_two_piece_amplitude.png")
-    fig.savefig(out, dpi=120)
-    print("wrote", out)
+    save_figure(fig, d, "whirl_two_piece_amplitude.png")
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    main(sys.argv[1])
+    run_script(main, __doc__)
