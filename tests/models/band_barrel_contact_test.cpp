@@ -92,6 +92,25 @@ std::vector<double> State(std::mt19937& rng, double x_band, bool straight) {
   return y;
 }
 
+/// The states of `nodes` (in order) packed into one vector, as the local Jacobian's columns.
+template <size_t N>
+Eigen::VectorXd Pack(const std::vector<double>& y, const std::array<int, N>& nodes) {
+  Eigen::VectorXd packed(static_cast<Eigen::Index>(kNodeStateSize * N));
+  for (size_t n = 0; n < N; ++n)
+    for (int k = 0; k < kNodeStateSize; ++k)
+      packed(static_cast<Eigen::Index>(kNodeStateSize * n) + k) = y[static_cast<size_t>(kNodeStateSize * nodes[n] + k)];
+  return packed;
+}
+
+/// `y` with the states of `nodes` replaced by the packed vector `v` (Pack's inverse).
+template <size_t N>
+std::vector<double> Unpack(std::vector<double> y, const std::array<int, N>& nodes, const Eigen::VectorXd& v) {
+  for (size_t n = 0; n < N; ++n)
+    for (int k = 0; k < kNodeStateSize; ++k)
+      y[static_cast<size_t>(kNodeStateSize * nodes[n] + k)] = v(static_cast<Eigen::Index>(kNodeStateSize * n) + k);
+  return y;
+}
+
 std::vector<double> Advance(const std::vector<double>& y, double dt) {
   std::vector<double> z = y;
   for (int n = 0; n < 5; ++n) {
@@ -113,13 +132,9 @@ TEST(BandBarrelContact, HasAnExactJacobianOverShotAndBarrelStates) {
       const int s = band.ActiveSegment({0.0, y0, yp});
       ASSERT_GE(s, 0);
       const auto nodes = band.SegmentNodes(s);
-      Eigen::VectorXd packed(52);
-      for (int n = 0; n < 4; ++n)
-        for (int k = 0; k < 13; ++k) packed(13 * n + k) = y0[static_cast<size_t>(13 * nodes[static_cast<size_t>(n)] + k)];
+      const Eigen::VectorXd packed = Pack(y0, nodes);
       auto f = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
-        std::vector<double> y = y0;
-        for (int n = 0; n < 4; ++n)
-          for (int k = 0; k < 13; ++k) y[static_cast<size_t>(13 * nodes[static_cast<size_t>(n)] + k)] = v(13 * n + k);
+        const std::vector<double> y = Unpack(y0, nodes, v);
         std::array<double, 24> r;
         band.SegmentResidual(s, {0.0, y, yp}, r);
         out = Eigen::Map<Eigen::VectorXd>(r.data(), 24);
@@ -150,13 +165,9 @@ TEST(BandBarrelContact, OnARigidPartHasAnExactJacobianToo) {
     // Node a's 13 states once, then barrel a and b: the local Jacobian's two copies of node a
     // summed, as the assembler's scatter does.
     const std::array<int, 3> distinct{nodes[0], nodes[2], nodes[3]};
-    Eigen::VectorXd packed(39);
-    for (int n = 0; n < 3; ++n)
-      for (int k = 0; k < 13; ++k) packed(13 * n + k) = y0[static_cast<size_t>(13 * distinct[static_cast<size_t>(n)] + k)];
+    const Eigen::VectorXd packed = Pack(y0, distinct);
     auto f = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
-      std::vector<double> y = y0;
-      for (int n = 0; n < 3; ++n)
-        for (int k = 0; k < 13; ++k) y[static_cast<size_t>(13 * distinct[static_cast<size_t>(n)] + k)] = v(13 * n + k);
+      const std::vector<double> y = Unpack(y0, distinct, v);
       std::array<double, 24> r;
       band.SegmentResidual(s, {0.0, y, {}}, r);
       out.resize(18);
@@ -184,13 +195,9 @@ TEST(BandBarrelContact, PowerHasAnExactGradient) {
     const int s = band.ActiveSegment({0.0, y0, {}});
     ASSERT_GE(s, 0);
     const auto nodes = band.SegmentNodes(s);
-    Eigen::VectorXd packed(52);
-    for (int n = 0; n < 4; ++n)
-      for (int k = 0; k < 13; ++k) packed(13 * n + k) = y0[static_cast<size_t>(13 * nodes[static_cast<size_t>(n)] + k)];
+    const Eigen::VectorXd packed = Pack(y0, nodes);
     auto f = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
-      std::vector<double> y = y0;
-      for (int n = 0; n < 4; ++n)
-        for (int k = 0; k < 13; ++k) y[static_cast<size_t>(13 * nodes[static_cast<size_t>(n)] + k)] = v(13 * n + k);
+      const std::vector<double> y = Unpack(y0, nodes, v);
       out.resize(1);
       out(0) = band.Power(s, 0.0, y);
     };
