@@ -14,6 +14,7 @@
 #include "models/shot/shot_model.h"
 #include "support/case_builders.h"
 #include "support/jacobian_check.h"
+#include "support/virtual_work_check.h"
 
 namespace shotdyn {
 namespace {
@@ -95,20 +96,7 @@ TEST(MaterialPoint, SharesAForceWithTheRightResultantMomentAndPower) {
     const Vec3<double> f(1e3 * u(rng), 1e4 * u(rng), 1e4 * u(rng)), m(50 * u(rng), 5 * u(rng), 5 * u(rng));
     std::array<NodeWrench<double>, 2> out{};
     AddAtMaterialPoint<double>(out, mp, x[0], x[1], pt, f, m);
-    Vec3<double> resultant = Vec3<double>::Zero(), moment = Vec3<double>::Zero();
-    double power = 0.0;
-    for (size_t k = 0; k < 2; ++k) {
-      const Mat3<double> r = QuatToMatrix<double>(x[k].q_GL);
-      resultant += out[k].f_G;
-      moment += x[k].p_GN_G.cross(out[k].f_G) + r * out[k].m_L;
-      power += out[k].f_G.dot(x[k].v_GN_G) + out[k].m_L.dot(x[k].w_GN_L);
-    }
-    // Identities of the virtual-work split: round-off of 1e4 N forces (1e-16 relative, a
-    // few hundred operations) is far below 1e-9 of the scales f, |r × f| and f·v.
-    EXPECT_LT((resultant - f).norm(), 1e-9 * f.norm());
-    EXPECT_LT((moment - (pt.r_G.cross(f) + m)).norm(), 1e-9 * (f.norm() + m.norm()));
-    const double expected_power = f.dot(pt.v_G) + m.dot(pt.w_G);
-    EXPECT_NEAR(power, expected_power, 1e-9 * (f.norm() * pt.v_G.norm() + m.norm() * pt.w_G.norm()));
+    testing::ExpectVirtualWorkSplit(out, x, f, m, pt.r_G, pt.v_G, pt.w_G);
   }
 }
 

@@ -16,6 +16,7 @@
 #include "models/coupling/moving_station.h"
 #include "models/shot/contribution.h"
 #include "support/jacobian_check.h"
+#include "support/virtual_work_check.h"
 
 namespace shotdyn {
 namespace {
@@ -110,19 +111,7 @@ TEST(MovingStation, SharesAForceWithTheRightResultantMomentAndPower) {
     const Vec3<double> f(1e3 * u(rng), 1e4 * u(rng), 1e4 * u(rng)), m(50 * u(rng), 5 * u(rng), 5 * u(rng));
     std::array<NodeWrench<double>, 2> out{};
     AddAtBeamStation<double>(out, x[0], x[1], st, f, m);
-    Vec3<double> resultant = Vec3<double>::Zero(), moment = Vec3<double>::Zero();
-    double power = 0.0;
-    for (size_t k = 0; k < 2; ++k) {
-      const Mat3<double> r = QuatToMatrix<double>(x[k].q_GL);
-      resultant += out[k].f_G;
-      moment += x[k].p_GN_G.cross(out[k].f_G) + r * out[k].m_L;
-      power += out[k].f_G.dot(x[k].v_GN_G) + out[k].m_L.dot(x[k].w_GN_L);
-    }
-    // Identities of the virtual-work split: round-off of 1e4 N forces is far below 1e-9 of
-    // the scales f, |r × f| and f·v.
-    EXPECT_LT((resultant - f).norm(), 1e-9 * f.norm());
-    EXPECT_LT((moment - (st.r_G.cross(f) + m)).norm(), 1e-9 * (f.norm() + m.norm()));
-    EXPECT_NEAR(power, f.dot(st.v_G) + m.dot(st.w_G), 1e-9 * (f.norm() * st.v_G.norm() + m.norm() * st.w_G.norm()));
+    testing::ExpectVirtualWorkSplit(out, x, f, m, st.r_G, st.v_G, st.w_G);
   }
 }
 
