@@ -57,6 +57,7 @@ void RegisterCase(py::module_& m) {
                                d["atol_orientation"] = o.atol_orientation;
                                d["atol_angular_velocity_rad_s"] = o.atol_angular_velocity_rad_s;
                                d["max_order"] = o.max_order;
+                               d["linear_solver"] = ToString(o.newton_linear_solver);
                                d["max_steps"] = o.max_steps;
                                d["initial_step_s"] = o.initial_step_s;
                                d["max_step_s"] = o.max_step_s;

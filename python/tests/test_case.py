@@ -56,6 +56,12 @@ class CaseReading(unittest.TestCase):
         self.assertAlmostEqual(case.t_end, 0.05)
         self.assertEqual(case.output_times[-1], 0.05)
 
+    def test_solver_options_as_read_include_the_newton_linear_solver(self):
+        case = shotdyn.default_case(set={"solver.linear_solver": "klu", "solver.max_order": 3})
+        self.assertEqual(case.solver_options["linear_solver"], "klu")
+        self.assertEqual(case.solver_options["max_order"], 3)
+        self.assertEqual(shotdyn.default_case().solver_options["linear_solver"], "klu-reduced")
+
 
 class BadInput(unittest.TestCase):
     def assertInputError(self, call, *fragments):
