@@ -46,9 +46,17 @@ struct Job {
   int level = 0;
   int member = 0;  // ensemble member
   bool tolerance = false;
-  std::vector<int> elements;  // per flexible part, in flexible_parts order
+  std::vector<int> elements;  // per refined mesh, in RefinedMesh order
   std::vector<CaseOverride> overrides;
   ChildRunOutcome outcome;
+};
+
+// A mesh the study refines: a flexible part of the shot, or the barrel.
+struct RefinedMesh {
+  std::string name;  // the part's name, or "barrel"
+  std::string key;   // its element count's case key, e.g. "part.penetrator.elements"
+  std::string what;  // for messages: "part 'penetrator'", "the barrel"
+  int elements = 0;  // the count read from the case (level 0)
 };
 
 // A launch parameter at exit: a numeric leaf of summary.json's `launch` section.
@@ -99,7 +107,7 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
   const std::string source = options.case_path ? *options.case_path : std::string("<built-in default>");
   CaseSpec base;
   std::vector<CaseOverride> user;
-  std::vector<size_t> flexible;  // indices into base.parts
+  std::vector<RefinedMesh> meshes;  // the flexible parts, then the barrel if the case has one
   std::vector<Job> plan;  // one per level, then the tolerance run
   std::vector<Job> jobs;  // what runs: each of plan once per ensemble member
   EnsembleSpec ensemble;
@@ -125,9 +133,15 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
     if (base.run.shot_model == RunSpec::ShotModel::kRigid)
       throw InputError(source, "run.shot_model", 0, "a rigid shot has no mesh to refine (expected \"flexible\")");
     for (size_t i = 0; i < base.parts.size(); ++i)
-      if (base.parts[i].model == PartSpec::Model::kFlexible) flexible.push_back(i);
-    if (flexible.empty())
+      if (base.parts[i].model == PartSpec::Model::kFlexible)
+        meshes.push_back({base.parts[i].name,
+                          PlainName(base.parts[i].name) ? "part." + base.parts[i].name + ".elements"
+                                                        : "part[" + std::to_string(i) + "].elements",
+                          "part '" + base.parts[i].name + "'", base.parts[i].elements});
+    if (meshes.empty())
       throw InputError(source, "part.model", 0, "every part is rigid: there is no mesh to refine");
+    // The barrel is refined with the shot: the muzzle's motion at exit depends on its mesh.
+    if (base.barrel.present) meshes.push_back({"barrel", "barrel.elements", "the barrel", base.barrel.elements});
     // A node given by index is a different station on a refined mesh: refuse it rather than
     // compare different load positions. Node 0 (the rear end) and stations given by `x` are
     // the same on every mesh.
@@ -147,20 +161,17 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
       job.name = "level_" + std::to_string(k);
       job.level = k;
       job.overrides = user;
-      for (size_t p : flexible) {
-        const PartSpec& part = base.parts[p];
-        const double n = std::round(part.elements * std::pow(options.factor, k));
-        const std::string key = PlainName(part.name) ? "part." + part.name + ".elements"
-                                                     : "part[" + std::to_string(p) + "].elements";
-        if (n > 100000) throw InputError(source, key, 0, job.name + " would need " + FormatDouble(n) +
+      for (const RefinedMesh& mesh : meshes) {
+        const double n = std::round(mesh.elements * std::pow(options.factor, k));
+        if (n > 100000) throw InputError(source, mesh.key, 0, job.name + " would need " + FormatDouble(n) +
                                                              " elements (at most 100000): use fewer levels or a smaller factor");
         const int elements = static_cast<int>(n);
         if (k > 0 && elements <= plan.back().elements[job.elements.size()])
-          throw OptionError("--factor", "factor " + FormatDouble(options.factor) + " does not refine part '" +
-                                            part.name + "' (" + std::to_string(part.elements) +
+          throw OptionError("--factor", "factor " + FormatDouble(options.factor) + " does not refine " +
+                                            mesh.what + " (" + std::to_string(mesh.elements) +
                                             " elements) at every level once rounded: use a larger factor");
         job.elements.push_back(elements);
-        job.overrides.push_back({key, std::to_string(elements)});
+        job.overrides.push_back({mesh.key, std::to_string(elements)});
       }
       plan.push_back(std::move(job));
     }
@@ -286,20 +297,20 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
                                                 : std::numeric_limits<double>::quiet_NaN();
     };
 
-    // h: the element size relative to the base mesh, the geometric mean over the flexible
-    // parts of N_base / N_level (1 at level 0; exactly F^-k when no count is rounded).
+    // h: the element size relative to the base mesh, the geometric mean over the refined
+    // meshes (flexible parts and barrel) of N_base / N_level (1 at level 0; exactly F^-k when no count is rounded).
     std::vector<double> h;
     for (int k = 0; k < options.levels; ++k) {
       double log_sum = 0;
-      for (size_t i = 0; i < flexible.size(); ++i)
+      for (size_t i = 0; i < meshes.size(); ++i)
         log_sum += std::log(static_cast<double>(plan[0].elements[i]) / plan[static_cast<size_t>(k)].elements[i]);
-      h.push_back(std::exp(log_sum / static_cast<double>(flexible.size())));
+      h.push_back(std::exp(log_sum / static_cast<double>(meshes.size())));
     }
 
     // converge.csv: one row per run.
     std::ostringstream csv;
     csv << "run,level,member,status,rtol";
-    for (size_t p : flexible) csv << "," << CsvField("elements_" + base.parts[p].name);
+    for (const RefinedMesh& mesh : meshes) csv << "," << CsvField("elements_" + mesh.name);
     csv << ",h";
     for (const Parameter& p : parameters) csv << "," << CsvField(p.name);
     csv << ",steps,wall_time_s,error\n";
@@ -324,10 +335,10 @@ int ConvergeCommand(const ConvergeCommandOptions& options) {
     doc["levels"] = options.levels;
     doc["factor"] = options.factor;
     doc["h"] = h;
-    for (size_t i = 0; i < flexible.size(); ++i) {
+    for (size_t i = 0; i < meshes.size(); ++i) {
       std::vector<int> counts;
       for (int k = 0; k < options.levels; ++k) counts.push_back(plan[static_cast<size_t>(k)].elements[i]);
-      doc["elements"][base.parts[flexible[i]].name] = counts;
+      doc["elements"][meshes[i].name] = counts;
     }
     doc["overrides"] = json::array();
     for (const CaseOverride& o : user) doc["overrides"].push_back(o.Text());

@@ -5,6 +5,21 @@
 #include <vector>
 
 namespace shotdyn {
+namespace {
+
+struct MuzzlePair {
+  const char* first;
+  const char* second;
+  const char* basis;
+};
+constexpr MuzzlePair kMuzzlePairs[] = {
+    {"barrel.muzzle_y_m", "barrel.muzzle_z_m", "max(|muzzle y|, |muzzle z|)"},
+    {"barrel.muzzle_velocity_y_m_s", "barrel.muzzle_velocity_z_m_s", "max(|muzzle velocity y|, |muzzle velocity z|)"},
+    {"barrel.muzzle_pitch_rad", "barrel.muzzle_yaw_rad", "max(|muzzle pitch|, |muzzle yaw|)"},
+    {"barrel.muzzle_pitch_rate_rad_s", "barrel.muzzle_yaw_rate_rad_s", "max(|muzzle pitch rate|, |muzzle yaw rate|)"},
+};
+
+}  // namespace
 
 LaunchScale LaunchParameterScale(const std::string& name, const std::map<std::string, double>& values) {
   auto value = [&](const std::string& n) {
@@ -32,6 +47,10 @@ LaunchScale LaunchParameterScale(const std::string& name, const std::map<std::st
       if (is_bend(n)) bends.push_back(n);
     return larger(bends, "the largest bend (at exit, by part, in bore)");
   }
+  // The muzzle's motion at exit (`barrel.` entries), by pairs as the shot's: its y and z are
+  // the same kind of motion, one of them often near zero (a gun that droops in y only).
+  for (const auto& [first, second, basis] : kMuzzlePairs)
+    if (name == first || name == second) return larger({first, second}, basis);
   if (name == "axial_acceleration_m_s2") {
     const double t = value("t_s");
     return {t > 0 ? value("axial_velocity_m_s") / t : 0.0, "axial velocity / time at exit (mean in-bore acceleration)"};

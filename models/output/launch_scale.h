@@ -13,10 +13,12 @@
 //   spin rate                        max(|spin rate|, |pitch rate|, |yaw rate|)
 //   bends (at exit, by part, max)    the largest of them
 //   axial acceleration               axial velocity / time at exit (the mean in-bore acceleration)
+//   muzzle y, z (and their rates)    max(|muzzle y|, |muzzle z|), and so for the rates
+//   muzzle pitch, yaw (and rates)    max(|muzzle pitch|, |muzzle yaw|), and so for the rates
 //   time, travel, axial velocity     their own magnitude (never near zero)
 //
 // Names are those of summary.json's `launch.at_exit` (`t_s`, `pitch_rate_rad_s`, …,
-// `bend_by_part_m.<part>`) and `max_bend_in_bore_m`.
+// `bend_by_part_m.<part>`, the barrel's `barrel.muzzle_y_m`, …) and `max_bend_in_bore_m`.
 
 #include <map>
 #include <string>

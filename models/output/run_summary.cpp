@@ -39,27 +39,33 @@ json InputsJson(const CaseSpec& spec, const ShotModel& model) {
                      {"rho_kg_m3", ps.material.density_kg_m3}});
   }
   const SolverOptions& o = spec.solver;
-  return {{"source", spec.source},
-          {"title", spec.title},
-          {"t_end_s", spec.run.t_end_s},
-          {"solver", spec.run.solver},
-          {"solver_options",
-           {{"rtol", o.rtol},
-            {"atol_position_m", o.atol_position_m},
-            {"atol_velocity_m_s", o.atol_velocity_m_s},
-            {"atol_orientation", o.atol_orientation},
-            {"atol_angular_velocity_rad_s", o.atol_angular_velocity_rad_s},
-            {"max_order", o.max_order},
-            {"linear_solver", ToString(o.newton_linear_solver)},
-            {"max_steps", o.max_steps},
-            {"max_wall_time_s", o.max_wall_time_s}}},
-          {"initial_spin_rate_rad_s", spec.initial.spin_rate_rad_s},
-          {"parts", parts},
-          {"pins", spec.pins.size()},
-          {"spin_drives", spec.drives.size()},
-          {"dae_size", model.Size()},
-          {"multipliers", model.MultiplierCount()},
-          {"jacobian_nonzeros", model.JacobianPattern().NonZeros()}};
+  json inputs = {{"source", spec.source},
+               {"title", spec.title},
+               {"t_end_s", spec.run.t_end_s},
+               {"solver", spec.run.solver},
+               {"solver_options",
+                {{"rtol", o.rtol},
+                 {"atol_position_m", o.atol_position_m},
+                 {"atol_velocity_m_s", o.atol_velocity_m_s},
+                 {"atol_orientation", o.atol_orientation},
+                 {"atol_angular_velocity_rad_s", o.atol_angular_velocity_rad_s},
+                 {"max_order", o.max_order},
+                 {"linear_solver", ToString(o.newton_linear_solver)},
+                 {"max_steps", o.max_steps},
+                 {"max_wall_time_s", o.max_wall_time_s}}},
+               {"initial_spin_rate_rad_s", spec.initial.spin_rate_rad_s},
+               {"parts", parts},
+               {"pins", spec.pins.size()},
+               {"spin_drives", spec.drives.size()},
+               {"dae_size", model.Size()},
+               {"multipliers", model.MultiplierCount()},
+               {"jacobian_nonzeros", model.JacobianPattern().NonZeros()}};
+  // The barrel's mesh and material: a muzzle value at exit is a result with its mesh.
+  if (spec.barrel.present)
+    inputs["barrel"] = {{"elements", spec.barrel.elements},
+                        {"E_pa", spec.barrel.material.youngs_modulus_pa},
+                        {"rho_kg_m3", spec.barrel.material.density_kg_m3}};
+  return inputs;
 }
 
 json ResultsJson(const RunResults& r) {

@@ -141,6 +141,34 @@ TEST(Converge, StudyOfTheRifledRoundFollowsTheRunsAndRoachesFormulas) {
   }
 }
 
+TEST(Converge, RefinesTheBarrelWithTheShotAndJudgesTheMuzzleByPairs) {
+  // The tank gun on coarse meshes (about 0.5 s a run): the barrel's elements are refined by
+  // the same factor as the shot's parts, and the muzzle's motion at exit is analysed.
+  const fs::path out = AbsentDir("converge-barrel");
+  const ProgramResult r = RunProgram("converge " + std::string(SHOTDYN_SOURCE_DIR) + "/cases/tank_gun_120mm.toml" +
+                                     " --set part.penetrator.elements=12 --set part.sabot.elements=4"
+                                     " --set barrel.elements=8 --set solver.rtol=1e-5"
+                                     " --levels 3 --factor 1.5 -j 2 -q -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // 8 × 1.5^k = 8, 12, 18 barrel elements, the tolerance run at the finest.
+  for (const auto& [name, elements] : std::vector<std::pair<std::string, int>>{
+           {"level_0", 8}, {"level_1", 12}, {"level_2", 18}, {"tolerance", 18}})
+    EXPECT_EQ(ReadJson(out / name / "summary.json")["inputs"]["barrel"]["elements"].get<int>(), elements) << name;
+  const auto csv = ReadCsv(out / "converge.csv");
+  const auto& header = csv[0];
+  const size_t col = static_cast<size_t>(std::find(header.begin(), header.end(), "elements_barrel") - header.begin());
+  ASSERT_LT(col, header.size());
+  EXPECT_EQ(csv[2][col], "12");
+  const auto doc = ReadJson(out / "summary.json");
+  EXPECT_EQ(doc["elements"]["barrel"].get<std::vector<int>>(), (std::vector<int>{8, 12, 18}));
+  const auto fine = ReadJson(out / "level_2" / "summary.json")["launch"]["at_exit"]["barrel"];
+  const auto& z = doc["parameters"]["barrel.muzzle_z_m"];
+  ASSERT_TRUE(z.is_object()) << doc["parameters"].dump();
+  EXPECT_EQ(z["scale_basis"].get<std::string>(), "max(|muzzle y|, |muzzle z|) at the finest mesh");
+  EXPECT_DOUBLE_EQ(z["scale"].get<double>(), std::max(std::abs(fine["muzzle_y_m"].get<double>()),
+                                                      std::abs(fine["muzzle_z_m"].get<double>())));
+}
+
 TEST(Converge, StoppedBySigtermExits143AndLeavesNothing) {
   const fs::path parent = FreshDir("converge-stop");
   const fs::path out = parent / "study";

@@ -25,5 +25,22 @@ TEST(LaunchScale, PairsShareTheLargerMagnitudeAndAxialQuantitiesTheirOwn) {
   EXPECT_FALSE(LaunchParameterScale("yaw_rate_rad_s", v).basis.empty());
 }
 
+TEST(LaunchScale, TheMuzzlesMotionIsJudgedByPairsAsTheShots) {
+  // A gun that droops in y: muzzle z and its yaw are near zero, the y ones are not.
+  const std::map<std::string, double> v = {
+      {"barrel.muzzle_y_m", -1.5e-3},           {"barrel.muzzle_z_m", 1.3e-5},
+      {"barrel.muzzle_velocity_y_m_s", 0.05},   {"barrel.muzzle_velocity_z_m_s", -0.03},
+      {"barrel.muzzle_pitch_rad", -5.8e-4},     {"barrel.muzzle_yaw_rad", 1.8e-5},
+      {"barrel.muzzle_pitch_rate_rad_s", 0.02}, {"barrel.muzzle_yaw_rate_rad_s", 0.1},
+      {"barrel.recoil_stroke_m", 0.016}};
+  EXPECT_DOUBLE_EQ(LaunchParameterScale("barrel.muzzle_z_m", v).value, 1.5e-3);
+  EXPECT_DOUBLE_EQ(LaunchParameterScale("barrel.muzzle_y_m", v).value, 1.5e-3);
+  EXPECT_DOUBLE_EQ(LaunchParameterScale("barrel.muzzle_velocity_z_m_s", v).value, 0.05);
+  EXPECT_DOUBLE_EQ(LaunchParameterScale("barrel.muzzle_yaw_rad", v).value, 5.8e-4);
+  EXPECT_DOUBLE_EQ(LaunchParameterScale("barrel.muzzle_pitch_rate_rad_s", v).value, 0.1);
+  EXPECT_DOUBLE_EQ(LaunchParameterScale("barrel.recoil_stroke_m", v).value, 0.016) << "its own magnitude";
+  EXPECT_EQ(LaunchParameterScale("barrel.muzzle_z_m", v).basis, "max(|muzzle y|, |muzzle z|)");
+}
+
 }  // namespace
 }  // namespace shotdyn
