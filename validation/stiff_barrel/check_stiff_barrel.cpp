@@ -3,11 +3,11 @@
 // Each level fires the round twice at the same shot mesh and tolerance: coupled (the case as
 // written: E × 1e6 barrel, stiff bearings, locked recoil) and rigid (the same spec with the
 // [barrel] removed: the bands on the rigid straight bore of the same radius). Quick (ctest):
-// the shot at half the case's mesh (40 + 12), rtol 1e-8. Full: the case's mesh N = 80 + 24
-// and 2N = 160 + 48, each at rtol 1e-8 and 1e-9 (every atol with it), all scored; and the
-// coupled run at N, 1e-8 with the barrel's stiffnesses × 1e-3 … × 10 (E × 1e3 … 1e7),
+// the shot at half the case's mesh (40 + 12), rtol 1e-8. Full: 2N = 160 + 48 and 4N = 320 + 96
+// (N = 80 + 24, the case's), each at rtol 1e-8 and 1e-9 (every atol with it), all scored; and
+// the coupled run at N, 1e-8 with the barrel's stiffnesses × 1e-3 … × 10 (E × 1e3 … 1e7),
 // reported, not scored: E × 1e3, the factor, is not stiff enough for this round
-// (stiff_barrel.toml says why).
+// (stiff_barrel.toml says why); and E × 1e3 with gravity in both runs (the barrel's droop).
 //
 // Besides the launch parameters, the check compares the two models' force on the shot at the
 // same shot state: at output times of the rigid run, the coupled model's residual with the
@@ -54,15 +54,17 @@ struct Level {
   double rtol_divisor = 1;                       // rtol and every atol / this
   double stiffness_factor = 1;                   // barrel E, bearing and recoil stiffness × this (coupled run)
   bool scored = true;                            // the 1 % comparison applies (the stiffness sweep is reported only)
+  bool gravity = false;                          // both runs under 9.81 m/s² in -y (the barrel drooped)
   std::string Name() const {
     std::string s = mesh_factor_den > 1 ? "N/" + std::to_string(mesh_factor_den)
                                         : (mesh_factor_num > 1 ? std::to_string(mesh_factor_num) + "N" : std::string("N"));
     if (rtol_divisor != 1) s += ", rtol/" + std::to_string(static_cast<int>(rtol_divisor));
-    if (stiffness_factor != 1) {
+    if (stiffness_factor != 1 || !scored) {
       char buf[32];
       std::snprintf(buf, sizeof buf, ", E x %g", 1e6 * stiffness_factor);
       s += buf;
     }
+    if (gravity) s += ", gravity";
     return s;
   }
 };
@@ -80,6 +82,7 @@ struct Fired {
 CaseSpec AtLevel(CaseSpec c, const Level& level, bool coupled) {
   for (PartSpec& p : c.parts) p.elements = std::max(1, p.elements * level.mesh_factor_num / level.mesh_factor_den);
   if (level.rtol_divisor != 1) c.solver = WithRtol(c.solver, c.solver.rtol / level.rtol_divisor);
+  if (level.gravity) c.gravity = GravitySpec{0.0, -9.81, 0.0};
   if (!coupled) {
     c.barrel = BarrelSpec{};  // bore.radius (set from the barrel's inner diameter) stays
   } else if (level.stiffness_factor != 1) {
@@ -182,25 +185,29 @@ std::vector<std::vector<double>> ForceDifference(const CaseSpec& coupled_spec, c
 int main(int argc, char** argv) {
   const CheckArgs args = ParseArgs(argc, argv);
   const CaseSpec base = LoadCase(args, "stiff_barrel/stiff_barrel.toml");
-  // Scored levels (the case's barrel, E × 1e6): quick N/2 at the case's rtol 1e-8; full N and
-  // 2N at rtol 1e-8 and 1e-9. Full size also fires the coupled run at N, rtol 1e-8 with the
-  // barrel's E, bearing and recoil stiffness × 1e-3 … × 10 (E × 1e3 … 1e7) against the same
-  // rigid run: reported and plotted, not scored (what stiffness the limit needs).
+  // Scored levels (the case's barrel, E × 1e6): quick N/2 at the case's rtol 1e-8; full 2N and
+  // 4N (160 + 48, 320 + 96: the default round's converged mesh, docs/firing.md §9; at N = 80 +
+  // 24 the launch rates are pre-asymptotic, the yaw rate changes 2.5-fold from N to 2N) at
+  // rtol 1e-8 and 1e-9. Full size also fires, at N (the sweep is about stiffness, not mesh),
+  // rtol 1e-8, the coupled run with the barrel's E, bearing and recoil stiffness × 1e-3 … × 10
+  // (E × 1e3 … 1e7) against the rigid run at N: reported and plotted, not scored.
   std::vector<Level> levels;
   if (args.quick) {
     levels.push_back({1, 2, 1, 1, true});
   } else {
-    levels.push_back({1, 1, 1, 1, true});
     levels.push_back({2, 1, 1, 1, true});
-    levels.push_back({1, 1, 10, 1, true});
+    levels.push_back({4, 1, 1, 1, true});
     levels.push_back({2, 1, 10, 1, true});
-    for (double f : {1e-3, 1e-2, 1e-1, 10.0}) levels.push_back({1, 1, 1, f, false});
+    levels.push_back({4, 1, 10, 1, true});
+    for (double f : {1e-3, 1e-2, 1e-1, 1.0, 10.0}) levels.push_back({1, 1, 1, f, false});
+    // The E × 1000 under gravity in both runs: the barrel's droop on top of its compliance.
+    levels.push_back({1, 1, 1, 1e-3, false, true});
   }
   // A level whose rigid run is another level's (same mesh and tolerance) shares it.
   auto rigid_of = [&](size_t i) {
     for (size_t j = 0; j < i; ++j)
       if (levels[j].mesh_factor_num == levels[i].mesh_factor_num && levels[j].mesh_factor_den == levels[i].mesh_factor_den &&
-          levels[j].rtol_divisor == levels[i].rtol_divisor)
+          levels[j].rtol_divisor == levels[i].rtol_divisor && levels[j].gravity == levels[i].gravity)
         return j;
     return i;
   };
@@ -265,7 +272,7 @@ int main(int argc, char** argv) {
                   100 * diff / std::max(std::abs(a), 1e-300), 100 * limit / std::max(std::abs(a), 1e-300),
                   levels[i].scored ? "" : (std::abs(diff) <= limit ? "  (not scored: within)" : "  (not scored: OUTSIDE)"));
       compare_rows.push_back({static_cast<double>(i), static_cast<double>(&q - kScored.data()), a, b, diff, limit,
-                              1e6 * levels[i].stiffness_factor, levels[i].scored ? 1.0 : 0.0});
+                              1e6 * levels[i].stiffness_factor, levels[i].scored ? 1.0 : 0.0, levels[i].gravity ? 1.0 : 0.0});
       if (levels[i].scored) report.CheckLess("|coupled − rigid| " + q + " at " + levels[i].Name(), std::abs(diff), limit, "");
     }
     for (const auto& q : kReported)
@@ -274,7 +281,7 @@ int main(int argc, char** argv) {
                   100 * (coupled[i].at_exit.at(q) - rigid[i].at_exit.at(q)) / std::abs(rigid[i].at_exit.at(q)));
   }
   WriteCsv(args.out_dir + "/compare.csv",
-           {"level", "parameter_index", "rigid", "coupled", "difference", "limit", "stiffness_factor", "scored"}, compare_rows);
+           {"level", "parameter_index", "rigid", "coupled", "difference", "limit", "stiffness_factor", "scored", "gravity"}, compare_rows);
   for (size_t i = 0; i < levels.size(); ++i)
     std::printf("level %-26s CPU s: rigid %.2f (%ld steps), coupled %.2f (%ld steps)\n", levels[i].Name().c_str(),
                 rigid[i].cpu_s, rigid[i].steps, coupled[i].cpu_s, coupled[i].steps);

@@ -30,17 +30,21 @@ def main(d):
     ratio = [abs(c["difference"][k]) / c["limit"][k] for k in range(n)]
     fig, axes = plt.subplots(1, 3, figsize=(16, 4.8))
     ax = axes[0]
-    # The stiffness sweep: the levels at the first level's mesh and tolerance.
-    first = int(c["level"][0])
-    sweep = [k for k in range(n) if label.get(int(c["level"][k])) == label.get(first)]
+    # The stiffness sweep: the levels not scored (one mesh and tolerance).
+    sweep = [k for k in range(n) if c["scored"][k] == 0]
+    first = int(c["level"][sweep[0]]) if sweep else 0
     for p, name in enumerate(SHORT):
-        pts = sorted((c["stiffness_factor"][k], ratio[k]) for k in sweep if int(c["parameter_index"][k]) == p)
+        pts = sorted((c["stiffness_factor"][k], ratio[k]) for k in sweep
+                     if int(c["parameter_index"][k]) == p and c["gravity"][k] == 0)
         if pts:
-            ax.loglog([x for x, _ in pts], [max(y, 1e-8) for _, y in pts], "o-", ms=3, label=name)
+            line, = ax.loglog([x for x, _ in pts], [max(y, 1e-8) for _, y in pts], "o-", ms=3, label=name)
+            g = [(c["stiffness_factor"][k], ratio[k]) for k in sweep if int(c["parameter_index"][k]) == p and c["gravity"][k] == 1]
+            if g:
+                ax.loglog([x for x, _ in g], [max(y, 1e-8) for _, y in g], "x", ms=7, color=line.get_color())
     ax.axhline(1.0, color="r", lw=0.8, ls="--", label="limit (1 %)")
     ax.set_xlabel("barrel E (and bearing, recoil stiffness) factor")
     ax.set_ylabel("|coupled − rigid| / limit")
-    ax.set_title("Stiffness sweep at %s" % label.get(first, ""), fontsize=9)
+    ax.set_title("Stiffness sweep at %s (x: with gravity)" % label.get(first, ""), fontsize=9)
     ax.grid(True, which="both", lw=0.3)
     ax.legend(fontsize=7)
     ax = axes[1]
