@@ -14,6 +14,8 @@
 #                just past shot exit: work-precision at the default 40-element penetrator,
 #                scaling with the penetrator refined from 50 to 3200 elements, and explicit
 #                RK at 1600 elements for 300 s of wall time (rk1600.csv: the time it reached)
+#   OUT/barrel_cost.txt  the tank gun (shot + flexible barrel) against its rigid-bore run, user
+#                CPU side by side (bench/barrel_cost.sh, docs/firing.md §11)
 #
 # BUILD_DIR defaults to build/release (tools/dev.sh's). About 45 minutes on a 2-core
 # machine, most of it the dense and explicit runs.
@@ -35,3 +37,5 @@ python3 "$ROOT/bench/whirl_driven_rms.py" --build "$BUILD" --out "$OUT/whirl_dri
     > "$OUT/inbore/rk1600.csv"
 "$BUILD/bench/element_kernels_bench" --benchmark_min_time=0.5 --benchmark_out="$OUT/inbore/kernels.json" \
     --benchmark_out_format=json
+# The coupled barrel run against its rigid-bore equivalent (issue 14), 5 alternated rounds.
+"$ROOT/bench/barrel_cost.sh" "$BUILD/apps/shotdyn" 5 > "$OUT/barrel_cost.txt"
