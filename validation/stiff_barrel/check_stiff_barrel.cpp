@@ -11,8 +11,8 @@
 //
 // Besides the launch parameters, the check compares the two models' force on the shot at the
 // same shot state: at output times of the rigid run, the coupled model's residual with the
-// shot's states and rates of the rigid run and the barrel at its start (drooped, at rest)
-// against the rigid model's. The difference is the band contact against the barrel element
+// shot's states and rates of the rigid run and the barrel at its start (at rest; straight, as
+// the case has no gravity) against the rigid model's. The difference is the band contact against the barrel element
 // versus against the rigid bore, the barrel's droop and nothing else (every other load on the
 // shot is the same code); it is printed and written to force_difference.csv, so a launch
 // difference can be told apart from a contact that differs.
@@ -44,9 +44,9 @@ namespace {
 
 // The launch parameters the issue names (exit time and velocity, pitch and yaw rates, bounce
 // velocities, pitch and yaw), plus the bounces, reported but not scored (not named).
-const std::vector<std::string> kScored = {"t_s",      "axial_velocity_m_s",   "pitch_rate_rad_s",
+const std::vector<std::string> kScored = {"t_s",           "axial_velocity_m_s",    "pitch_rate_rad_s",
                                           "yaw_rate_rad_s", "bounce_velocity_y_m_s", "bounce_velocity_z_m_s",
-                                          "pitch_rad", "yaw_rad"};
+                                          "pitch_rad",      "yaw_rad"};
 const std::vector<std::string> kReported = {"bounce_y_m", "bounce_z_m"};
 
 struct Level {
