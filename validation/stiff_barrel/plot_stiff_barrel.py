@@ -10,7 +10,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-from plotting import plt, read_csv as read  # noqa: E402
+from plotting import plt, read_csv as read, save_figure, run_script  # noqa: E402
 
 # The order of kScored in check_stiff_barrel.cpp.
 PARAMETERS = ["t_s", "axial_velocity_m_s", "pitch_rate_rad_s", "yaw_rate_rad_s", "bounce_velocity_y_m_s",
@@ -77,9 +77,8 @@ def main(d):
         ax.grid(True, lw=0.3)
         ax.legend(fontsize=7)
     fig.suptitle("Stiff-barrel limit: tank gun, barrel vs rigid bore")
-    fig.tight_layout()
-    fig.savefig(os.path.join(d, "stiff_barrel.png"), dpi=120)
+    save_figure(fig, d, "stiff_barrel.png")
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else ".")
+    run_script(main, __doc__)
