@@ -35,6 +35,8 @@ add_library(shotdyn_models
   shot/diagnostics.cpp
   output/launch_parameters.cpp
   output/contact_onsets.cpp
+  output/barrel_channels.cpp
+  output/barrel_snapshot.cpp
   output/recorder.cpp
   output/vtk_snapshot.cpp
   output/launch_scale.cpp

@@ -12,7 +12,11 @@ band_forces.png, spin.png (launch quantities against time; from launch.csv, so o
 a firing), orbit.png (the mid-span node's transverse path, from history.csv),
 deformed_shape.png (transverse deflection along the shot at each snapshot time, each part
 drawn where it is along the shot, the rigid line of each part removed, magnified by the
-axis scale); with sensitivities (`shotdyn sensitivity`, a [sensitivity] table) also
+axis scale); with a [barrel] also muzzle.png (the muzzle's y, z displacement and pitch, yaw
+against time, shot exit marked), recoil.png (recoil stroke and velocity), support_forces.png
+(the cradle bearings' forces, the recoil force and the breech-pressure force) and
+barrel_shapes.png (the barrel's y, z displacement from its stress-free shape against station
+at each snapshot time, from snapshots/barrel_*.csv); with sensitivities (`shotdyn sensitivity`, a [sensitivity] table) also
 tornado.png (elasticities at shot exit per launch quantity and parameter) and
 sensitivity_history.png (p dq/dp of the pitch and yaw rates against time). Sweep figures: sensitivity_<key>.png, each summary result against that swept
 key (ok runs only).
@@ -97,6 +101,8 @@ def plot_run(run, out):
                       "Band forces", out, "band_forces.png", written)
         pair_plot(t, [("spin", c["spin_rate_rad_s"] / (2 * math.pi))], "spin rate [rev/s]", "Spin", out, "spin.png",
                   written)
+        if "muzzle_y_m" in c:
+            plot_barrel_histories(run, header, c, out, written)
     history_path = os.path.join(run, "history.csv")
     if os.path.exists(history_path):
         header, c, _ = read_csv(history_path)
@@ -118,7 +124,8 @@ def plot_run(run, out):
             ax.set_aspect("equal", adjustable="datalim")
             save(fig, out, "orbit.png", written)
     snap_dir = os.path.join(run, "snapshots")
-    snaps = sorted(f for f in os.listdir(snap_dir) if f.endswith(".csv")) if os.path.isdir(snap_dir) else []
+    snaps = sorted(f for f in os.listdir(snap_dir) if f.startswith("snapshot_") and f.endswith(".csv")) \
+        if os.path.isdir(snap_dir) else []
     if snaps:
         fig, (ay, az) = plt.subplots(2, 1, figsize=(5, 4.5), sharex=True)
         colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
@@ -149,8 +156,102 @@ def plot_run(run, out):
         ay.set_title("Deformed shape (rigid line removed; transverse scale magnified)")
         ay.legend(fontsize=7)
         save(fig, out, "deformed_shape.png", written)
+    barrel_snaps = sorted(f for f in os.listdir(snap_dir) if f.startswith("barrel_") and f.endswith(".csv")) \
+        if os.path.isdir(snap_dir) else []
+    if barrel_snaps:
+        plot_barrel_shapes([os.path.join(snap_dir, f) for f in barrel_snaps], out, written)
     written += plot_sensitivity(run, out)
     return written
+
+
+def exit_time(run):
+    """The shot's exit time from summary.json [s], or None."""
+    try:
+        with open(os.path.join(run, "summary.json")) as f:
+            return json.load(f)["launch"]["at_exit"]["t_s"]
+    except (OSError, KeyError, ValueError, TypeError):
+        return None
+
+
+def mark_exit(ax, t_exit_ms):
+    if t_exit_ms is not None:
+        ax.axvline(t_exit_ms, color="k", linestyle=":", linewidth=0.8, label="shot exit")
+
+
+def plot_barrel_histories(run, header, c, out, written):
+    """muzzle.png, recoil.png, support_forces.png from launch.csv's barrel columns."""
+    t = 1e3 * c["t"]
+    te = exit_time(run)
+    te = None if te is None else 1e3 * te
+    fig, axes = plt.subplots(2, 2, figsize=(8, 5), sharex=True)
+    panels = [(axes[0][0], [("y", 1e3 * c["muzzle_y_m"]), ("z", 1e3 * c["muzzle_z_m"])], "displacement [mm]"),
+              (axes[0][1], [("pitch", 1e3 * c["muzzle_pitch_rad"]), ("yaw", 1e3 * c["muzzle_yaw_rad"])],
+               "pointing angle [mrad]"),
+              (axes[1][0], [("y", c["muzzle_velocity_y_m_s"]), ("z", c["muzzle_velocity_z_m_s"])], "velocity [m/s]"),
+              (axes[1][1], [("pitch", c["muzzle_pitch_rate_rad_s"]), ("yaw", c["muzzle_yaw_rate_rad_s"])],
+               "pointing rate [rad/s]")]
+    for ax, series, ylabel in panels:
+        for label, y in series:
+            ax.plot(t, y, label=label)
+        mark_exit(ax, te)
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=7)
+    for ax in axes[1]:
+        ax.set_xlabel("time [ms]")
+    fig.suptitle("Muzzle motion (front node of the barrel, in G)")
+    fig.tight_layout()
+    save(fig, out, "muzzle.png", written)
+
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(5, 4.5), sharex=True)
+    a1.plot(t, 1e3 * c["recoil_stroke_m"])
+    a1.set_ylabel("recoil stroke [mm]")
+    a2.plot(t, c["recoil_velocity_m_s"])
+    a2.set_ylabel("recoil velocity [m/s]")
+    a2.set_xlabel("time [ms]")
+    for ax in (a1, a2):
+        mark_exit(ax, te)
+    a1.set_title("Recoil (breech, rearward positive)")
+    save(fig, out, "recoil.png", written)
+
+    bearings = [h for h in header if h.startswith("bearing[") and h.endswith(".force_y_N")]
+    axial = [(h, label) for h, label in (("recoil_force_N", "recoil system"),
+                                         ("breech_pressure_force_N", "breech pressure")) if h in c]
+    if bearings or axial:
+        fig, (a1, a2) = plt.subplots(2, 1, figsize=(5, 4.5), sharex=True)
+        for h in bearings:
+            name = h[:-len(".force_y_N")]
+            a1.plot(t, 1e-3 * c[h], label=f"{name} y")
+            a1.plot(t, 1e-3 * c[name + ".force_z_N"], "--", label=f"{name} z")
+        a1.set_ylabel("bearing force on barrel [kN]")
+        a1.legend(fontsize=7)
+        for h, label in axial:
+            a2.plot(t, 1e-3 * c[h], label=label)
+        a2.set_yscale("symlog", linthresh=1.0)
+        a2.set_ylabel("axial force on breech [kN]")
+        a2.set_xlabel("time [ms]")
+        a2.legend(fontsize=7)
+        for ax in (a1, a2):
+            mark_exit(ax, te)
+        a1.set_title("Barrel supports")
+        save(fig, out, "support_forces.png", written)
+
+
+def plot_barrel_shapes(paths, out, written):
+    """barrel_shapes.png: each barrel snapshot's y and z displacement against station."""
+    fig, (ay, az) = plt.subplots(2, 1, figsize=(5, 4.5), sharex=True)
+    for path in paths:
+        _, c, _ = read_csv(path)
+        if len(c["t"]) == 0:
+            continue
+        label = f"t = {1e3 * c['t'][0]:.3g} ms"
+        ay.plot(c["station_m"], 1e3 * c["dy_m"], label=label)
+        az.plot(c["station_m"], 1e3 * c["dz_m"], label=label)
+    ay.set_ylabel("y displacement [mm]")
+    az.set_ylabel("z displacement [mm]")
+    az.set_xlabel("station from the breech [m]")
+    ay.set_title("Barrel shape (from its stress-free shape)")
+    ay.legend(fontsize=7)
+    save(fig, out, "barrel_shapes.png", written)
 
 
 TORNADO_QUANTITIES = ["pitch_rate_rad_s", "yaw_rate_rad_s", "pitch_rad", "yaw_rad", "bounce_velocity_y_m_s",

@@ -55,13 +55,13 @@ int SlidingBearing::ElementUnder(std::span<const double> y) const { return path_
 
 int SlidingBearing::ActiveSegment(const EvalPoint& at) const { return ElementUnder(at.y) - first_; }
 
-double SlidingBearing::ForceMagnitude(double t, std::span<const double> y) const {
+Vec3<double> SlidingBearing::Force_G(double t, std::span<const double> y) const {
   const Load& load = segments_[static_cast<size_t>(ElementUnder(y) - first_)]->GetLoad();
   std::array<NodeKinematics<double>, 2> x;
   std::array<NodeWrench<double>, 2> w;
   GatherLoadNodes(load, y, x);
   load.Evaluate(t, x, w);
-  return (w[0].f_G + w[1].f_G).norm();
+  return w[0].f_G + w[1].f_G;
 }
 
 }  // namespace shotdyn

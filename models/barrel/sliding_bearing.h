@@ -56,8 +56,10 @@ class SlidingBearing final : public SegmentedContribution {
   void SegmentJacobian(int s, const EvalPoint& at, double cj, std::span<double> jac) const override {
     segments_[static_cast<size_t>(s)]->Jacobian(at, cj, jac);
   }
-  /// The force's magnitude on the barrel at state y [N] (output).
-  [[nodiscard]] double ForceMagnitude(double t, std::span<const double> y) const;
+  /// The force on the barrel at state y, in G [N] (output; x is 0: the bearing is radial).
+  [[nodiscard]] Vec3<double> Force_G(double t, std::span<const double> y) const;
+  /// Its magnitude [N].
+  [[nodiscard]] double ForceMagnitude(double t, std::span<const double> y) const { return Force_G(t, y).norm(); }
   /// The element under the bearing at state y.
   [[nodiscard]] int ElementUnder(std::span<const double> y) const;
 

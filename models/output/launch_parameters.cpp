@@ -1,6 +1,7 @@
 #include "models/output/launch_parameters.h"
 
 #include "models/barrel/muzzle_motion.h"
+#include "models/output/barrel_channels.h"
 
 #include <algorithm>
 #include <array>
@@ -121,6 +122,7 @@ LaunchParameters::LaunchParameters(const ShotModel& model) : model_(model) {
     const Load& load = model.LoadAt(i);
     for (int c = 0; c < load.ChannelCount(); ++c) channel_names_.push_back(load.ChannelName(c));
   }
+  for (auto& n : BarrelChannelNames(model)) channel_names_.push_back(std::move(n));
 }
 
 std::vector<std::string> LaunchParameters::Columns() const {
@@ -255,6 +257,7 @@ LaunchState LaunchParameters::Compute(double t, std::span<const double> y, std::
     load.Channels(t, std::span<const NodeKinematics<double>>(x.data(), k),
                   std::span(s.channels.data() + first, static_cast<size_t>(load.ChannelCount())));
   }
+  AppendBarrelChannelValues(model_, t, y, s.channels);
   if (model_.Barrel() != nullptr) s.barrel = MuzzleMotionValues(ComputeMuzzleMotion(model_, y));
   return s;
 }

@@ -39,7 +39,9 @@ struct LaunchState {
   double bend_m = 0.0;
   std::vector<double> part_bend_m;   ///< per part, each against its own fitted line
   double base_x_m = 0.0;             ///< rearmost base of the shot (node 0 of each part) in G
-  std::vector<double> channels;      ///< the loads' channels (band forces, pressure…), in model order
+  /// The loads' channels (band forces, pressure…), in model order, then with a [barrel] its
+  /// supports' and bands' (models/output/barrel_channels.h).
+  std::vector<double> channels;
   /// With a [barrel]: the muzzle's motion and the recoil (models/barrel/muzzle_motion.h), in
   /// MuzzleMotionColumns() order; empty without one.
   std::vector<double> barrel;
@@ -52,7 +54,7 @@ class LaunchParameters {
   [[nodiscard]] std::vector<std::string> Columns() const;
   [[nodiscard]] LaunchState Compute(double t, std::span<const double> y, std::span<const double> yp) const;
   [[nodiscard]] std::vector<double> Values(const LaunchState& s) const;
-  /// Names of the loads' channels, in the order of LaunchState::channels.
+  /// Names of the channels, in the order of LaunchState::channels.
   [[nodiscard]] const std::vector<std::string>& ChannelNames() const { return channel_names_; }
   /// a + f (b − a), every value (time included).
   [[nodiscard]] LaunchState Interpolate(const LaunchState& a, const LaunchState& b, double f) const;

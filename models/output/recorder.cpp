@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "lib/io/output_dir.h"
+#include "models/output/barrel_snapshot.h"
 #include "models/output/vtk_snapshot.h"
 
 namespace shotdyn {
@@ -129,6 +130,11 @@ void Recorder::WriteSnapshot(double t, std::span<const double> y, size_t index) 
                 model_.Node(g).station_m, p(0), p(1), p(2), p_s(1), p_s(2), v(0), v(1), v(2), NodeSpinRate(y, g)});
   }
   w.Close();
+  if (model_.Barrel() == nullptr) return;
+  std::snprintf(name, sizeof name, "barrel_%03zu.csv", index);
+  CsvWriter b(options_.snapshot_dir / name, BarrelShapeColumns());
+  for (const BarrelNodeShape& n : ComputeBarrelShape(model_, y)) b.WriteRow(BarrelShapeRow(t, n));
+  b.Close();
 }
 
 void Recorder::WriteParaViewFrame(double t, std::span<const double> y, size_t index) {
@@ -141,6 +147,11 @@ void Recorder::WriteParaViewFrame(double t, std::span<const double> y, size_t in
     std::snprintf(name, sizeof name, "bore_%03zu.vtu", index);
     WriteTextFileAtomically(options_.paraview_dir / name, VtuText(BoreGrid(*bore, t)));
     paraview_frames_.push_back({t, 1, name});
+  }
+  if (model_.Barrel() != nullptr) {
+    std::snprintf(name, sizeof name, "barrel_%03zu.vtu", index);
+    WriteTextFileAtomically(options_.paraview_dir / name, VtuText(BarrelGrid(model_, y)));
+    paraview_frames_.push_back({t, 2, name});
   }
 }
 

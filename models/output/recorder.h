@@ -24,9 +24,12 @@ struct RecorderOptions {
   std::vector<int> history_nodes;     ///< global node indices
   std::vector<double> snapshot_times_s;
   std::filesystem::path history_csv;  ///< where the time history goes ("" = keep in memory only)
-  std::filesystem::path snapshot_dir; ///< where snapshot_<k>.csv files go ("" = none)
-  /// Where the ParaView files go ("" = none): shot_<k>.vtu (and bore_<k>.vtu with a bore)
-  /// at each snapshot, and on Close() run.pvd listing them by time (models/output/vtk_snapshot.h).
+  /// Where snapshot_<k>.csv files go ("" = none); with a [barrel] also barrel_<k>.csv, the
+  /// barrel's nodes (models/output/barrel_snapshot.h).
+  std::filesystem::path snapshot_dir;
+  /// Where the ParaView files go ("" = none): shot_<k>.vtu (and bore_<k>.vtu with a bore,
+  /// barrel_<k>.vtu with a [barrel]) at each snapshot, and on Close() run.pvd listing them by
+  /// time, parts 0, 1, 2 (models/output/vtk_snapshot.h).
   std::filesystem::path paraview_dir;
   std::filesystem::path launch_csv;   ///< launch-parameter history ("" = in memory only)
   /// With a bore: stop once the base has passed the muzzle and `after_exit_s` more.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "models/output/barrel_snapshot.h"
 #include "models/shot/diagnostics.h"
 
 namespace shotdyn {
@@ -65,6 +66,28 @@ VtkPolylineGrid BoreGrid(const Bore& bore, double t) {
   }
   grid.cells.push_back(std::move(cell));
   grid.point_data.push_back(std::move(radius));
+  return grid;
+}
+
+VtkPolylineGrid BarrelGrid(const ShotModel& model, std::span<const double> y) {
+  VtkPolylineGrid grid;
+  VtkPointArray d_G{"displacement_G_m", 3, false, {}}, v_G{"velocity_G_m_s", 3, false, {}};
+  VtkPointArray radius{"section_radius_m", 1, false, {}}, bore_radius{"bore_radius_m", 1, false, {}};
+  VtkPointArray node{"node", 1, true, {}}, station{"station_m", 1, false, {}};
+  std::vector<int> cell;
+  for (const BarrelNodeShape& n : ComputeBarrelShape(model, y)) {
+    cell.push_back(static_cast<int>(grid.points.size()));
+    grid.points.push_back({n.p_G(0), n.p_G(1), n.p_G(2)});
+    Append(d_G, n.displacement_G);
+    Append(v_G, n.v_G);
+    radius.values.push_back(n.outer_radius_m);
+    bore_radius.values.push_back(n.bore_radius_m);
+    node.values.push_back(n.node);
+    station.values.push_back(n.station_m);
+  }
+  grid.cells.push_back(std::move(cell));
+  grid.point_data = {std::move(d_G), std::move(v_G), std::move(radius), std::move(bore_radius), std::move(node),
+                     std::move(station)};
   return grid;
 }
 

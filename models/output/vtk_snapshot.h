@@ -32,4 +32,10 @@ namespace shotdyn {
 /// section_radius_m = the bore radius.
 [[nodiscard]] VtkPolylineGrid BoreGrid(const Bore& bore, double t);
 
+/// With a [barrel]: the barrel at state y as one polyline of its nodes, breech to muzzle
+/// (models/output/barrel_snapshot.h). Point data, per node: displacement_G_m (from its
+/// stress-free place, so Warp By Vector magnifies the droop and whip), velocity_G_m_s,
+/// section_radius_m (outer, for a Tube filter), bore_radius_m, node, station_m.
+[[nodiscard]] VtkPolylineGrid BarrelGrid(const ShotModel& model, std::span<const double> y);
+
 }  // namespace shotdyn

@@ -107,6 +107,11 @@ class ShotModel final : public DaeSystem {
   /// The sabot–penetrator interface links among the loads (models/loads/part_interface.h),
   /// interface by interface, inner node by inner node.
   [[nodiscard]] std::span<const PartInterfaceLink* const> InterfaceLinks() const { return views_.interface_links; }
+  /// With a [barrel]: the bands bearing on it (instead of Bands()), its cradle bearings, and
+  /// the breech-pressure load (null without one); outputs (models/output/barrel_channels.h).
+  [[nodiscard]] std::span<const BandBarrelContact* const> BarrelBands() const { return views_.barrel_bands; }
+  [[nodiscard]] std::span<const SlidingBearing* const> Bearings() const { return views_.bearings; }
+  [[nodiscard]] const Load* BreechPressureLoad() const { return views_.breech_pressure; }
   /// Gathers the states of a load's nodes from y (into x, one per load node).
   void GatherLoadState(const Load& load, std::span<const double> y, std::span<NodeKinematics<double>> x) const;
 

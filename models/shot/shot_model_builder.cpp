@@ -9,6 +9,7 @@
 #include "models/barrel/barrel_contributions.h"
 #include "models/barrel/barrel_loads.h"
 #include "models/barrel/barrel_model.h"
+#include "models/barrel/sliding_bearing.h"
 #include "models/coupling/band_barrel_contact.h"
 #include "models/loads/build_loads.h"
 #include "models/shot/beam_contribution.h"
@@ -137,9 +138,12 @@ std::vector<const Load*> AddBarrel(const CaseSpec& spec, ShotModelContents& c) {
   o.gyro_factor = spec.run.test_only_gyroscopic_factor;
   const size_t first = c.contributions.size();
   AddBarrelContributions(spec.barrel, *barrel, spec.gravity, o, c.contributions);
-  for (size_t i = first; i < c.contributions.size(); ++i)
+  for (size_t i = first; i < c.contributions.size(); ++i) {
     if (const auto* lc = dynamic_cast<const LoadContribution*>(c.contributions[i].get()))
       if (lc->GetLoad().ChannelCount() > 0) reported.push_back(&lc->GetLoad());
+    if (const auto* bearing = dynamic_cast<const SlidingBearing*>(c.contributions[i].get()))
+      c.views.bearings.push_back(bearing);
+  }
   return reported;
 }
 
@@ -152,8 +156,10 @@ void AddBreechPressure(const CaseSpec& spec, ShotModelContents& c) {
     if (p.name == spec.pressure.part) part = &p;
   PressureSpec p = spec.pressure;
   p.area_m2 = std::numbers::pi * spec.bore.radius_m * spec.bore.radius_m;
-  c.contributions.push_back(std::make_unique<LoadContribution>(std::make_unique<BreechPressure>(
-      c.mesh.BarrelFirstNode(), at.node, at.offset_L, p, part->base_x_m, spec.bore.muzzle_x_m)));
+  auto breech = std::make_unique<BreechPressure>(c.mesh.BarrelFirstNode(), at.node, at.offset_L, p, part->base_x_m,
+                                                 spec.bore.muzzle_x_m);
+  c.views.breech_pressure = breech.get();
+  c.contributions.push_back(std::make_unique<LoadContribution>(std::move(breech)));
 }
 
 /// With a [barrel], every band bears on it (BandBarrelContact: the band's law against the

@@ -29,6 +29,7 @@ class BandBarrelContact;
 class ConstantNodalForce;
 class PartInterfaceLink;
 class Pin;
+class SlidingBearing;
 class SpinDrive;
 
 /// Typed views into the contributions, for the model's queries (loads by index, the bands'
@@ -42,6 +43,8 @@ struct ContributionViews {
   std::vector<const SpinDrive*> drives;
   std::vector<const Pin*> pins;
   std::vector<const BandBarrelContact*> barrel_bands;  ///< with a [barrel]: the bands on it
+  std::vector<const SlidingBearing*> bearings;         ///< with a [barrel]: its cradle bearings, in case order
+  const Load* breech_pressure = nullptr;               ///< with a [barrel] and breech pressure (not among `loads`)
 };
 
 struct ShotModelContents {
