@@ -44,5 +44,12 @@ add_test(NAME apps.paraview.no_bore
          COMMAND ${SHOTDYN_TEST_PYTHON} ${paraview_check} $<TARGET_FILE:shotdyn>
                  ${PROJECT_SOURCE_DIR}/cases/whirl_rod_free.toml ${paraview_out}/no_bore
                  --set run.t_end=0.02 --set output.interval=1e-3 --set "output.snapshot_times=[0.0, 0.01, 0.02]")
+add_test(NAME apps.paraview.tank_gun  # a [barrel]: its own frame per snapshot; coarse shot and barrel
+         COMMAND ${SHOTDYN_TEST_PYTHON} ${paraview_check} $<TARGET_FILE:shotdyn>
+                 ${PROJECT_SOURCE_DIR}/cases/tank_gun_120mm.toml ${paraview_out}/tank_gun
+                 --set "output.snapshot_times=[0.0, 1.5e-3, 3.0e-3]" --set run.t_end=3.0e-3
+                 --set part.penetrator.elements=20 --set part.sabot.elements=8 --set barrel.elements=30
+                 --set solver.rtol=1e-5)
 set_tests_properties(apps.paraview.bent_bore apps.paraview.moving_bore apps.paraview.straight_bore apps.paraview.rifled apps.paraview.no_bore
+                     apps.paraview.tank_gun
                      PROPERTIES LABELS apps TIMEOUT 120)

@@ -17,7 +17,15 @@ not in python3-vtk9):
   the case's section(s) at the node's station (the larger at a section change);
 - a bore frame (part 1) is one polyline from bore.origin_x to bore.muzzle_x through every
   profile row between, on the (moved) centreline, with section_radius_m = bore.radius;
-- the pvd lists one shot frame (and one bore frame) per snapshot CSV, at its time.
+- with a [barrel], a barrel frame (part 2) is one polyline through the rows of the
+  snapshot's barrel_NNN.csv, breech to muzzle, at the CSV's positions and velocities;
+  displacement_G_m is the node's position less its stress-free place worked out here
+  (x = barrel.rear_x + station, y, z the barrel's profile table at the station, or 0),
+  and the CSV's dx, dy, dz; section_radius_m and bore_radius_m are half the outer and inner
+  diameter of the case's section table interpolated here at the mid-span of the element
+  behind or ahead of the node (the one with the larger outer diameter);
+- the pvd lists one shot frame (and one bore frame, and one barrel frame) per snapshot CSV,
+  at its time.
 Needs Debian's python3-vtk9 and numpy; Python 3.11 for tomllib.
 """
 import csv
@@ -95,6 +103,50 @@ def section_radius(part, station):
     return max(radii)
 
 
+def check_barrel_frame(out, pv, snap, t, e, barrel, sections, profile):
+    name = e.get("file")
+    check(same_double(float(e.get("timestep")), t), f"{name}: pvd time {e.get('timestep')} vs {t}")
+    c = read_csv(os.path.join(out, "snapshots", snap.replace("snapshot_", "barrel_")))
+    check(np.all(c["t"] == t), f"{snap}: barrel CSV at another time")
+    grid = read_vtu(os.path.join(pv, name))
+    n = len(c["node"])
+    check(grid.GetNumberOfPoints() == n, f"{name}: {grid.GetNumberOfPoints()} points, barrel CSV {n} nodes")
+    if grid.GetNumberOfPoints() != n:
+        return
+    check(cells(grid) == [(4, list(range(n)))], f"{name}: not one polyline through every node")
+    check(list(c["node"]) == list(range(n)) and np.all(np.diff(c["station_m"]) > 0),
+          f"{name}: barrel CSV not breech to muzzle")
+    a = arrays(grid)
+    expected = {"displacement_G_m", "velocity_G_m_s", "section_radius_m", "bore_radius_m", "node", "station_m"}
+    check(set(a) == expected, f"{name}: arrays {sorted(a)}")
+    if set(a) != expected:
+        return
+    pts = vtk_to_numpy(grid.GetPoints().GetData())
+    check(same_double(pts, np.column_stack([c["x_m"], c["y_m"], c["z_m"]])), f"{name}: positions")
+    check(same_double(a["velocity_G_m_s"], np.column_stack([c["vx_m_s"], c["vy_m_s"], c["vz_m_s"]])),
+          f"{name}: velocities")
+    check(np.array_equal(a["node"], c["node"]) and same_double(a["station_m"], c["station_m"]), f"{name}: nodes")
+    s = c["station_m"]
+    ref_y = np.interp(s, profile["x"], profile["y"]) if profile else 0 * s
+    ref_z = np.interp(s, profile["x"], profile["z"]) if profile else 0 * s
+    d = np.column_stack([c["x_m"] - (barrel.get("rear_x", 0.0) + s), c["y_m"] - ref_y, c["z_m"] - ref_z])
+    err = np.max(np.abs(a["displacement_G_m"] - d))
+    check(err <= TOL_M, f"{name}: displacement_G off by {err:.3g} m")
+    check(same_double(a["displacement_G_m"], np.column_stack([c["dx_m"], c["dy_m"], c["dz_m"]])),
+          f"{name}: displacement vs the CSV's dx, dy, dz")
+    # Sections at the elements' mid-spans (never on a step: the table's rows are nodes).
+    mid = 0.5 * (s[:-1] + s[1:])
+    outer = np.interp(mid, sections["x"], sections["outer_diameter"])
+    inner = np.interp(mid, sections["x"], sections["inner_diameter"])
+    behind, ahead = np.r_[0, np.arange(n - 1)], np.r_[np.arange(n - 1), n - 2]
+    pick = np.where(outer[behind] >= outer[ahead], behind, ahead)
+    # Linear interpolation of millimetre-scale diameters: rounding ~1e-17 m.
+    check(np.max(np.abs(a["section_radius_m"] - 0.5 * outer[pick])) <= 1e-15, f"{name}: outer radii")
+    check(np.max(np.abs(a["bore_radius_m"] - 0.5 * inner[pick])) <= 1e-15, f"{name}: bore radii")
+    check(same_double(a["section_radius_m"], c["outer_radius_m"]) and same_double(a["bore_radius_m"], c["bore_radius_m"]),
+          f"{name}: radii vs the CSV's")
+
+
 def main():
     shotdyn, case_path, out = sys.argv[1:4]
     sets = sys.argv[4:]
@@ -127,19 +179,26 @@ def main():
         return yc, zc
 
     parts = case["part"]
+    barrel = case.get("barrel")
+    if barrel:
+        case_dir = os.path.dirname(os.path.abspath(case_path))
+        sections = read_csv(os.path.join(case_dir, barrel["sections"]))
+        barrel_profile = read_csv(os.path.join(case_dir, barrel["profile"])) if "profile" in barrel else None
 
     pv = os.path.join(out, "paraview")
     root = ET.parse(os.path.join(pv, "run.pvd")).getroot()
     check(root.tag == "VTKFile" and root.get("type") == "Collection", "run.pvd: not a VTKFile Collection")
     entries = root.findall("./Collection/DataSet")
     check(all(os.path.isfile(os.path.join(pv, e.get("file", ""))) for e in entries), "run.pvd names a missing file")
-    snaps = sorted(f for f in os.listdir(os.path.join(out, "snapshots")) if f.endswith(".csv"))
+    snaps = sorted(f for f in os.listdir(os.path.join(out, "snapshots")) if f.startswith("snapshot_") and f.endswith(".csv"))
     check(len(snaps) >= 2, f"at least two snapshots written, got {len(snaps)}")
-    per_frame = 2 if bore else 1
+    per_frame = (2 if bore else 1) + (1 if barrel else 0)
     check(len(entries) == per_frame * len(snaps), f"pvd lists {len(entries)} data sets for {len(snaps)} snapshots")
 
     shot_frames = [e for e in entries if e.get("part") == "0"]
     bore_frames = [e for e in entries if e.get("part") == "1"]
+    barrel_frames = [e for e in entries if e.get("part") == "2"]
+    check(len(barrel_frames) == (len(snaps) if barrel else 0), f"pvd lists {len(barrel_frames)} barrel frames")
     for k, snap in enumerate(snaps):
         c = read_csv(os.path.join(out, "snapshots", snap))
         t = c["t"][0]
@@ -207,11 +266,18 @@ def main():
             by, bz = centreline(t, x)
             check(np.max(np.abs(bp[:, 1] - by)) <= TOL_M and np.max(np.abs(bp[:, 2] - bz)) <= TOL_M,
                   f"{b.get('file')}: centreline off the profile")
-            check(np.all(arrays(bg)["section_radius_m"] == bore["radius"]), f"{b.get('file')}: radius")
+            radius = bore.get("radius", None)
+            if radius is None and barrel:  # the barrel's inner radius at the muzzle sets the bore's
+                radius = 0.5 * np.interp(muzzle - barrel.get("rear_x", 0.0), sections["x"], sections["inner_diameter"])
+            check(np.all(np.abs(arrays(bg)["section_radius_m"] - radius) <= 1e-15), f"{b.get('file')}: radius")
+
+        if barrel and k < len(barrel_frames):
+            check_barrel_frame(out, pv, snap, t, barrel_frames[k], barrel, sections, barrel_profile)
 
     if failures:
         sys.exit(f"FAIL: {len(failures)} check(s)")
-    print(f"PASS: {len(snaps)} frames of {len(parts)} parts{' and the bore' if bore else ''} read back")
+    print(f"PASS: {len(snaps)} frames of {len(parts)} parts{' and the bore' if bore else ''}"
+          f"{' and the barrel' if barrel else ''} read back")
 
 
 if __name__ == "__main__":

@@ -228,6 +228,10 @@ TEST(Plot, RunFiguresAppear) {
   for (const char* png : {"pitch_yaw.png", "bounce.png", "bounce_velocity.png", "angular_rates.png", "band_forces.png",
                           "spin.png", "orbit.png", "deformed_shape.png"})
     EXPECT_GT(fs::file_size(out / "plots" / png), 1000u) << png << "\n" << r.output;
+  // No barrel, no barrel figures (a tank-gun run draws them: shotdyn_barrel_outputs_test.cpp).
+  for (const char* png : {"muzzle.png", "recoil.png", "support_forces.png", "barrel_shapes.png"})
+    EXPECT_FALSE(fs::exists(out / "plots" / png)) << png;
+  EXPECT_FALSE(fs::exists(out / "snapshots" / "barrel_000.csv"));
   EXPECT_EQ(RunProgram("plot " + AbsentDir("plot-empty").string()).exit_code, 2);
 }
 
