@@ -16,7 +16,8 @@ axis scale); with a [barrel] also muzzle.png (the muzzle's y, z displacement and
 against time, shot exit marked), recoil.png (recoil stroke and velocity), support_forces.png
 (the cradle bearings' forces, the recoil force and the breech-pressure force) and
 barrel_shapes.png (the barrel's y, z displacement from its stress-free shape against station
-at each snapshot time, from snapshots/barrel_*.csv); with sensitivities (`shotdyn sensitivity`, a [sensitivity] table) also
+at each snapshot time, from snapshots/barrel_*.csv, and its change from the first snapshot);
+with sensitivities (`shotdyn sensitivity`, a [sensitivity] table) also
 tornado.png (elasticities at shot exit per launch quantity and parameter) and
 sensitivity_history.png (p dq/dp of the pitch and yaw rates against time). Sweep figures: sensitivity_<key>.png, each summary result against that swept
 key (ok runs only).
@@ -237,20 +238,32 @@ def plot_barrel_histories(run, header, c, out, written):
 
 
 def plot_barrel_shapes(paths, out, written):
-    """barrel_shapes.png: each barrel snapshot's y and z displacement against station."""
-    fig, (ay, az) = plt.subplots(2, 1, figsize=(5, 4.5), sharex=True)
-    for path in paths:
-        _, c, _ = read_csv(path)
-        if len(c["t"]) == 0:
-            continue
+    """barrel_shapes.png: each barrel snapshot's y and z displacement against station (left),
+    and, with more than one snapshot, its change from the first (right: the whip, which the
+    static droop would hide at the same scale)."""
+    snaps = [c for _, c, _ in (read_csv(p) for p in paths) if len(c["t"]) > 0]
+    if not snaps:
+        return
+    cols = 2 if len(snaps) > 1 else 1
+    fig, axes = plt.subplots(2, cols, figsize=(5 * cols, 4.5), sharex=True, squeeze=False)
+    first = snaps[0]
+    for c in snaps:
         label = f"t = {1e3 * c['t'][0]:.3g} ms"
-        ay.plot(c["station_m"], 1e3 * c["dy_m"], label=label)
-        az.plot(c["station_m"], 1e3 * c["dz_m"], label=label)
-    ay.set_ylabel("y displacement [mm]")
-    az.set_ylabel("z displacement [mm]")
-    az.set_xlabel("station from the breech [m]")
-    ay.set_title("Barrel shape (from its stress-free shape)")
-    ay.legend(fontsize=7)
+        for row, key in enumerate(("dy_m", "dz_m")):
+            axes[row][0].plot(c["station_m"], 1e3 * c[key], label=label)
+            if cols == 2 and len(c[key]) == len(first[key]):
+                axes[row][1].plot(c["station_m"], 1e3 * (c[key] - first[key]), label=label)
+    for row, axis in enumerate(("y", "z")):
+        axes[row][0].set_ylabel(f"{axis} displacement [mm]")
+        if cols == 2:
+            axes[row][1].set_ylabel(f"{axis} change [mm]")
+    for ax in axes[1]:
+        ax.set_xlabel("station from the breech [m]")
+    axes[0][0].set_title("Barrel shape (from its stress-free shape)")
+    if cols == 2:
+        axes[0][1].set_title(f"Change since t = {1e3 * first['t'][0]:.3g} ms")
+    axes[0][0].legend(fontsize=7)
+    fig.tight_layout()
     save(fig, out, "barrel_shapes.png", written)
 
 

@@ -69,7 +69,9 @@ TEST(BarrelOutputs, TankGunRunWritesSupportChannelsShapesAndFigures) {
       ++recoiling;
       worst_recoil = std::max(worst_recoil, std::abs(f - (kPreload + kStiffness * s + kDamping * s_dot)) / std::abs(f));
     }
-    if (c["base_x_m"][i] < muzzle_x - 0.05) {  // the pressure's 1 mm fade at the muzzle is e⁻⁵⁰ away
+    // The pressure acts on the sabot's base, 0.25 m ahead of the shot's rearmost base (base_x_m);
+    // its 1 mm fade at the muzzle is then e⁻⁵⁰ away.
+    if (c["base_x_m"][i] < muzzle_x - 0.25 - 0.05) {
       ++pressed;
       const double p = c["base_pressure_Pa"][i];
       worst_breech = std::max(worst_breech, std::abs(c["breech_pressure_force_N"][i] + p * bore_area) / (p * bore_area));

@@ -55,7 +55,7 @@ TEST(BarrelOutputs, BearingsCarryTheDroopedBarrelByTheLeverRule) {
       const double d_i = b.section_inner_m[i] + w * (b.section_inner_m[i + 1] - b.section_inner_m[i]);
       return std::numbers::pi / 4 * (d_o * d_o - d_i * d_i);
     };
-    steel_kg += b.material.rho * (b.section_x_m[i + 1] - b.section_x_m[i]) * (area(0) + 4 * area(0.5) + area(1)) / 6;
+    steel_kg += b.material.density_kg_m3 * (b.section_x_m[i + 1] - b.section_x_m[i]) * (area(0) + 4 * area(0.5) + area(1)) / 6;
   }
   // The case file says ~1190 kg for the table (cases/tank_gun_120mm_barrel.csv).
   EXPECT_NEAR(steel_kg, 1190.0, 10.0);
@@ -97,12 +97,31 @@ TEST(BarrelOutputs, BearingsCarryTheDroopedBarrelByTheLeverRule) {
   EXPECT_GT(p, 0.0);
   EXPECT_NEAR(Channel(lp, s, "breech_pressure_force_N"), -p * std::numbers::pi * 0.060 * 0.060, 1e-7 * p * 0.0113);
 
-  // The bands bear on the barrel (no rigid-bore band loads), named as bands: the seated
-  // driving band (clearance −50 µm) centred in the drooped bore, the front band (+200 µm) free.
-  // Both sit 0.28 m apart on the droop's arc: its sagitta over that chord, κ c²/8 with
-  // κ ≲ 1e-4 /m near the breech, is < 1e-6 m; 2 µm allows it.
-  EXPECT_NEAR(Channel(lp, s, "band.driving.penetration_m"), 5.0e-5, 2e-6);
-  EXPECT_NEAR(Channel(lp, s, "band.front.penetration_m"), -2.0e-4, 2e-6);
+  // The bands bear on the barrel (no rigid-bore band loads), named as bands. The seated shot
+  // is translated, not turned, so that the seated driving band (clearance −50 µm, at x = 0.28 m)
+  // is centred in the drooped bore: its offset beyond the clearance is 50 µm (plus the law's
+  // smoothing of |Δ| at the centre, ~1e-11 m). The straight shot's front band (+200 µm, at
+  // x = 0.56 m) then sits off the bore's centre by the droop's rise between the two: the
+  // barrel's centreline y there, read here from its nodes by linear interpolation (the
+  // centreline's cubic departs from the chord by h |Δslope| / 8 < 1e-8 m; 1e-7 m allows it).
+  const auto centre_y = [&](double x) {
+    const int first = model.BarrelFirstNode();
+    for (int i = 0; i + 1 < model.Barrel()->NodeCount(); ++i) {
+      const double xa = y[static_cast<size_t>(kNodeStateSize * (first + i))];
+      const double xb = y[static_cast<size_t>(kNodeStateSize * (first + i + 1))];
+      if (x >= xa && x <= xb) {
+        const double ya = y[static_cast<size_t>(kNodeStateSize * (first + i) + 1)];
+        const double yb = y[static_cast<size_t>(kNodeStateSize * (first + i + 1) + 1)];
+        return ya + (x - xa) / (xb - xa) * (yb - ya);
+      }
+    }
+    ADD_FAILURE() << "x = " << x << " not on the barrel";
+    return NAN;
+  };
+  const double rise_m = std::abs(centre_y(0.56) - centre_y(0.28));
+  std::printf("front band off the drooped bore's centre by %.4g m\n", rise_m);
+  EXPECT_NEAR(Channel(lp, s, "band.driving.penetration_m"), 5.0e-5, 1e-9);
+  EXPECT_NEAR(Channel(lp, s, "band.front.penetration_m"), -2.0e-4 + rise_m, 1e-7);
   EXPECT_GT(Channel(lp, s, "band.driving.normal_force_N"), 0.0);
   EXPECT_LT(std::abs(Channel(lp, s, "band.front.normal_force_N")), 1e-6);
 }
