@@ -36,7 +36,7 @@ std::map<std::string, std::vector<double>> ReadColumns(const fs::path& file) {
   while (std::getline(in, line)) {
     std::stringstream r(line);
     size_t k = 0;
-    for (std::string v; std::getline(r, v, ',') && k < names.size(); ++k) cols[names[k]].push_back(std::stod(v));
+    for (std::string v; std::getline(r, v, ',') && k < names.size(); ++k) cols[names[k]].push_back(std::strtod(v.c_str(), nullptr));  // (stod throws on subnormals)
   }
   return cols;
 }

@@ -69,6 +69,7 @@ TEST(BarrelOutputs, BearingsCarryTheDroopedBarrelByTheLeverRule) {
     mesh_moment_kg_m += m * y[static_cast<size_t>(kNodeStateSize * (model.BarrelFirstNode() + i))];
   }
   EXPECT_NEAR(mesh_kg, steel_kg + b.breech.mass_kg, 1e-3 * mesh_kg);
+  std::printf("barrel steel %.6g kg from the table, mesh %.6g kg with the %.6g kg breech\n", steel_kg, mesh_kg, b.breech.mass_kg);
 
   // Statics of the barrel alone (the droop is solved without the shot): the bearings' upward
   // forces F_1 + F_2 = W = g Σ m and, about z at x = 0, x_1 F_1 + x_2 F_2 = g (Σ m x + m_b c_b)
@@ -88,8 +89,8 @@ TEST(BarrelOutputs, BearingsCarryTheDroopedBarrelByTheLeverRule) {
   // No sideways load: the bearings' z forces vanish (round-off of a 1e-4 m-scale droop).
   EXPECT_NEAR(Channel(lp, s, "bearing[0].force_z_N"), 0.0, 1e-9 * w);
   EXPECT_NEAR(Channel(lp, s, "bearing[1].force_z_N"), 0.0, 1e-9 * w);
-  std::printf("bearing forces at t = 0: %.9g N and %.9g N (lever rule %.9g, %.9g); weight %.9g N\n", got1, got2, f1, f2,
-              w);
+  std::printf("bearing forces at t = 0: %.12g N and %.12g N (lever rule %.12g, %.12g); weight %.12g N, sum off by %.3g of it\n",
+              got1, got2, f1, f2, w, (got1 + got2 - w) / w);
 
   // The breech pressure: −p π (0.060 m)² along the breech's axis (x_G to 1 − 5e-9: the droop
   // slope at the breech is ~1e-4 rad), p the shot's base pressure at t = 0 (its channel).
@@ -116,10 +117,11 @@ TEST(BarrelOutputs, BearingsCarryTheDroopedBarrelByTheLeverRule) {
       }
     }
     ADD_FAILURE() << "x = " << x << " not on the barrel";
-    return NAN;
+    return std::nan("");
   };
   const double rise_m = std::abs(centre_y(0.56) - centre_y(0.28));
-  std::printf("front band off the drooped bore's centre by %.4g m\n", rise_m);
+  std::printf("front band off the drooped bore's centre by %.4g m; driving band offset beyond clearance %.12g m, front %.12g m\n",
+              rise_m, Channel(lp, s, "band.driving.penetration_m"), Channel(lp, s, "band.front.penetration_m"));
   EXPECT_NEAR(Channel(lp, s, "band.driving.penetration_m"), 5.0e-5, 1e-9);
   EXPECT_NEAR(Channel(lp, s, "band.front.penetration_m"), -2.0e-4 + rise_m, 1e-7);
   EXPECT_GT(Channel(lp, s, "band.driving.normal_force_N"), 0.0);
