@@ -80,9 +80,10 @@ TEST(BarrelOutputs, BearingsCarryTheDroopedBarrelByTheLeverRule) {
   const double x1 = b.bearings[0].x_m, x2 = b.bearings[1].x_m;
   const double f2 = (moment - x1 * w) / (x2 - x1), f1 = w - f2;
   const double got1 = Channel(lp, s, "bearing[0].force_y_N"), got2 = Channel(lp, s, "bearing[1].force_y_N");
-  // The droop's Newton converges to |F| ~ 1e-6 N against a weight of 2.2e4 N; the bearing lines
-  // of action move with the droop's slopes (~1e-3 rad) by < 1e-6 m. 1e-6 of W is far above
-  // both and far below a bearing force in the wrong place (the lever arms are metres).
+  // The droop's Newton converges to |F| ~ 1e-6 N against a weight of 2.2e4 N (measured: the sum
+  // off by 2e-16 of W); the nodes' drooped x (used above) differ from their places at rest by
+  // ~4e-9 m. 1e-6 of W is far above both and far below a bearing force in the wrong place
+  // (the lever arms are metres: a wrong station by 1 mm moves F_2 by ~20 N, 1e-3 of W).
   EXPECT_NEAR(got1 + got2, w, 1e-6 * w);
   EXPECT_NEAR(got1, f1, 1e-6 * w);
   EXPECT_NEAR(got2, f2, 1e-6 * w);
@@ -104,7 +105,8 @@ TEST(BarrelOutputs, BearingsCarryTheDroopedBarrelByTheLeverRule) {
   // smoothing of |Δ| at the centre, ~1e-11 m). The straight shot's front band (+200 µm, at
   // x = 0.56 m) then sits off the bore's centre by the droop's rise between the two: the
   // barrel's centreline y there, read here from its nodes by linear interpolation (the
-  // centreline's cubic departs from the chord by h |Δslope| / 8 < 1e-8 m; 1e-7 m allows it).
+  // centreline's cubic departs from the chord by h |Δslope| / 8: 0.09 m × ~3e-6 / 8 ≈ 4e-8 m
+  // here; 1e-7 m allows it, and is 1/24 of the 2.4 µm rise itself).
   const auto centre_y = [&](double x) {
     const int first = model.BarrelFirstNode();
     for (int i = 0; i + 1 < model.Barrel()->NodeCount(); ++i) {
