@@ -16,6 +16,7 @@ add_library(shotdyn_models
   coupling/beam_path.cpp
   coupling/moving_force.cpp
   coupling/band_barrel_contact.cpp
+  coupling/rifling_barrel_coupling.cpp
   shot/part_mesh.cpp
   barrel/barrel_mesh.cpp
   barrel/barrel_loads.cpp

@@ -53,7 +53,6 @@ CaseSpec ReadCase(const toml::table& document, const std::string& file, const fs
   spec.initial = ReadInitial(root);
   spec.output = ReadOutput(root, spec.parts, spec.run.t_end_s);
   spec.sensitivity = ReadSensitivity(root);
-  RejectBarrelEnergyAudit(root, spec);
   return spec;
 }
 

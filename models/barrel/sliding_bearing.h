@@ -60,6 +60,8 @@ class SlidingBearing final : public SegmentedContribution {
   [[nodiscard]] double ForceMagnitude(double t, std::span<const double> y) const;
   /// The element under the bearing at state y.
   [[nodiscard]] int ElementUnder(std::span<const double> y) const;
+  /// Segment s's load (the bearing on one element), e.g. for its power in the energy audit.
+  [[nodiscard]] const Load& SegmentLoad(int s) const { return segments_[static_cast<size_t>(s)]->GetLoad(); }
 
  private:
   std::string name_;

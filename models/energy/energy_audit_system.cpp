@@ -8,7 +8,11 @@
 
 #include <unsupported/Eigen/AutoDiff>
 
+#include "models/barrel/sliding_bearing.h"
 #include "models/beam/beam_element.h"
+#include "models/coupling/band_barrel_contact.h"
+#include "models/coupling/rifling_barrel_coupling.h"
+#include "models/shot/state_access.h"
 
 namespace shotdyn {
 
@@ -39,31 +43,6 @@ void BoreAxisAndJacobian(const Quat<double>& q, Vec3<double>& a, Eigen::Matrix<d
     a(i) = a_ad(i).value();
     da_dq.row(i) = a_ad(i).derivatives().transpose();
   }
-}
-
-ElementState GatherElementState(std::span<const double> y, int a, int b) {
-  ElementState s;
-  for (int k = 0; k < 3; ++k) {
-    s(k) = y[static_cast<size_t>(StateIndex(a, off::kPosition + k))];
-    s(3 + k) = y[static_cast<size_t>(StateIndex(b, off::kPosition + k))];
-  }
-  for (int k = 0; k < 4; ++k) {
-    s(6 + k) = y[static_cast<size_t>(StateIndex(a, off::kOrientation + k))];
-    s(10 + k) = y[static_cast<size_t>(StateIndex(b, off::kOrientation + k))];
-  }
-  return s;
-}
-
-/// [v_a, v_b, ω_a, ω_b], the order of the element's load vector.
-ElementRates GatherElementRates(std::span<const double> y, int a, int b) {
-  ElementRates r;
-  for (int k = 0; k < 3; ++k) {
-    r(k) = y[static_cast<size_t>(StateIndex(a, off::kVelocity + k))];
-    r(3 + k) = y[static_cast<size_t>(StateIndex(b, off::kVelocity + k))];
-    r(6 + k) = y[static_cast<size_t>(StateIndex(a, off::kAngularVelocity + k))];
-    r(9 + k) = y[static_cast<size_t>(StateIndex(b, off::kAngularVelocity + k))];
-  }
-  return r;
 }
 
 /// State index of element-state entry j ([p_a, p_b, q_a, q_b]) and of rate entry j.
@@ -97,6 +76,22 @@ bool EndsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+/// The power of a SegmentedWrench's active segment at (t, y) and, with `grad` (the model's
+/// size), its gradient scattered onto the segment's nodes' columns.
+template <class W>
+double SegmentedPower(const W& wrench, double t, std::span<const double> y, std::span<double> grad) {
+  const int s = wrench.ActiveSegment(EvalPoint{t, y, {}});
+  if (s < 0) return 0.0;
+  if (grad.empty()) return wrench.Power(s, t, y);
+  std::array<double, static_cast<size_t>(kLoadStateSize * W::kNodes)> local{};
+  const double p = wrench.Power(s, t, y, local);
+  const auto nodes = wrench.SegmentNodes(s);
+  for (size_t k = 0; k < nodes.size(); ++k)
+    for (int c = 0; c < kLoadStateSize; ++c)
+      grad[static_cast<size_t>(StateIndex(nodes[k], c))] += local[static_cast<size_t>(kLoadStateSize) * k + static_cast<size_t>(c)];
+  return p;
+}
+
 }  // namespace
 
 std::string EnergyAuditSystem::LoadGroupName(const std::string& load_name) {
@@ -120,39 +115,81 @@ std::string EnergyAuditSystem::LoadGroupName(const std::string& load_name) {
 
 EnergyAuditSystem::EnergyAuditSystem(const ShotModel& model) : model_(model) {
   inner_size_ = model.Size();
-  const int nodes = model.NodeCount();
+  const int nodes = model.Mesh().StateNodeCount();
   supports_ = model.SupportForces();
-  for (size_t p = 0; p < model.Parts().size(); ++p) {
-    const PartMesh& mesh = model.Parts()[p];
+  auto add_mesh = [&](const PartMesh& mesh, int first_node, bool barrel) {
     for (int n = 0; n < mesh.NodeCount(); ++n) {
       c_lin_.push_back(mesh.damping.nodal_linear_per_s);
       c_ang_.push_back(mesh.damping.nodal_angular_per_s);
     }
     if (mesh.damping.stiffness_proportional_s > 0.0)
-      for (int e = 0; e < mesh.ElementCount(); ++e) {
-        const int a = model.GlobalNode(static_cast<int>(p), e);
-        damped_elements_.push_back({&mesh.elements[static_cast<size_t>(e)], a, a + 1});
-      }
-  }
+      for (int e = 0; e < mesh.ElementCount(); ++e)
+        damped_elements_.push_back({&mesh.elements[static_cast<size_t>(e)], first_node + e, first_node + e + 1, barrel});
+  };
+  for (size_t p = 0; p < model.Parts().size(); ++p) add_mesh(model.Parts()[p], model.GlobalNode(static_cast<int>(p), 0), false);
+  if (model.Barrel() != nullptr) add_mesh(*model.Barrel(), model.BarrelFirstNode(), true);
 
   // The terms and the model columns each power depends on.
   std::vector<std::set<Index>> columns;
   int max_channels = 0;
-  for (size_t i = 0; i < model.LoadCount(); ++i) {
-    const Load& load = model.LoadAt(i);
-    const std::string name = LoadGroupName(load.Name());
+  auto add_node_columns = [](std::set<Index>& cols, int n) {
+    for (int c = 0; c < kNodeStateSize; ++c) cols.insert(StateIndex(n, c));
+  };
+  auto add_load = [&](const Load& load, std::string name) {
     auto term = std::find_if(terms_.begin(), terms_.end(), [&](const Term& t) { return t.name == name; });
     if (term == terms_.end()) {
-      terms_.push_back({name, "work_" + Slug(name) + "_j", TermKind::kLoad, {}, -1});
+      terms_.push_back({name, "work_" + Slug(name) + "_j", TermKind::kLoad, {}, -1, false, {}});
       columns.emplace_back();
       term = terms_.end() - 1;
     }
-    term->loads.push_back(static_cast<int>(i));
-    for (int n : load.Nodes())
-      for (int c = 0; c < kNodeStateSize; ++c) columns[static_cast<size_t>(term - terms_.begin())].insert(StateIndex(n, c));
+    term->loads.push_back(&load);
+    for (int n : load.Nodes()) add_node_columns(columns[static_cast<size_t>(term - terms_.begin())], n);
     max_channels = std::max(max_channels, load.ChannelCount());
+  };
+  std::set<const Load*> listed;
+  for (size_t i = 0; i < model.LoadCount(); ++i) {
+    add_load(model.LoadAt(i), LoadGroupName(model.LoadAt(i).Name()));
+    listed.insert(&model.LoadAt(i));
   }
-  std::set<Index> constraint_cols, damping_cols;
+  // The barrel's loads that are not among the model's (its weight, the breech pressure); a
+  // group named like one of the shot's ("gravity") is the barrel's own term.
+  const size_t shot_terms = terms_.size();
+  for (const Load* load : model.BarrelLoads()) {
+    if (listed.count(load) != 0) continue;
+    std::string name = LoadGroupName(load->Name());
+    if (std::any_of(terms_.begin(), terms_.begin() + static_cast<std::ptrdiff_t>(shot_terms),
+                    [&](const Term& t) { return t.name == name; }))
+      name = "barrel " + name;
+    add_load(*load, name);
+  }
+  // The bearings: the bearing on the element now under it.
+  for (const SlidingBearing* bearing : model.Bearings()) {
+    std::set<Index> cols;
+    for (int s = 0; s < bearing->SegmentCount(); ++s)
+      for (int n : bearing->SegmentLoad(s).Nodes()) add_node_columns(cols, n);
+    auto power = [this, bearing](double t, std::span<const double> y, std::span<double> grad) {
+      const int s = bearing->ActiveSegment(EvalPoint{t, y, {}});
+      return s < 0 ? 0.0 : LoadPower(bearing->SegmentLoad(s), t, y, grad);
+    };
+    terms_.push_back({bearing->Name(), "work_" + Slug(bearing->Name()) + "_j", TermKind::kSegmented, {}, -1, false, power});
+    columns.push_back(std::move(cols));
+  }
+  // The bands and the rifling on the barrel: the power of the wrench on the shot and of its
+  // reaction on the barrel, over the segment's four nodes (SegmentedWrench::Power, exact
+  // gradient by AD).
+  auto add_segmented = [&](const auto* wrench) {
+    std::set<Index> cols;
+    for (int s = 0; s < wrench->SegmentCount(); ++s)
+      for (int n : wrench->SegmentNodes(s)) add_node_columns(cols, n);
+    terms_.push_back({wrench->Name(), "work_" + Slug(wrench->Name()) + "_j", TermKind::kSegmented, {}, -1, false,
+                      [wrench](double t, std::span<const double> y, std::span<double> grad) {
+                        return SegmentedPower(*wrench, t, y, grad);
+                      }});
+    columns.push_back(std::move(cols));
+  };
+  for (const BandBarrelContact* band : model.BarrelBands()) add_segmented(band);
+  for (const RiflingBarrelCoupling* rifling : model.BarrelRifling()) add_segmented(rifling);
+  std::set<Index> constraint_cols, damping_cols, barrel_damping_cols;
   for (const auto& s : supports_) {
     switch (s.kind) {
       case ShotModel::SupportForce::Kind::kPinMultiplier:
@@ -169,30 +206,44 @@ EnergyAuditSystem::EnergyAuditSystem(const ShotModel& model) : model_(model) {
     }
   }
   for (int n = 0; n < nodes; ++n) {
+    std::set<Index>& cols = n < model.NodeCount() ? damping_cols : barrel_damping_cols;
     for (int c = 0; c < 3; ++c) {
-      if (c_lin_[static_cast<size_t>(n)] != 0.0) damping_cols.insert(StateIndex(n, off::kVelocity + c));
-      if (c_ang_[static_cast<size_t>(n)] != 0.0) damping_cols.insert(StateIndex(n, off::kAngularVelocity + c));
+      if (c_lin_[static_cast<size_t>(n)] != 0.0) cols.insert(StateIndex(n, off::kVelocity + c));
+      if (c_ang_[static_cast<size_t>(n)] != 0.0) cols.insert(StateIndex(n, off::kAngularVelocity + c));
     }
   }
   for (const auto& e : damped_elements_)
-    for (int n : {e.node_a, e.node_b})
-      for (int c = 0; c < kNodeStateSize; ++c) damping_cols.insert(StateIndex(n, c));
+    for (int n : {e.node_a, e.node_b}) add_node_columns(e.barrel ? barrel_damping_cols : damping_cols, n);
   if (!constraint_cols.empty()) {
-    terms_.push_back({"constraints", "work_constraints_j", TermKind::kConstraints, {}, -1});
+    terms_.push_back({"constraints", "work_constraints_j", TermKind::kConstraints, {}, -1, false, {}});
     columns.push_back(std::move(constraint_cols));
   }
   if (!damping_cols.empty()) {
-    terms_.push_back({"damping", "work_damping_j", TermKind::kDamping, {}, -1});
+    terms_.push_back({"damping", "work_damping_j", TermKind::kDamping, {}, -1, false, {}});
     columns.push_back(std::move(damping_cols));
+  }
+  if (!barrel_damping_cols.empty()) {
+    terms_.push_back({"barrel damping", "work_barrel_damping_j", TermKind::kDamping, {}, -1, true, {}});
+    columns.push_back(std::move(barrel_damping_cols));
   }
   for (size_t i = 0; i < model.LoadCount(); ++i) {
     const Load& load = model.LoadAt(i);
     for (int c = 0; c < load.ChannelCount(); ++c)
       if (EndsWith(load.ChannelName(c), "friction_power_W")) {
         const std::string name = "friction " + load.Name();
-        terms_.push_back({name, "work_" + Slug(name) + "_j", TermKind::kFriction, {static_cast<int>(i)}, c});
+        terms_.push_back({name, "work_" + Slug(name) + "_j", TermKind::kFriction, {&load}, c, false, {}});
         columns.emplace_back();  // diagonal only (header comment)
       }
+  }
+  for (const BandBarrelContact* band : model.BarrelBands()) {
+    const std::string name = "friction " + band->Name();
+    auto power = [band](double t, std::span<const double> y, std::span<double> /*grad*/) {
+      std::array<double, BandBarrelContact::kChannels> ch{};
+      band->Channels(t, y, ch);
+      return ch[4];  // friction power against the wall [W]
+    };
+    terms_.push_back({name, "work_" + Slug(name) + "_j", TermKind::kFriction, {}, -1, false, power});
+    columns.emplace_back();
   }
 
   size_ = inner_size_ + static_cast<int>(terms_.size());
@@ -227,9 +278,8 @@ EnergyAuditSystem::EnergyAuditSystem(const ShotModel& model) : model_(model) {
   channels_.resize(static_cast<size_t>(max_channels));
 }
 
-double EnergyAuditSystem::LoadPower(size_t load_index, double t, std::span<const double> y,
+double EnergyAuditSystem::LoadPower(const Load& load, double t, std::span<const double> y,
                                     std::span<double> grad) const {
-  const Load& load = model_.LoadAt(load_index);
   const auto nodes = load.Nodes();
   const size_t k_nodes = nodes.size();
   std::array<NodeKinematics<double>, kMaxLoadNodes> x;
@@ -296,10 +346,12 @@ double EnergyAuditSystem::ConstraintPower(std::span<const double> y, std::span<d
   return power;
 }
 
-double EnergyAuditSystem::DampingPower(std::span<const double> y, std::span<double> grad) const {
+double EnergyAuditSystem::DampingPower(bool barrel, std::span<const double> y, std::span<double> grad) const {
   double power = 0.0;
   // Nodal: −c_lin m |v|² − c_ang ωᵀ I ω (the residual's c m v and c I ω).
-  for (int n = 0; n < model_.NodeCount(); ++n) {
+  const int n_begin = barrel ? model_.BarrelFirstNode() : 0;
+  const int n_end = barrel ? model_.Mesh().StateNodeCount() : model_.NodeCount();
+  for (int n = n_begin; n < n_end; ++n) {
     const double c_lin = c_lin_[static_cast<size_t>(n)], c_ang = c_ang_[static_cast<size_t>(n)];
     if (c_lin == 0.0 && c_ang == 0.0) continue;
     const MeshNode& node = model_.Node(n);
@@ -312,9 +364,9 @@ double EnergyAuditSystem::DampingPower(std::span<const double> y, std::span<doub
         grad[static_cast<size_t>(StateIndex(n, off::kAngularVelocity + c))] -= 2.0 * c_ang * iw(c);
       }
   }
-  // Penalty pins' dampers: −c v_k².
+  // Penalty pins' dampers (the shot's): −c v_k².
   for (const auto& s : supports_) {
-    if (s.kind != ShotModel::SupportForce::Kind::kPinDamper) continue;
+    if (barrel || s.kind != ShotModel::SupportForce::Kind::kPinDamper) continue;
     const auto v_index = static_cast<size_t>(StateIndex(s.node, off::kVelocity + s.component));
     power -= s.damping_n_s_m * y[v_index] * y[v_index];
     if (!grad.empty()) grad[v_index] -= 2.0 * s.damping_n_s_m * y[v_index];
@@ -326,6 +378,7 @@ double EnergyAuditSystem::DampingPower(std::span<const double> y, std::span<doub
   ElementLoadRateJacobian jr, jr0;
   const ElementRates zero = ElementRates::Zero();
   for (const auto& e : damped_elements_) {
+    if (e.barrel != barrel) continue;
     const ElementState ys = GatherElementState(y, e.node_a, e.node_b);
     const ElementRates rates = GatherElementRates(y, e.node_a, e.node_b);
     if (grad.empty()) {
@@ -348,7 +401,8 @@ double EnergyAuditSystem::DampingPower(std::span<const double> y, std::span<doub
 }
 
 double EnergyAuditSystem::FrictionPower(const Term& term, double t, std::span<const double> y) const {
-  const Load& load = model_.LoadAt(static_cast<size_t>(term.loads.front()));
+  if (term.power) return term.power(t, y, {});
+  const Load& load = *term.loads.front();
   const size_t k_nodes = load.Nodes().size();
   std::array<NodeKinematics<double>, kMaxLoadNodes> x;
   model_.GatherLoadState(load, y, std::span(x.data(), k_nodes));
@@ -362,12 +416,13 @@ double EnergyAuditSystem::TermPower(size_t i, double t, std::span<const double> 
   switch (term.kind) {
     case TermKind::kLoad: {
       double power = 0.0;
-      for (int load : term.loads) power += LoadPower(static_cast<size_t>(load), t, y, grad);
+      for (const Load* load : term.loads) power += LoadPower(*load, t, y, grad);
       return power;
     }
     case TermKind::kConstraints: return ConstraintPower(y, grad);
-    case TermKind::kDamping: return DampingPower(y, grad);
+    case TermKind::kDamping: return DampingPower(term.barrel, y, grad);
     case TermKind::kFriction: return FrictionPower(term, t, y);
+    case TermKind::kSegmented: return term.power(t, y, grad);
   }
   return 0.0;
 }

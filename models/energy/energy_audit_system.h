@@ -12,17 +12,31 @@
 //   - the constraint multipliers (pins: λ v_k; spin drives: the torque λ about x_G, λ x_Lᵀ ω);
 //   - damping: nodal −c_lin m |v|² − c_ang ωᵀ I ω, the elements' stiffness-proportional
 //     damping (L(y, ẏ) − L(y, 0))·ẏ and the penalty pins' dampers −c v_k²;
+//   - with a [barrel] (issue 14), every load on it, each a work: "barrel gravity", "recoil
+//     system" (its spring, preload or table, buffer and roll key together: a work, not a
+//     potential, so a table needs no integral), "breech pressure"; each bearing
+//     ("bearing[i]": its spring and damper, on the barrel element now under it); each band on
+//     the barrel ("band 'front' on the barrel"), whose power is that of the force on the shot
+//     and of its reaction on the barrel together, Σ f_k·v_k + m_k·ω_k over the four nodes
+//     (SegmentedWrench::Power), i.e. the force times the velocity of the shot relative to the
+//     wall; with engraved rifling, likewise "rifling at band 'driving' on the barrel" (the
+//     grooves' torque on the shot and its reaction on the barrel: −(J/τ) s² ≤ 0); and "barrel
+//     damping" (the barrel's nodal and element damping, as the shot's);
 // and, outside the balance (it is part of its band's work), the friction power of each band
-// (its friction_power_W channel), so the friction dissipation is reported on its own.
+// (its friction_power_W channel; on a barrel, against the moving wall), so the friction
+// dissipation is reported on its own.
 //
 // The balance (EnergyBalance, models/energy/energy_balance.h) is then
 //   KE + SE − KE0 − SE0 − Σ W_k = residual,
-// with SE = ShotModel::PotentialEnergy (elements and penalty springs only: interfaces,
-// bands and constant forces are loads and enter through their work).
+// with KE over the shot's and the barrel's nodes and SE = ShotModel::PotentialEnergy (the
+// shot's and the barrel's elements and the penalty springs only: interfaces, bands, bearings,
+// the recoil system and constant forces are loads and enter through their work).
 //
 // The Jacobian rows of the work states are exact: cj on the diagonal and −∂P_k/∂y from the
 // load Jacobians (vᵀ ∂f/∂y + ωᵀ ∂m/∂y, plus f and m on the velocity columns), the element
-// Jacobians and the multipliers, except the friction rows, which have the diagonal only (the
+// Jacobians, the multipliers and, for the segmented terms (bearings, bands on the barrel), the
+// active segment's power by forward AD (its columns: the union over the segments, a pattern
+// known in advance), except the friction rows, which have the diagonal only (the
 // channel has no Jacobian; the row is linear in its own state and feeds nothing back, so
 // Newton's update of it is exact once y has converged).
 //
@@ -32,6 +46,7 @@
 // (the work rows have rate diagonal 1). Evaluation uses scratch buffers owned by the object:
 // one object must not be evaluated from two threads at once.
 
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -44,17 +59,25 @@ namespace shotdyn {
 
 class EnergyAuditSystem final : public DaeSystem {
  public:
-  enum class TermKind { kLoad, kConstraints, kDamping, kFriction };
+  enum class TermKind { kLoad, kConstraints, kDamping, kFriction, kSegmented };
+  /// The power of a segmented contribution at (t, y) (y the model's state) and, with `grad`
+  /// (length Model().Size()), its gradient added into it.
+  using PowerFunction = std::function<double(double t, std::span<const double> y, std::span<double> grad)>;
   struct Term {
     std::string name;       ///< e.g. "band 'front'", "constraints", "damping", "friction band 'front'"
     std::string column;     ///< CSV-safe name, e.g. "work_band_front_j"
     TermKind kind = TermKind::kLoad;
-    std::vector<int> loads;  ///< ShotModel::LoadAt indices (loads: a group, friction: one)
+    std::vector<const Load*> loads;  ///< the loads (loads: a group, friction: one)
     int channel = -1;       ///< the load's friction_power_W channel (friction)
+    bool barrel = false;    ///< damping: the barrel's (else the shot's)
+    PowerFunction power;    ///< segmented terms, and the friction of a band on the barrel
   };
 
   /// `model` must outlive the system.
   explicit EnergyAuditSystem(const ShotModel& model);
+  // The segmented terms' power functions refer to this object.
+  EnergyAuditSystem(const EnergyAuditSystem&) = delete;
+  EnergyAuditSystem& operator=(const EnergyAuditSystem&) = delete;
 
   [[nodiscard]] const ShotModel& Model() const { return model_; }
   /// The appended states, in order; state i of Terms() is component Model().Size() + i.
@@ -85,13 +108,14 @@ class EnergyAuditSystem final : public DaeSystem {
   struct DampedElement {
     const BeamElementData* data;
     int node_a, node_b;
+    bool barrel;
   };
   // Power of term i and, if grad is not empty, its gradient ∂P/∂y added into grad (length
   // Model().Size()).
   double TermPower(size_t i, double t, std::span<const double> y, std::span<double> grad) const;
-  double LoadPower(size_t load, double t, std::span<const double> y, std::span<double> grad) const;
+  double LoadPower(const Load& load, double t, std::span<const double> y, std::span<double> grad) const;
   double ConstraintPower(std::span<const double> y, std::span<double> grad) const;
-  double DampingPower(std::span<const double> y, std::span<double> grad) const;
+  double DampingPower(bool barrel, std::span<const double> y, std::span<double> grad) const;
   double FrictionPower(const Term& term, double t, std::span<const double> y) const;
 
   const ShotModel& model_;

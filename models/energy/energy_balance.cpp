@@ -29,7 +29,15 @@ EnergyBalance ComputeEnergyBalance(const EnergyAuditSystem& audit, double t, std
   const auto n = static_cast<size_t>(model.Size());
   EnergyBalance b;
   b.t_s = t;
-  b.kinetic_j = ComputeInvariants(model, y.first(n)).kinetic_energy_j;
+  for (int node = model.BarrelFirstNode(); node < model.Mesh().StateNodeCount(); ++node) {
+    const MeshNode& m = model.Node(node);
+    const Vec3<double> v = NodeVelocity(y, node);
+    const Vec3<double> w(y[static_cast<size_t>(kNodeStateSize * node + node_offset::kAngularVelocity)],
+                         y[static_cast<size_t>(kNodeStateSize * node + node_offset::kAngularVelocity + 1)],
+                         y[static_cast<size_t>(kNodeStateSize * node + node_offset::kAngularVelocity + 2)]);
+    b.barrel_kinetic_j += 0.5 * m.mass_kg * v.squaredNorm() + 0.5 * w.dot(m.inertia_L_kg_m2.cwiseProduct(w));
+  }
+  b.kinetic_j = ComputeInvariants(model, y.first(n)).kinetic_energy_j + b.barrel_kinetic_j;
   b.strain_j = model.PotentialEnergy(y.first(n));
   b.work_j.assign(y.begin() + static_cast<std::ptrdiff_t>(n), y.end());
   CloseBalance(audit, b, initial != nullptr ? *initial : b);
@@ -45,6 +53,7 @@ EnergyBalance InterpolateBalance(const EnergyAuditSystem& audit, const EnergyBal
   EnergyBalance r;
   r.t_s = mix(a.t_s, b.t_s);
   r.kinetic_j = mix(a.kinetic_j, b.kinetic_j);
+  r.barrel_kinetic_j = mix(a.barrel_kinetic_j, b.barrel_kinetic_j);
   r.strain_j = mix(a.strain_j, b.strain_j);
   for (size_t i = 0; i < a.work_j.size(); ++i) r.work_j.push_back(mix(a.work_j[i], b.work_j[i]));
   CloseBalance(audit, r, initial);
@@ -57,6 +66,7 @@ EnergyAuditLog::EnergyAuditLog(const EnergyAuditSystem& audit, const std::filesy
   columns_ = {"t", "kinetic_energy_j", "strain_energy_j"};
   for (const auto& term : audit.Terms()) columns_.push_back(term.column);
   for (const char* c : {"total_work_j", "abs_work_j", "residual_j", "residual_rel"}) columns_.push_back(c);
+  if (audit.Model().Barrel() != nullptr) columns_.push_back("barrel_kinetic_energy_j");
   if (!csv.empty()) csv_ = std::make_unique<CsvWriter>(csv, columns_);
   row_.resize(columns_.size());
 }
@@ -69,6 +79,7 @@ void EnergyAuditLog::Observe(double t, std::span<const double> y) {
   for (double v : {b.t_s, b.kinetic_j, b.strain_j}) row_[c++] = v;
   for (double w : b.work_j) row_[c++] = w;
   for (double v : {b.total_work_j, b.work_scale_j, b.residual_j, b.residual_rel}) row_[c++] = v;
+  if (c < row_.size()) row_[c++] = b.barrel_kinetic_j;
   csv_->WriteRow(row_);
 }
 

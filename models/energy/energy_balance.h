@@ -3,7 +3,7 @@
 //
 //   residual = KE + SE − KE0 − SE0 − Σ_k W_k,
 //
-// KE = Σ ½ m |v|² + ½ ωᵀ I ω, SE = ShotModel::PotentialEnergy (elements and penalty
+// KE = Σ ½ m |v|² + ½ ωᵀ I ω over the shot's nodes and the barrel's (if any), SE = ShotModel::PotentialEnergy (elements and penalty
 // springs), W_k the integrated works of the loads, constraints and damping
 // (models/energy/energy_audit_system.h). The residual is reported relative to the energy
 // that went through the books, Σ_k |W_k| (or KE0 + SE0 when that is larger, so a free
@@ -28,7 +28,8 @@ namespace shotdyn {
 
 struct EnergyBalance {
   double t_s = 0.0;
-  double kinetic_j = 0.0;
+  double kinetic_j = 0.0;        ///< the shot's and the barrel's
+  double barrel_kinetic_j = 0.0; ///< the barrel's share of kinetic_j
   double strain_j = 0.0;
   std::vector<double> work_j;   ///< per term of EnergyAuditSystem::Terms()
   double total_work_j = 0.0;    ///< Σ W_k over the balance's terms (friction shares excluded)

@@ -66,7 +66,8 @@ void AddBands(const CaseSpec& spec, const ShotMesh& model, CaseLoads& out) {
     out.bands.push_back(band.get());
     out.loads.push_back(std::move(band));
   }
-  if (spec.rifling.type == RiflingSpec::Type::kEngraved) {
+  // With a [barrel] the grooves are the barrel's (BuildShotModel: RiflingBarrelCoupling).
+  if (spec.rifling.type == RiflingSpec::Type::kEngraved && !spec.barrel.present) {
     const BandSpec* band = nullptr;
     for (const BandSpec& b : spec.bands)
       if (b.name == spec.rifling.band) band = &b;

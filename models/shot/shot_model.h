@@ -107,6 +107,13 @@ class ShotModel final : public DaeSystem {
   /// The sabot–penetrator interface links among the loads (models/loads/part_interface.h),
   /// interface by interface, inner node by inner node.
   [[nodiscard]] std::span<const PartInterfaceLink* const> InterfaceLinks() const { return views_.interface_links; }
+  /// With a [barrel]: the bands on it, every load on it (weight, recoil system, breech
+  /// pressure; the recoil system is among the loads above too) and its bearings.
+  [[nodiscard]] std::span<const BandBarrelContact* const> BarrelBands() const { return views_.barrel_bands; }
+  [[nodiscard]] std::span<const Load* const> BarrelLoads() const { return views_.barrel_loads; }
+  [[nodiscard]] std::span<const SlidingBearing* const> Bearings() const { return views_.bearings; }
+  /// With a [barrel] and engraved rifling: the grooves' coupling, on the shot and the barrel.
+  [[nodiscard]] std::span<const RiflingBarrelCoupling* const> BarrelRifling() const { return views_.barrel_rifling; }
   /// Gathers the states of a load's nodes from y (into x, one per load node).
   void GatherLoadState(const Load& load, std::span<const double> y, std::span<NodeKinematics<double>> x) const;
 

@@ -9,7 +9,9 @@
 #include "models/barrel/barrel_contributions.h"
 #include "models/barrel/barrel_loads.h"
 #include "models/barrel/barrel_model.h"
+#include "models/barrel/sliding_bearing.h"
 #include "models/coupling/band_barrel_contact.h"
+#include "models/coupling/rifling_barrel_coupling.h"
 #include "models/loads/build_loads.h"
 #include "models/shot/beam_contribution.h"
 #include "models/shot/load_contribution.h"
@@ -137,9 +139,13 @@ std::vector<const Load*> AddBarrel(const CaseSpec& spec, ShotModelContents& c) {
   o.gyro_factor = spec.run.test_only_gyroscopic_factor;
   const size_t first = c.contributions.size();
   AddBarrelContributions(spec.barrel, *barrel, spec.gravity, o, c.contributions);
-  for (size_t i = first; i < c.contributions.size(); ++i)
-    if (const auto* lc = dynamic_cast<const LoadContribution*>(c.contributions[i].get()))
+  for (size_t i = first; i < c.contributions.size(); ++i) {
+    if (const auto* lc = dynamic_cast<const LoadContribution*>(c.contributions[i].get())) {
+      c.views.barrel_loads.push_back(&lc->GetLoad());
       if (lc->GetLoad().ChannelCount() > 0) reported.push_back(&lc->GetLoad());
+    }
+    if (const auto* bearing = dynamic_cast<const SlidingBearing*>(c.contributions[i].get())) c.views.bearings.push_back(bearing);
+  }
   return reported;
 }
 
@@ -152,8 +158,10 @@ void AddBreechPressure(const CaseSpec& spec, ShotModelContents& c) {
     if (p.name == spec.pressure.part) part = &p;
   PressureSpec p = spec.pressure;
   p.area_m2 = std::numbers::pi * spec.bore.radius_m * spec.bore.radius_m;
-  c.contributions.push_back(std::make_unique<LoadContribution>(std::make_unique<BreechPressure>(
-      c.mesh.BarrelFirstNode(), at.node, at.offset_L, p, part->base_x_m, spec.bore.muzzle_x_m)));
+  auto breech = std::make_unique<BreechPressure>(c.mesh.BarrelFirstNode(), at.node, at.offset_L, p, part->base_x_m,
+                                                 spec.bore.muzzle_x_m);
+  c.views.barrel_loads.push_back(breech.get());
+  c.contributions.push_back(std::make_unique<LoadContribution>(std::move(breech)));
 }
 
 /// With a [barrel], every band bears on it (BandBarrelContact: the band's law against the
@@ -173,6 +181,22 @@ void AddBarrelBands(const CaseSpec& spec, ShotModelContents& c) {
     auto band = std::make_unique<BandBarrelContact>(std::move(p), path, spec.bore.radius_m, twist, range);
     c.views.barrel_bands.push_back(band.get());
     c.contributions.push_back(std::move(band));
+  }
+  // Engraved rifling: the grooves are cut in the barrel, so the coupling acts on both.
+  if (spec.rifling.type == RiflingSpec::Type::kEngraved) {
+    const BandSpec* band = nullptr;
+    for (const BandSpec& b : spec.bands)
+      if (b.name == spec.rifling.band) band = &b;
+    if (band == nullptr) throw std::invalid_argument("key 'bore.rifling.band': no band named '" + spec.rifling.band + "'");
+    const MaterialPoint mp = c.mesh.PointAt(band->part, band->station_m, band->offset_y_m, band->offset_z_m);
+    const double x0 = MaterialPointKinematics<double>(mp, c.mesh.ReferenceKinematics(mp.nodes[0]),
+                                                      c.mesh.ReferenceKinematics(mp.nodes[1])).r_G(0);
+    const std::array<int, 2> range = path.ElementsMeeting(x0 - 0.1, spec.bore.muzzle_x_m + spec.barrel.recoil.max_stroke_m);
+    auto rifling = std::make_unique<RiflingBarrelCoupling>(band->name, mp, twist,
+                                                           c.mesh.PolarInertia_kg_m2() / spec.rifling.coupling_time_s,
+                                                           band->width_m, path, range);
+    c.views.barrel_rifling.push_back(rifling.get());
+    c.contributions.push_back(std::move(rifling));
   }
 }
 

@@ -29,6 +29,8 @@ class BandBarrelContact;
 class ConstantNodalForce;
 class PartInterfaceLink;
 class Pin;
+class RiflingBarrelCoupling;
+class SlidingBearing;
 class SpinDrive;
 
 /// Typed views into the contributions, for the model's queries (loads by index, the bands'
@@ -42,6 +44,12 @@ struct ContributionViews {
   std::vector<const SpinDrive*> drives;
   std::vector<const Pin*> pins;
   std::vector<const BandBarrelContact*> barrel_bands;  ///< with a [barrel]: the bands on it
+  /// With a [barrel]: every load on it (its weight, the recoil system, the breech pressure),
+  /// whether or not it is among `loads` (those with output channels are), and its bearings.
+  std::vector<const Load*> barrel_loads;
+  std::vector<const SlidingBearing*> bearings;
+  /// With a [barrel] and engraved rifling: the rifling against the barrel.
+  std::vector<const RiflingBarrelCoupling*> barrel_rifling;
 };
 
 struct ShotModelContents {

@@ -6,6 +6,7 @@
 
 #include "models/energy/energy_audit_system.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -88,8 +89,9 @@ Eigen::MatrixXd DenseJacobian(const DaeSystem& system, const std::vector<double>
 }
 
 /// The work rows' ∂F/∂y against central differences at a perturbed state (every velocity
-/// moving down the bore at `v_x`, random small offsets everywhere, multipliers non-zero).
-void CheckWorkRows(const CaseSpec& spec, double v_x) {
+/// moving down the bore at `v_x`, a barrel's recoiling at `barrel_v_x`, random small offsets
+/// everywhere, multipliers non-zero).
+void CheckWorkRows(const CaseSpec& spec, double v_x, double barrel_v_x = 0.0) {
   const ShotModel model(spec);
   const EnergyAuditSystem audit(model);
   ASSERT_GT(audit.Terms().size(), 0u);
@@ -98,15 +100,16 @@ void CheckWorkRows(const CaseSpec& spec, double v_x) {
   audit.InitialState(0.0, y, yp);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int node = 0; node < model.NodeCount(); ++node)
+  for (int node = 0; node < model.Mesh().StateNodeCount(); ++node)
     for (int c = 0; c < kNodeStateSize; ++c) {
+      const double vx = node < model.NodeCount() ? v_x : barrel_v_x;
       double& v = y[static_cast<size_t>(kNodeStateSize * node + c)];
       if (c < 3) v += 2e-5 * u(rng);                          // positions [m]: bands in and out of contact
-      else if (c < 6) v += (c == 3 ? v_x : 0.0) + 0.5 * u(rng);  // velocities [m/s]
+      else if (c < 6) v += (c == 3 ? vx : 0.0) + 0.5 * u(rng);  // velocities [m/s]
       else if (c < 10) v += 1e-4 * u(rng);                    // quaternion
       else v += 20.0 * u(rng);                                // angular velocities [rad/s]
     }
-  for (size_t i = static_cast<size_t>(kNodeStateSize * model.NodeCount()); i < n; ++i) y[i] = 100.0 * u(rng);
+  for (size_t i = static_cast<size_t>(kNodeStateSize * model.Mesh().StateNodeCount()); i < n; ++i) y[i] = 100.0 * u(rng);
   const Eigen::MatrixXd jac = DenseJacobian(audit, y, yp);
   std::vector<Eigen::Index> rows;
   for (size_t i = 0; i < audit.Terms().size(); ++i)
@@ -258,9 +261,12 @@ void ExpectClosesAndConverges(const CaseSpec& spec, const char* what) {
         << run.summary.message;
     ASSERT_TRUE(run.results.has_exit) << what;
     const EnergyBalance& b = run.results.at_exit;
-    std::printf("%s rtol %.0e: KE %.6g J, SE %.6g J, Σ W %.6g J, Σ|W| %.6g J, residual at exit %.3g J (%.3g), max %.3g, %ld steps\n",
+    double largest = std::max(std::abs(b.kinetic_j - run.results.initial.kinetic_j), std::abs(b.strain_j - run.results.initial.strain_j));
+    for (double w : b.work_j) largest = std::max(largest, std::abs(w));
+    std::printf("%s rtol %.0e: KE %.6g J, SE %.6g J, Σ W %.6g J, Σ|W| %.6g J, residual at exit %.3g J (%.3g), max %.3g, "
+                "max over the largest term %.3g, %ld steps\n",
                 what, r, b.kinetic_j, b.strain_j, b.total_work_j, b.work_scale_j, b.residual_j, b.residual_rel,
-                run.results.max_residual_rel, run.summary.steps);
+                run.results.max_residual_rel, run.results.max_residual_j / largest, run.summary.steps);
     for (size_t i = 0; i < b.work_j.size(); ++i) std::printf("    %-34s %.6g J\n", run.results.term_names[i].c_str(), b.work_j[i]);
     residuals.push_back(run.results.max_residual_rel);
     at_exit.push_back(b.residual_rel);
@@ -276,6 +282,57 @@ TEST(EnergyAudit, BalanceClosesOnTheDefaultRound) { ExpectClosesAndConverges(Coa
 TEST(EnergyAudit, BalanceClosesOnTheRifledRound) {
   // 24 elements instead of the converged 96, for a test of seconds.
   ExpectClosesAndConverges(ReadCase("cases/rifled_30mm.toml", {{"part.projectile.elements", "24"}}), "rifled_30mm (24 elements)");
+}
+
+/// The tank gun (cases/tank_gun_120mm.toml) on coarse meshes: 20 + 6 shot elements (80 + 24
+/// in the case) and 20 barrel elements (60), so a firing to shot exit takes seconds.
+CaseSpec CoarseTankGun() {
+  return ReadCase("cases/tank_gun_120mm.toml",
+                  {{"part.penetrator.elements", "20"}, {"part.sabot.elements", "6"}, {"barrel.elements", "20"}});
+}
+
+TEST(EnergyAudit, WorkRowsJacobianIsExactWithTheBarrel) {
+  // Every barrel term: its weight, the recoil system, the breech pressure, the bearings, the
+  // bands on the barrel (both sides), and the barrel's nodal and element damping (set here;
+  // the case has none). The shot moves down the bore at 300 m/s, the barrel recoils at 5 m/s.
+  CaseSpec c = CoarseTankGun();
+  c.barrel.damping.nodal_linear_per_s = 3.0;
+  c.barrel.damping.nodal_angular_per_s = 2.0;
+  c.barrel.damping.stiffness_proportional_s = 1e-6;
+  const ShotModel model(c);
+  const EnergyAuditSystem audit(model);
+  std::vector<std::string> names;
+  for (const auto& t : audit.Terms()) names.push_back(t.name);
+  for (const char* expected : {"recoil system", "barrel gravity", "breech pressure", "bearing[0]", "bearing[1]",
+                               "band 'driving' on the barrel", "band 'front' on the barrel", "barrel damping",
+                               "friction band 'front' on the barrel"})
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  CheckWorkRows(c, 300.0, -5.0);
+}
+
+TEST(EnergyAudit, BalanceClosesOnTheTankGun) {
+  // Shot and barrel: KE and SE of both, every work of the barrel's loads (issue 14).
+  ExpectClosesAndConverges(CoarseTankGun(), "tank_gun_120mm (20+6, barrel 20 elements)");
+}
+
+CaseSpec RifledRoundInABarrel() {
+  return ReadCaseFile(std::string(SHOTDYN_TEST_DATA_DIR) + "/cases/good/rifled_30mm_barrel.toml", SolverNames());
+}
+
+TEST(EnergyAudit, WorkRowsJacobianIsExactWithRiflingOnTheBarrel) {
+  const ShotModel model(RifledRoundInABarrel());
+  const EnergyAuditSystem audit(model);
+  std::vector<std::string> names;
+  for (const auto& t : audit.Terms()) names.push_back(t.name);
+  EXPECT_NE(std::find(names.begin(), names.end(), "rifling at band 'driving' on the barrel"), names.end());
+  EXPECT_EQ(std::find(names.begin(), names.end(), "rifling at band 'driving'"), names.end());  // not on the shot alone
+  CheckWorkRows(RifledRoundInABarrel(), 300.0, -3.0);
+}
+
+TEST(EnergyAudit, BalanceClosesOnTheRifledRoundInABarrel) {
+  // The grooves' torque on the shot and its reaction on the barrel: their power is
+  // −(J/τ) s² ≤ 0, a dissipation that must close the balance with the barrel's roll.
+  ExpectClosesAndConverges(RifledRoundInABarrel(), "rifled_30mm in a barrel (24 elements, barrel 24)");
 }
 
 TEST(EnergyAudit, LoadsPerNodeAreOneTerm) {

@@ -194,10 +194,4 @@ void CheckBarrelAgainstBands(const Table& root, const BarrelSpec& barrel, const 
   }
 }
 
-void RejectBarrelEnergyAudit(const Table& root, const CaseSpec& spec) {
-  if (!spec.barrel.present || !spec.output.energy_audit) return;
-  const auto output = root.OptionalTable("output", {"interval", "nodes", "snapshot_times", "paraview", "energy_audit"});
-  if (output) output->Fail("energy_audit", "not yet available with a [barrel]: the audit's kinetic energy and works cover the shot only");
-}
-
 }  // namespace shotdyn::case_reading

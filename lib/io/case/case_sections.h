@@ -50,9 +50,6 @@ inline const std::vector<std::string_view> kNodeRefKeys = {"part", "node", "x"};
 void CheckBarrelAgainstBands(const Table& root, const BarrelSpec& barrel, const BoreSpec& bore,
                              const std::vector<BandSpec>& bands);
 
-/// The energy audit does not cover the barrel yet: output.energy_audit with a [barrel] fails.
-void RejectBarrelEnergyAudit(const Table& root, const CaseSpec& spec);
-
 // bands.cpp: [[band]]
 [[nodiscard]] std::vector<BandSpec> ReadBands(const Table& root, const std::vector<PartSpec>& parts,
                                               const BoreSpec& bore);
