@@ -28,7 +28,7 @@ def main(d):
     for k in c:
         if k.startswith("work_") and not k.startswith("work_friction"):
             w = c[k]
-            if max(abs(v) for v in w) > 1e-3 * max(abs(v) for v in c["kinetic_energy_j"]):
+            if max(abs(v) for v in w) > 1e-4 * max(abs(v) for v in c["kinetic_energy_j"]):
                 ax.plot(t, w, lw=0.9, label=k[5:-2])
     ax.set_yscale("symlog", linthresh=1e2)
     ax.set_ylabel("energy [J]")
