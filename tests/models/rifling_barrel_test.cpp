@@ -6,7 +6,10 @@
 //     shot's: no net force, and its moment about x_G through the band centre is −T;
 //   - against the rigid-bore coupling (models/loads/rifling_coupling.h, other code): with the
 //     barrel at rest in its reference place the shot's wrench is RiflingCoupling's;
-//   - the exact Jacobian, as one contribution, against central differences.
+//   - the exact Jacobian, as one contribution, against central differences;
+//   - in a run (a short rod pushed along a free "barrel" rod with only the rifling between
+//     them): the barrel's axial angular momentum is minus the shot's at every output (the
+//     coupling is internal, a push along x has no moment about x), and the energy audit closes.
 
 #include "models/coupling/rifling_barrel_coupling.h"
 
@@ -16,10 +19,13 @@
 #include <gtest/gtest.h>
 
 #include "lib/io/case_reader.h"
+#include "lib/solve/simulate.h"
+#include "models/energy/energy_balance.h"
 #include "models/loads/material_point.h"
 #include "models/loads/rifling_coupling.h"
 #include "models/shot/shot_model.h"
 #include "solvers/solver_factory.h"
+#include "support/case_builders.h"
 #include "support/contribution_check.h"
 
 namespace shotdyn {
@@ -149,6 +155,81 @@ TEST(RiflingBarrel, JacobianIsExact) {
   ASSERT_TRUE(alone);
   (void)r;
   EXPECT_TRUE(testing::ContributionJacobianMatches(std::move(alone), model.Size(), model.Mesh().StateNodeCount(), 0.0, y, yp));
+}
+
+/// Σ (p × m v)_x + (R_GL I ω)_x over nodes [first, last] [kg m²/s].
+double AxialAngularMomentum(const ShotModel& model, std::span<const double> y, int first, int last) {
+  double h = 0.0;
+  for (int n = first; n <= last; ++n) {
+    const NodeKinematics<double> x = GatherNode(y, n);
+    const MeshNode& node = model.Node(n);
+    h += x.p_GN_G.cross(node.mass_kg * x.v_GN_G)(0) +
+         (QuatToMatrix<double>(x.q_GL) * node.inertia_L_kg_m2.cwiseProduct(x.w_GN_L))(0);
+  }
+  return h;
+}
+
+TEST(RiflingBarrel, RunSpinsTheBarrelOppositeToTheShotAndTheAuditCloses) {
+  CaseSpec spec = testing::RodCase(4, 0.2, 0.02);
+  spec.parts[0].name = "shot";
+  spec.parts[0].base_x_m = 0.1;
+  PartSpec barrel = testing::RodCase(10, 1.0, 0.08).parts[0];
+  barrel.name = "barrel";
+  spec.parts.push_back(barrel);
+  spec.run.t_end_s = 4e-3;
+  spec.solver.rtol = 1e-8;
+  NodalForceSpec push;
+  push.at.part = "shot";
+  push.at.node = 0;
+  push.fx_n = 1e4;
+  spec.forces.push_back(push);
+  ShotModelContents c = BuildShotModel(spec);
+  std::vector<std::array<int, 2>> elements;
+  std::vector<std::array<double, 2>> ref;
+  for (int e = 0; e < 10; ++e) {
+    const int a = c.mesh.GlobalNode(1, e);
+    elements.push_back({a, a + 1});
+    ref.push_back({c.mesh.Node(a).p0_GN_G(0), c.mesh.Node(a + 1).p0_GN_G(0)});
+  }
+  TwistLaw twist;
+  twist.k_origin_rad_m = twist.k_muzzle_rad_m = 2.0 * M_PI / (20.0 * 0.02);  // 20 calibres per turn
+  double j = 0.0;
+  for (const MeshNode& n : c.mesh.Parts()[0].nodes) j += n.inertia_L_kg_m2(0);
+  // τ = 1e-5 s: ω lags the grooves by τ ω̇ ≈ 0.3 rad/s at ω̇ = k a ≈ 3e4 rad/s².
+  auto coupling = std::make_unique<RiflingBarrelCoupling>("band", c.mesh.PointAt("shot", 0.1), twist, j / 1e-5, 0.01,
+                                                          BeamPath(elements, ref));
+  c.views.barrel_rifling.push_back(coupling.get());
+  c.contributions.push_back(std::move(coupling));
+  const ShotModel model(std::move(c));
+  const EnergyAuditSystem audit(model);
+  EnergyAuditLog log(audit, "");
+  std::vector<double> times;
+  for (int k = 1; k <= 40; ++k) times.push_back(1e-4 * k);
+  auto solver = CreateSolver("ida-klu", spec.solver);
+  const int shot_last = model.GlobalNode(0, 4), barrel_first = model.GlobalNode(1, 0), barrel_last = model.GlobalNode(1, 10);
+  double worst = 0.0, h_shot = 0.0, h_barrel = 0.0;
+  const SolverSummary summary = Simulate(audit, *solver, times, [&](double t, std::span<const double> y, std::span<const double>) {
+    log.Observe(t, y);
+    h_shot = AxialAngularMomentum(model, y, 0, shot_last);
+    h_barrel = AxialAngularMomentum(model, y, barrel_first, barrel_last);
+    worst = std::max(worst, std::abs(h_shot + h_barrel));
+    return true;
+  });
+  ASSERT_EQ(summary.reason, TerminationReason::kSuccess) << summary.message;
+  const EnergyAuditResults r = log.Finish(std::nullopt);
+  std::printf("after 4 ms: H_x shot %.9g, barrel %.9g kg m²/s, worst |sum| %.3g; audit residual %.3g of Σ|W|\n", h_shot,
+              h_barrel, worst, r.max_residual_rel);
+  // The shot spins up with the grooves: H ≈ J k v, v ≈ 2e4 m/s² × 4 ms = 80 m/s, J k v ≈ 3e-2.
+  EXPECT_GT(h_shot, 1e-2);
+  // Third law integrated: H_x of shot + barrel stays zero. Nothing pushes sideways, so both
+  // stay on the axis (p × m v has no x part) and H_x = Σ (R I ω)_x, the sum of the ω_x rows'
+  // states, in which the coupling's internal torques cancel identically: BDF carries it to
+  // round-off (measured 5e-17 kg m²/s, 2e-15 of H_shot); 1e-10 would catch a reaction
+  // missing 1e-10 of the grooves' torque.
+  EXPECT_LT(worst, 1e-10 * h_shot);
+  // The audit: the rifling's work −(J/τ) s² on both sides closes the balance to the
+  // integration error, 1e-6 at rtol 1e-8 (the fired rounds' 1e-4 at rtol 1e-6 and 1e-7, scaled).
+  EXPECT_LT(r.max_residual_rel, 1e-6);
 }
 
 }  // namespace
