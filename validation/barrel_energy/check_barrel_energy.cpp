@@ -111,7 +111,9 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < b.work_j.size(); ++i) std::printf("    %-40s %.6g J\n", run.names[i].c_str(), b.work_j[i]);
     std::printf("  residual at exit %.3g J = %.3g of the largest term (%.6g J); worst in bore %.3g\n", b.residual_j,
                 run.exit_rel, run.largest_j, run.worst_rel);
-    report.CheckTrue("rtol " + std::to_string(r) + ": the shot reaches the muzzle", run.ok, "");
+    char what[64];
+    std::snprintf(what, sizeof what, "rtol %.0e: the shot reaches the muzzle", r);
+    report.CheckTrue(what, run.ok, "");
   }
   // The audit's bound (docs/theory.md §7.1: 1e-4 of the energy through the books) at the
   // case's tolerance; the largest term is smaller than Σ|W|, so this is the stricter form.
