@@ -378,6 +378,32 @@ TEST(EnergyAudit, CaseRunWritesEnergyCsvAndTheSummary) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(EnergyAudit, CaseRunWithABarrelWritesItsTerms) {
+  // The reader takes output.energy_audit with a [barrel] (it refused it before issue 14's
+  // audit), and the run's energy.csv has the barrel's terms and kinetic energy.
+  const CaseSpec c = ReadCase("cases/tank_gun_120mm.toml",
+                              {{"part.penetrator.elements", "10"}, {"part.sabot.elements", "4"}, {"barrel.elements", "12"},
+                               {"run.t_end", "2e-4"}, {"output.snapshot_times", "[1e-4]"}, {"output.energy_audit", "true"}});
+  ASSERT_TRUE(c.output.energy_audit);
+  const ShotModel model(c);
+  auto solver = CreateSolver(c.run.solver, c.solver);
+  const auto dir = std::filesystem::temp_directory_path() / "shotdyn_energy_audit_barrel_case_run";
+  std::filesystem::remove_all(dir);
+  CaseRunOptions options;
+  options.output_dir = dir;
+  const CaseRun run = RunCase(c, model, *solver, options);
+  ASSERT_TRUE(run.summary.Succeeded()) << run.summary.message;
+  std::ifstream csv(dir / "energy.csv");
+  std::string header;
+  std::getline(csv, header);
+  for (const char* column : {"work_breech_pressure_j", "work_bearing_0_j", "work_band_driving_on_the_barrel_j",
+                             "work_friction_band_driving_on_the_barrel_j", "barrel_kinetic_energy_j"})
+    EXPECT_NE(header.find(column), std::string::npos) << column << " not in " << header;
+  // 0.2 ms of firing at rtol 1e-6: the balance to the integration error (1e-4, the issue's bound).
+  EXPECT_LT(run.results.energy_audit.max_residual_rel, 1e-4);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(EnergyAudit, CaseKeyIsABoolean) {
   const std::string base = "[run]\nt_end = 1e-3\n[[part]]\nname = \"rod\"\nelements = 2\n[part.material]\nE = 2e11\nnu = 0.3\nrho = 7850\n[[part.section]]\nlength = 1.0\nouter_diameter = 0.01\n[output]\n";
   EXPECT_TRUE(ReadCaseString(base + "energy_audit = true\n", "t.toml", SolverNames()).output.energy_audit);
