@@ -11,6 +11,7 @@
 #include "models/barrel/barrel_model.h"
 #include "models/barrel/sliding_bearing.h"
 #include "models/coupling/band_barrel_contact.h"
+#include "models/coupling/rifling_barrel_coupling.h"
 #include "models/loads/build_loads.h"
 #include "models/shot/beam_contribution.h"
 #include "models/shot/load_contribution.h"
@@ -139,10 +140,11 @@ std::vector<const Load*> AddBarrel(const CaseSpec& spec, ShotModelContents& c) {
   const size_t first = c.contributions.size();
   AddBarrelContributions(spec.barrel, *barrel, spec.gravity, o, c.contributions);
   for (size_t i = first; i < c.contributions.size(); ++i) {
-    if (const auto* lc = dynamic_cast<const LoadContribution*>(c.contributions[i].get()))
+    if (const auto* lc = dynamic_cast<const LoadContribution*>(c.contributions[i].get())) {
+      c.views.barrel_loads.push_back(&lc->GetLoad());
       if (lc->GetLoad().ChannelCount() > 0) reported.push_back(&lc->GetLoad());
-    if (const auto* bearing = dynamic_cast<const SlidingBearing*>(c.contributions[i].get()))
-      c.views.bearings.push_back(bearing);
+    }
+    if (const auto* bearing = dynamic_cast<const SlidingBearing*>(c.contributions[i].get())) c.views.bearings.push_back(bearing);
   }
   return reported;
 }
@@ -159,6 +161,7 @@ void AddBreechPressure(const CaseSpec& spec, ShotModelContents& c) {
   auto breech = std::make_unique<BreechPressure>(c.mesh.BarrelFirstNode(), at.node, at.offset_L, p, part->base_x_m,
                                                  spec.bore.muzzle_x_m);
   c.views.breech_pressure = breech.get();
+  c.views.barrel_loads.push_back(breech.get());
   c.contributions.push_back(std::make_unique<LoadContribution>(std::move(breech)));
 }
 
@@ -179,6 +182,22 @@ void AddBarrelBands(const CaseSpec& spec, ShotModelContents& c) {
     auto band = std::make_unique<BandBarrelContact>(std::move(p), path, spec.bore.radius_m, twist, range);
     c.views.barrel_bands.push_back(band.get());
     c.contributions.push_back(std::move(band));
+  }
+  // Engraved rifling: the grooves are cut in the barrel, so the coupling acts on both.
+  if (spec.rifling.type == RiflingSpec::Type::kEngraved) {
+    const BandSpec* band = nullptr;
+    for (const BandSpec& b : spec.bands)
+      if (b.name == spec.rifling.band) band = &b;
+    if (band == nullptr) throw std::invalid_argument("key 'bore.rifling.band': no band named '" + spec.rifling.band + "'");
+    const MaterialPoint mp = c.mesh.PointAt(band->part, band->station_m, band->offset_y_m, band->offset_z_m);
+    const double x0 = MaterialPointKinematics<double>(mp, c.mesh.ReferenceKinematics(mp.nodes[0]),
+                                                      c.mesh.ReferenceKinematics(mp.nodes[1])).r_G(0);
+    const std::array<int, 2> range = path.ElementsMeeting(x0 - 0.1, spec.bore.muzzle_x_m + spec.barrel.recoil.max_stroke_m);
+    auto rifling = std::make_unique<RiflingBarrelCoupling>(band->name, mp, twist,
+                                                           c.mesh.PolarInertia_kg_m2() / spec.rifling.coupling_time_s,
+                                                           band->width_m, path, range);
+    c.views.barrel_rifling.push_back(rifling.get());
+    c.contributions.push_back(std::move(rifling));
   }
 }
 

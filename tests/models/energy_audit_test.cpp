@@ -6,6 +6,7 @@
 
 #include "models/energy/energy_audit_system.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -88,8 +89,9 @@ Eigen::MatrixXd DenseJacobian(const DaeSystem& system, const std::vector<double>
 }
 
 /// The work rows' ∂F/∂y against central differences at a perturbed state (every velocity
-/// moving down the bore at `v_x`, random small offsets everywhere, multipliers non-zero).
-void CheckWorkRows(const CaseSpec& spec, double v_x) {
+/// moving down the bore at `v_x`, a barrel's recoiling at `barrel_v_x`, random small offsets
+/// everywhere, multipliers non-zero).
+void CheckWorkRows(const CaseSpec& spec, double v_x, double barrel_v_x = 0.0) {
   const ShotModel model(spec);
   const EnergyAuditSystem audit(model);
   ASSERT_GT(audit.Terms().size(), 0u);
@@ -98,15 +100,16 @@ void CheckWorkRows(const CaseSpec& spec, double v_x) {
   audit.InitialState(0.0, y, yp);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int node = 0; node < model.NodeCount(); ++node)
+  for (int node = 0; node < model.Mesh().StateNodeCount(); ++node)
     for (int c = 0; c < kNodeStateSize; ++c) {
+      const double vx = node < model.NodeCount() ? v_x : barrel_v_x;
       double& v = y[static_cast<size_t>(kNodeStateSize * node + c)];
       if (c < 3) v += 2e-5 * u(rng);                          // positions [m]: bands in and out of contact
-      else if (c < 6) v += (c == 3 ? v_x : 0.0) + 0.5 * u(rng);  // velocities [m/s]
+      else if (c < 6) v += (c == 3 ? vx : 0.0) + 0.5 * u(rng);  // velocities [m/s]
       else if (c < 10) v += 1e-4 * u(rng);                    // quaternion
       else v += 20.0 * u(rng);                                // angular velocities [rad/s]
     }
-  for (size_t i = static_cast<size_t>(kNodeStateSize * model.NodeCount()); i < n; ++i) y[i] = 100.0 * u(rng);
+  for (size_t i = static_cast<size_t>(kNodeStateSize * model.Mesh().StateNodeCount()); i < n; ++i) y[i] = 100.0 * u(rng);
   const Eigen::MatrixXd jac = DenseJacobian(audit, y, yp);
   std::vector<Eigen::Index> rows;
   for (size_t i = 0; i < audit.Terms().size(); ++i)
@@ -258,9 +261,12 @@ void ExpectClosesAndConverges(const CaseSpec& spec, const char* what) {
         << run.summary.message;
     ASSERT_TRUE(run.results.has_exit) << what;
     const EnergyBalance& b = run.results.at_exit;
-    std::printf("%s rtol %.0e: KE %.6g J, SE %.6g J, Σ W %.6g J, Σ|W| %.6g J, residual at exit %.3g J (%.3g), max %.3g, %ld steps\n",
+    double largest = std::max(std::abs(b.kinetic_j - run.results.initial.kinetic_j), std::abs(b.strain_j - run.results.initial.strain_j));
+    for (double w : b.work_j) largest = std::max(largest, std::abs(w));
+    std::printf("%s rtol %.0e: KE %.6g J, SE %.6g J, Σ W %.6g J, Σ|W| %.6g J, residual at exit %.3g J (%.3g), max %.3g, "
+                "max over the largest term %.3g, %ld steps\n",
                 what, r, b.kinetic_j, b.strain_j, b.total_work_j, b.work_scale_j, b.residual_j, b.residual_rel,
-                run.results.max_residual_rel, run.summary.steps);
+                run.results.max_residual_rel, run.results.max_residual_j / largest, run.summary.steps);
     for (size_t i = 0; i < b.work_j.size(); ++i) std::printf("    %-34s %.6g J\n", run.results.term_names[i].c_str(), b.work_j[i]);
     residuals.push_back(run.results.max_residual_rel);
     at_exit.push_back(b.residual_rel);
@@ -276,6 +282,57 @@ TEST(EnergyAudit, BalanceClosesOnTheDefaultRound) { ExpectClosesAndConverges(Coa
 TEST(EnergyAudit, BalanceClosesOnTheRifledRound) {
   // 24 elements instead of the converged 96, for a test of seconds.
   ExpectClosesAndConverges(ReadCase("cases/rifled_30mm.toml", {{"part.projectile.elements", "24"}}), "rifled_30mm (24 elements)");
+}
+
+/// The tank gun (cases/tank_gun_120mm.toml) on coarse meshes: 20 + 6 shot elements (80 + 24
+/// in the case) and 20 barrel elements (60), so a firing to shot exit takes seconds.
+CaseSpec CoarseTankGun() {
+  return ReadCase("cases/tank_gun_120mm.toml",
+                  {{"part.penetrator.elements", "20"}, {"part.sabot.elements", "6"}, {"barrel.elements", "20"}});
+}
+
+TEST(EnergyAudit, WorkRowsJacobianIsExactWithTheBarrel) {
+  // Every barrel term: its weight, the recoil system, the breech pressure, the bearings, the
+  // bands on the barrel (both sides), and the barrel's nodal and element damping (set here;
+  // the case has none). The shot moves down the bore at 300 m/s, the barrel recoils at 5 m/s.
+  CaseSpec c = CoarseTankGun();
+  c.barrel.damping.nodal_linear_per_s = 3.0;
+  c.barrel.damping.nodal_angular_per_s = 2.0;
+  c.barrel.damping.stiffness_proportional_s = 1e-6;
+  const ShotModel model(c);
+  const EnergyAuditSystem audit(model);
+  std::vector<std::string> names;
+  for (const auto& t : audit.Terms()) names.push_back(t.name);
+  for (const char* expected : {"recoil system", "barrel gravity", "breech pressure", "bearing[0]", "bearing[1]",
+                               "band 'driving' on the barrel", "band 'front' on the barrel", "barrel damping",
+                               "friction band 'front' on the barrel"})
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  CheckWorkRows(c, 300.0, -5.0);
+}
+
+TEST(EnergyAudit, BalanceClosesOnTheTankGun) {
+  // Shot and barrel: KE and SE of both, every work of the barrel's loads (issue 14).
+  ExpectClosesAndConverges(CoarseTankGun(), "tank_gun_120mm (20+6, barrel 20 elements)");
+}
+
+CaseSpec RifledRoundInABarrel() {
+  return ReadCaseFile(std::string(SHOTDYN_TEST_DATA_DIR) + "/cases/good/rifled_30mm_barrel.toml", SolverNames());
+}
+
+TEST(EnergyAudit, WorkRowsJacobianIsExactWithRiflingOnTheBarrel) {
+  const ShotModel model(RifledRoundInABarrel());
+  const EnergyAuditSystem audit(model);
+  std::vector<std::string> names;
+  for (const auto& t : audit.Terms()) names.push_back(t.name);
+  EXPECT_NE(std::find(names.begin(), names.end(), "rifling at band 'driving' on the barrel"), names.end());
+  EXPECT_EQ(std::find(names.begin(), names.end(), "rifling at band 'driving'"), names.end());  // not on the shot alone
+  CheckWorkRows(RifledRoundInABarrel(), 300.0, -3.0);
+}
+
+TEST(EnergyAudit, BalanceClosesOnTheRifledRoundInABarrel) {
+  // The grooves' torque on the shot and its reaction on the barrel: their power is
+  // −(J/τ) s² ≤ 0, a dissipation that must close the balance with the barrel's roll.
+  ExpectClosesAndConverges(RifledRoundInABarrel(), "rifled_30mm in a barrel (24 elements, barrel 24)");
 }
 
 TEST(EnergyAudit, LoadsPerNodeAreOneTerm) {
@@ -317,6 +374,32 @@ TEST(EnergyAudit, CaseRunWritesEnergyCsvAndTheSummary) {
   EXPECT_NE(run.summary_json.find("\"energy_audit\": {"), std::string::npos);
   EXPECT_NE(run.summary_json.find("\"max_residual_rel\""), std::string::npos);
   EXPECT_TRUE(run.results.energy_audit.enabled);
+  EXPECT_LT(run.results.energy_audit.max_residual_rel, 1e-4);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(EnergyAudit, CaseRunWithABarrelWritesItsTerms) {
+  // The reader takes output.energy_audit with a [barrel] (it refused it before issue 14's
+  // audit), and the run's energy.csv has the barrel's terms and kinetic energy.
+  const CaseSpec c = ReadCase("cases/tank_gun_120mm.toml",
+                              {{"part.penetrator.elements", "10"}, {"part.sabot.elements", "4"}, {"barrel.elements", "12"},
+                               {"run.t_end", "2e-4"}, {"output.snapshot_times", "[1e-4]"}, {"output.energy_audit", "true"}});
+  ASSERT_TRUE(c.output.energy_audit);
+  const ShotModel model(c);
+  auto solver = CreateSolver(c.run.solver, c.solver);
+  const auto dir = std::filesystem::temp_directory_path() / "shotdyn_energy_audit_barrel_case_run";
+  std::filesystem::remove_all(dir);
+  CaseRunOptions options;
+  options.output_dir = dir;
+  const CaseRun run = RunCase(c, model, *solver, options);
+  ASSERT_TRUE(run.summary.Succeeded()) << run.summary.message;
+  std::ifstream csv(dir / "energy.csv");
+  std::string header;
+  std::getline(csv, header);
+  for (const char* column : {"work_breech_pressure_j", "work_bearing_0_j", "work_band_driving_on_the_barrel_j",
+                             "work_friction_band_driving_on_the_barrel_j", "barrel_kinetic_energy_j"})
+    EXPECT_NE(header.find(column), std::string::npos) << column << " not in " << header;
+  // 0.2 ms of firing at rtol 1e-6: the balance to the integration error (1e-4, the issue's bound).
   EXPECT_LT(run.results.energy_audit.max_residual_rel, 1e-4);
   std::filesystem::remove_all(dir);
 }
