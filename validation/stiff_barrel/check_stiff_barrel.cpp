@@ -14,7 +14,7 @@
 // 24, the case's), each at rtol 1e-8 and 1e-9 (every atol with it), both configurations, all
 // scored; reported, not scored: the two-bearing coupled run at N, 1e-8 with the barrel's
 // stiffnesses × 1e-3 … × 10 (E × 1e3 … 1e7), and with E × 1e3 under gravity in both runs (the
-// barrel's droop); the 17-bearing run with its bearings × 1e-3 … × 1e-1 (5e11 … 5e13 N/m) at
+// barrel's droop); the 17-bearing run with its bearings × 1e-3 … × 1 (5e11 … 5e14 N/m) at
 // N, 1e-8, and with bearings × 1e-3 (E's factor, 5e11 N/m) at 2N, 1e-9.
 //
 // Besides the launch parameters, the check compares the two models' force on the shot at the
@@ -238,7 +238,7 @@ int main(int argc, char** argv) {
   // Full size also fires, reported and plotted, not scored: at N (the sweeps are about
   // stiffness, not mesh), rtol 1e-8, the two-bearing barrel with its E, bearing and recoil
   // stiffness × 1e-3 … × 10 (E × 1e3 … 1e7), and the 17-bearing barrel with its bearings
-  // × 1e-3 … × 1e-1 (5e11 … 5e13 N/m; × 1e-3 is E's factor); and at 2N, 1e-9 the 17 bearings
+  // × 1e-3 … × 1 (5e11 … 5e14 N/m; × 1e-3 is E's factor); and at 2N, 1e-9 the 17 bearings
   // × 1e-3 (the scored mesh and tolerance: the bearings as the compliance).
   std::vector<Level> levels;
   for (const int config : {kTwoBearings, kDistributed}) {
@@ -253,7 +253,7 @@ int main(int argc, char** argv) {
     for (double f : {1e-3, 1e-2, 1e-1, 1.0, 10.0}) levels.push_back({.stiffness_factor = f, .scored = false});
     // The E × 1000 on two bearings under gravity in both runs: the barrel's droop on top of its compliance.
     levels.push_back({.stiffness_factor = 1e-3, .scored = false, .gravity = true});
-    for (double f : {1e-3, 1e-2, 1e-1}) levels.push_back({.config = kDistributed, .bearing_factor = f, .scored = false});
+    for (double f : {1e-3, 1e-2, 1e-1, 1.0}) levels.push_back({.config = kDistributed, .bearing_factor = f, .scored = false});
     levels.push_back({.config = kDistributed, .mesh_factor_num = 2, .rtol_divisor = 10, .bearing_factor = 1e-3, .scored = false});
   }
   // A level whose rigid run is another level's (same mesh, tolerance and gravity) shares it:
