@@ -46,6 +46,7 @@ add_library(shotdyn_models
   sensitivity/case_parameters.cpp
   sensitivity/launch_sensitivity.cpp
   sensitivity/sensitivity_outputs.cpp
+  sensitivity/tangent_models.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)
 target_link_libraries(shotdyn_models

@@ -5,19 +5,21 @@
 #include "lib/io/case_input.h"
 #include "lib/io/input_error.h"
 #include "lib/io/number_text.h"
+#include "models/sensitivity/tangent_models.h"
 
 namespace shotdyn {
 namespace {
 
 std::string FullPrecision(double v) { return FormatSignificant(v, 17); }
 
-std::unique_ptr<const DaeSystem> ModelAt(std::string_view case_text, const std::string& source_name,
-                                         const std::vector<std::string>& solver_names, const std::string& key,
-                                         double value) {
-  const CaseInput input =
-      ReadCaseInputString(case_text, source_name, solver_names, {CaseOverride{key, FullPrecision(value)}});
-  return std::make_unique<const ShotModel>(input.spec);
+CaseSpec SpecAt(std::string_view case_text, const std::string& source_name, const std::vector<std::string>& solver_names,
+                const std::string& key, double value) {
+  return ReadCaseInputString(case_text, source_name, solver_names, {CaseOverride{key, FullPrecision(value)}}).spec;
 }
+
+/// The step of a tangent key at a zero base value (the tilt of an untilted band): a typical
+/// size of the key (1 mrad of tilt, 0.1 of a Poisson ratio). The secant is exact whatever it is.
+double ZeroValueStep(TangentTarget::Kind kind) { return kind == TangentTarget::Kind::kBandTilt ? 1e-3 : 0.1; }
 
 }  // namespace
 
@@ -27,6 +29,7 @@ std::unique_ptr<AffineSensitivity> MakeCaseSensitivity(const ShotModel& base, st
                                                        const std::vector<std::string>& keys, double t0,
                                                        JacobianActionMethod method) {
   std::vector<AffineParameter> parameters;
+  const CaseSpec base_spec = ReadCaseInputString(case_text, source_name, solver_names).spec;
   for (const std::string& key : keys) {
     double value = 0.0;
     try {
@@ -36,7 +39,11 @@ std::unique_ptr<AffineSensitivity> MakeCaseSensitivity(const ShotModel& base, st
       throw InputError(source_name, key, 0,
                        "expected a numeric case key to differentiate (" + e.key() + ": " + e.expectation() + ")");
     }
-    if (value == 0.0)
+    // A tangent key (tangent_models.h: a Poisson ratio, a band tilt) is recognised from the
+    // case read with the key moved; any other goes the affine way.
+    const double probe = value != 0.0 ? 1.25 * value : 1e-3;
+    const TangentTarget target = FindTangentTarget(key, base_spec, SpecAt(case_text, source_name, solver_names, key, probe));
+    if (value == 0.0 && target.kind == TangentTarget::Kind::kNone)
       throw InputError(source_name, key, 0,
                        "a non-zero value to differentiate at (the shifted models are built at 1.25 and 1.5 times it)");
     AffineParameter p;
@@ -44,18 +51,38 @@ std::unique_ptr<AffineSensitivity> MakeCaseSensitivity(const ShotModel& base, st
     p.value = value;
     // Δ = p/4. For an affine residual the secant is exact whatever Δ is; a quarter of p keeps
     // the difference of the two residuals large against rounding while 1.25 p and 1.5 p stay
-    // valid where a key has a bounded range (a Poisson ratio below 0.5 is then refused as
-    // not affine rather than as out of range).
-    p.step = 0.25 * value;
-    p.shifted = ModelAt(case_text, source_name, solver_names, key, value + p.step);
-    p.shifted_twice = ModelAt(case_text, source_name, solver_names, key, value + 2.0 * p.step);
+    // valid where a key has a bounded range (a key the residual is not affine in is then
+    // refused as not affine rather than as out of range).
+    p.step = value != 0.0 ? 0.25 * value : ZeroValueStep(target.kind);
+    if (target.kind == TangentTarget::Kind::kNone) {
+      p.shifted = std::make_unique<const ShotModel>(SpecAt(case_text, source_name, solver_names, key, value + p.step));
+      p.shifted_twice =
+          std::make_unique<const ShotModel>(SpecAt(case_text, source_name, solver_names, key, value + 2.0 * p.step));
+    } else {
+      // The base model with θ moved along its exact tangent, Δ and 2Δ (tangent_models.h).
+      try {
+        p.shifted = TangentModel(base_spec, target, p.step);
+        p.shifted_twice = TangentModel(base_spec, target, 2.0 * p.step);
+      } catch (const std::invalid_argument& e) {
+        throw NotAffineError(key, "sensitivity parameter " + key + ": " + e.what());
+      }
+    }
     parameters.push_back(std::move(p));
   }
   // Besides t0, the affinity is checked a little into the run: a load that depends on a key
   // may still be off at t0 (the built-in pressure curve's peak term is g(0) = 0 there).
   const double t_end = NumberAtKey(case_text, source_name, "run.t_end");
-  return std::make_unique<AffineSensitivity>(base, std::move(parameters), t0, method,
-                                             std::vector<double>{t0 + 0.125 * t_end, t0 + 0.25 * t_end});
+  try {
+    return std::make_unique<AffineSensitivity>(base, std::move(parameters), t0, method,
+                                               std::vector<double>{t0 + 0.125 * t_end, t0 + 0.25 * t_end});
+  } catch (const NotAffineError& e) {
+    throw NotAffineError(e.key(), std::string(e.what()) +
+                                      ". Differentiated exactly: the keys the residual is affine in (E at a given nu, "
+                                      "rho, dampings, band stiffness, damping, friction, tilt_stiffness, seat_force, "
+                                      "interface stiffnesses, pressure peak and shot_start), a part's nu and a band's "
+                                      "tilt[0] / tilt[1] (exact tangents); not a clearance, an axis offset, a bow or "
+                                      "the pressure's time_to_peak");
+  }
 }
 
 }  // namespace shotdyn

@@ -3,7 +3,9 @@
 // the pressure scale, ...): each is differentiated exactly through the model's own residual
 // by AffineSensitivity (lib/dae/affine_sensitivity.h), with copies of the model built from
 // the case with the key's value p set to 1.25 p and 1.5 p (the second only checks that the
-// residual is affine in the key; a key that is not is refused).
+// residual is affine in the key; a key that is not is refused). A part's Poisson ratio and a
+// band's tilt angles, which the residual is not affine in, are differentiated through exact
+// tangents of the internal quantities it is affine in (tangent_models.h).
 
 #include <memory>
 #include <string>

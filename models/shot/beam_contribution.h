@@ -21,6 +21,14 @@ class BeamContribution final : public Contribution {
   void Jacobian(const EvalPoint& at, double cj, std::span<double> jac) const override;
   void AddStoredEnergy(std::span<const double> y, double& u_j) const override;
 
+  /// What it was built from (models/sensitivity/tangent_models.cpp rebuilds an element with
+  /// another k_local from them).
+  [[nodiscard]] const BeamElementData& Data() const { return data_; }
+  [[nodiscard]] int NodeA() const { return a_; }
+  [[nodiscard]] int NodeB() const { return b_; }
+  [[nodiscard]] bool Damped() const { return damped_; }
+  [[nodiscard]] bool RatesInResidual() const { return rates_in_residual_; }
+
  private:
   std::string name_;
   BeamElementData data_;

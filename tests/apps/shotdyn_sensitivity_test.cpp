@@ -2,7 +2,7 @@
 // run_command.cpp, models/sensitivity/sensitivity_outputs.cpp): the run's own outputs plus
 // sensitivity.csv, sensitivity_history.csv and summary.json's `sensitivity` section, on a
 // short rod and a coarse fired round; bad input (unknown key, non-numeric key, a key the
-// residual is not affine in, a solver other than ida-klu, a bad [sensitivity] table) exiting
+// model cannot differentiate exactly (a bow), a solver other than ida-klu, a bad [sensitivity] table) exiting
 // 2 with the key named and nothing written.
 
 #include <gtest/gtest.h>
@@ -109,7 +109,7 @@ TEST(SensitivityCommand, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
   };
   for (const Case& c : {Case{file.string() + " --param part.rod.material.Q", "material.Q"},
                         Case{file.string() + " --param part.rod.name", "part.rod.name"},  // not a number
-                        Case{file.string() + " --param part.rod.material.nu", "part.rod.material.nu"},
+                        Case{file.string() + " --param part.rod.bow.amplitude_y", "part.rod.bow.amplitude_y"},
                         Case{file.string() + " --param part.rod.material.E --param part.rod.bow.amplitude_y",
                              "part.rod.bow.amplitude_y"},
                         Case{dense.string() + " --param part.rod.material.E", "run.solver"},
@@ -122,12 +122,14 @@ TEST(SensitivityCommand, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
     EXPECT_FALSE(fs::exists(out)) << c.args;
   }
   // The same refusals from `shotdyn run` of a case whose table names a key it cannot take.
-  const fs::path nu_table = WriteRodCase(dir, "nu_table", 0.01);
-  std::ofstream(nu_table, std::ios::app) << "\n[sensitivity]\nparams = [\"part.rod.material.nu\"]\n";
+  const fs::path bow_table = WriteRodCase(dir, "bow_table", 0.01);
+  std::ofstream(bow_table, std::ios::app) << "\n[sensitivity]\nparams = [\"part.rod.bow.amplitude_y\"]\n";
   const fs::path out = AbsentDir("sens_bad_run_out");
-  const ProgramResult r = RunProgram("run " + nu_table.string() + " -o " + out.string());
+  const ProgramResult r = RunProgram("run " + bow_table.string() + " -o " + out.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("part.rod.material.nu"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("part.rod.bow.amplitude_y"), std::string::npos) << r.output;
+  // The refusal says which keys can be differentiated.
+  EXPECT_NE(r.output.find("a part's nu and a band's tilt"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
 

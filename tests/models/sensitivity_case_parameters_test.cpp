@@ -7,6 +7,7 @@
 // analytic derivative.
 
 #include "models/sensitivity/case_parameters.h"
+#include "models/sensitivity/tangent_models.h"
 
 #include <cctype>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <limits>
 #include <fstream>
 #include <numbers>
+#include <utility>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -260,7 +262,7 @@ INSTANTIATE_TEST_SUITE_P(Models, DirectionalJacobianAction, ::testing::Values("w
 TEST(SensitivityParameters, KeysTheResidualIsNotAffineInAreRefusedByName) {
   const std::string text = CoarseWhirl();
   const ShotModel base = ModelOf(text);
-  for (const char* key : {"part.rod.material.nu", "part.rod.bow.amplitude_y"}) {
+  for (const char* key : {"part.rod.bow.amplitude_y"}) {
     try {
       (void)MakeCaseSensitivity(base, text, "whirl", SolverNames(), {key}, 0.0);
       ADD_FAILURE() << key << " was accepted";
@@ -269,12 +271,12 @@ TEST(SensitivityParameters, KeysTheResidualIsNotAffineInAreRefusedByName) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
   }
-  // The fired rounds' keys that enter nonlinearly: a band's clearance (in the smoothed
-  // contact law), an axis offset of a band (in its geometry), a Poisson ratio (Φ of the
-  // Timoshenko element), a bow (the stress-free shape).
+  // The fired rounds' keys that enter nonlinearly and have no exact tangent here: a band's
+  // clearance (in the smoothed contact law), an axis offset of a band (in its geometry), the
+  // pressure's time to peak (in the curve's shape); a bow (the stress-free shape) above.
   const std::string rifled = CoarseRifled();
   const ShotModel rifled_model = ModelOf(rifled);
-  for (const char* key : {"band.bourrelet.clearance", "band.driving.offset[0]", "part.projectile.material.nu"}) {
+  for (const char* key : {"band.bourrelet.clearance", "band.driving.offset[0]", "pressure.time_to_peak"}) {
     try {
       (void)MakeCaseSensitivity(rifled_model, rifled, "rifled", SolverNames(), {key}, 0.0);
       ADD_FAILURE() << key << " was accepted";
@@ -283,10 +285,121 @@ TEST(SensitivityParameters, KeysTheResidualIsNotAffineInAreRefusedByName) {
       EXPECT_NE(std::string(e.what()).find("not affine"), std::string::npos) << e.what();
     }
   }
+  // A Poisson ratio of a rigid part does not enter the model: refused by name.
+  const std::string rigid = CaseText("rifled_30mm.toml", {{"part.projectile.elements", "6"}, {"run.shot_model", "rigid"}});
+  try {
+    (void)MakeCaseSensitivity(ModelOf(rigid), rigid, "rigid", SolverNames(), {"part.projectile.material.nu"}, 0.0);
+    ADD_FAILURE() << "the rigid part's nu was accepted";
+  } catch (const NotAffineError& e) {
+    EXPECT_EQ(e.key(), "part.projectile.material.nu");
+  }
   EXPECT_THROW((void)MakeCaseSensitivity(base, text, "whirl", SolverNames(), {"part.rod.material.Q"}, 0.0),
                InputError);
   EXPECT_THROW((void)MakeCaseSensitivity(base, text, "whirl", SolverNames(), {"part.rod.elements"}, 0.0),
                InputError);  // an integer count
+}
+
+// Keys with an exact tangent (models/sensitivity/tangent_models.h): a Poisson ratio and a
+// band's tilt angles. The residual is not affine in them, so the central difference of the
+// residual in p that checks ∂F/∂p has a truncation error: (h/p_s)² relative, p_s the scale
+// on which F bends (ν: the distance to the Möbius pole of Φ(ν)'s entries, ≥ 1; tilt: 1 rad),
+// ≤ 1e-8 at the steps below; it is allowed 1e-6 of the scale, a wrong derivative (a missing
+// torsion or bending term, a wrong sign) is off by O(10 %) of it or more.
+struct TangentKey {
+  const char* round;  // "whirl", "rifled" or "apfsds"
+  const char* key;
+  double h;           // the difference step
+};
+
+class TangentParameterDerivative : public ::testing::TestWithParam<TangentKey> {};
+
+TEST_P(TangentParameterDerivative, MatchesCentralDifferenceOfResidual) {
+  const TangentKey tk = GetParam();
+  const std::string key = tk.key, which = tk.round;
+  const std::string text = which == "whirl"    ? CoarseWhirl({{"part.rod.damping.stiffness_proportional", "1e-5"}})
+                           : which == "rifled" ? CoarseRifled()
+                                               : CoarseApfsds();
+  const double t = which == "whirl" ? 0.3 : 0.5e-3;
+  const ShotModel base = ModelOf(text);
+  const auto sens = MakeCaseSensitivity(base, text, which, SolverNames(), {key}, 0.0);
+  std::vector<double> y, yp;
+  DisturbedState(base, y, yp);
+  std::vector<double> exact(y.size()), rp(y.size()), rm(y.size());
+  ASSERT_EQ(sens->ParameterDerivative(0, t, y, yp, exact), EvalStatus::kOk);
+  const double p = NumberAtKey(text, which, key), h = tk.h;
+  ASSERT_EQ(ModelOf(text, {{key, Full(p + h)}}).Residual(t, y, yp, rp), EvalStatus::kOk);
+  ASSERT_EQ(ModelOf(text, {{key, Full(p - h)}}).Residual(t, y, yp, rm), EvalStatus::kOk);
+  double scale = 0.0, worst = 0.0, size = 0.0;
+  for (size_t j = 0; j < y.size(); ++j) {
+    const double fd = (rp[j] - rm[j]) / (2.0 * h);
+    scale = std::max(scale, std::abs(fd));
+    size = std::max(size, std::abs(rp[j]));
+    worst = std::max(worst, std::abs(exact[j] - fd));
+  }
+  ASSERT_GT(scale, 0.0) << key << " does not enter the residual at the disturbed state";
+  const double step = sens->Parameter(0).step;
+  const double rounding = 16.0 * std::numeric_limits<double>::epsilon() * size * (1.0 / h + 1.0 / std::abs(step));
+  EXPECT_LT(worst, 1e-6 * scale + rounding) << key << ": worst " << worst << " of " << scale;
+  EXPECT_LT(rounding, 1e-3 * scale) << key << ": the check would be too weak";
+  std::printf("%-32s |dF/dp| %.4e, worst difference %.3e (%.2e of it)\n", key.c_str(), scale, worst, worst / scale);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    NuAndTilt, TangentParameterDerivative,
+    ::testing::Values(TangentKey{"whirl", "part.rod.material.nu", 3e-5}, TangentKey{"rifled", "part.projectile.material.nu", 3e-5},
+                      TangentKey{"apfsds", "part.penetrator.material.nu", 3e-5},
+                      TangentKey{"apfsds", "part.sabot.material.nu", 3e-5},
+                      TangentKey{"rifled", "band.driving.tilt[1]", 1e-7},   // tilt 1 mrad
+                      TangentKey{"rifled", "band.driving.tilt[0]", 1e-7},   // tilt 0: the zero-value step
+                      TangentKey{"apfsds", "band.driving.tilt[0]", 5e-8}),  // 0.5 mrad
+    [](const ::testing::TestParamInfo<TangentKey>& param_info) {
+      std::string name = std::string(param_info.param.round) + "_" + param_info.param.key;
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
+
+// dk_local/dν of tangent_models.cpp against a central difference of the element built at
+// ν ± h (MakeElementStiffness with G = E/(2(1+ν)), MakeBeamElement), for a tube and a solid
+// section, short (shear-flexible, Φ ≈ 1) and long: truncation (h/(1+ν))² ≈ 1e-10 relative,
+// rounding eps |k| / h ≈ 1e-11 relative; allowed 1e-7 of the largest entry.
+TEST(TangentModels, PoissonDerivativeOfLocalStiffnessMatchesDifferences) {
+  const double e = 205e9, nu = 0.29, h = 1e-5;
+  for (const TubeSection section : {TubeSection{0.030, 0.016}, TubeSection{0.020, 0.0}}) {
+    for (const double l : {0.004, 0.05}) {
+      auto k_at = [&](double v) {
+        const ElementStiffness s = MakeElementStiffness(section, e, e / (2.0 * (1.0 + v)), l);
+        return MakeBeamElement(s, 0.0, Vec3<double>(0, 0, 0), Vec3<double>(l, 0, 0), Quat<double>(1, 0, 0, 0),
+                               Quat<double>(1, 0, 0, 0))
+            .k_local;
+      };
+      const ElementStiffness s0 = MakeElementStiffness(section, e, e / (2.0 * (1.0 + nu)), l);
+      const LocalStiffness exact = LocalStiffnessPoissonDerivative(s0, section, nu);
+      const LocalStiffness fd = (k_at(nu + h) - k_at(nu - h)) / (2.0 * h);
+      EXPECT_GT(s0.phi, 0.0);
+      EXPECT_LT((exact - fd).cwiseAbs().maxCoeff(), 1e-7 * fd.cwiseAbs().maxCoeff())
+          << "d_o " << section.outer_diameter_m << " l " << l << " phi " << s0.phi << "\nexact\n" << exact << "\nfd\n" << fd;
+    }
+  }
+}
+
+// The band axis and its tilt derivatives against the quaternion composition R_z(θ_z) R_y(θ_y)
+// the case's tilt is built with (models/loads/build_loads.cpp) and its central differences:
+// truncation h²/6 ≈ 2e-13, rounding eps / h ≈ 2e-10; allowed 1e-8.
+TEST(TangentModels, BandAxisDerivativeMatchesDifferencesOfTheRotation) {
+  auto axis = [](double ty, double tz) {
+    const Quat<double> q = QuatMultiply<double>(QuatFromRotationVector(Vec3<double>(0, 0, tz)),
+                                                QuatFromRotationVector(Vec3<double>(0, ty, 0)));
+    return Vec3<double>(QuatToMatrix<double>(q).col(0));
+  };
+  const double h = 1e-6;
+  for (const auto& [ty, tz] : {std::pair{0.0, 0.0}, std::pair{0.5e-3, 1e-3}, std::pair{0.3, -0.7}}) {
+    EXPECT_LT((BandAxis(ty, tz) - axis(ty, tz)).norm(), 1e-15);
+    const Vec3<double> fy = (axis(ty + h, tz) - axis(ty - h, tz)) / (2.0 * h);
+    const Vec3<double> fz = (axis(ty, tz + h) - axis(ty, tz - h)) / (2.0 * h);
+    EXPECT_LT((BandAxisDerivative(ty, tz, 0) - fy).norm(), 1e-8) << ty << " " << tz;
+    EXPECT_LT((BandAxisDerivative(ty, tz, 1) - fz).norm(), 1e-8) << ty << " " << tz;
+  }
 }
 
 // The bowed pinned–pinned rod driven at Ω below its first bending frequency ω₁, with

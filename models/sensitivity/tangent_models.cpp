@@ -1,0 +1,153 @@
+#include "models/sensitivity/tangent_models.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "models/contact/band_contact.h"
+#include "models/shot/beam_contribution.h"
+#include "models/shot/load_contribution.h"
+#include "models/shot/shot_model.h"
+#include "models/shot/shot_model_builder.h"
+
+namespace shotdyn {
+namespace {
+
+/// The last segment of a dotted key without its index: "tilt" of "band.front.tilt[1]".
+std::string LastName(const std::string& key, int* index) {
+  std::string last = key.substr(key.find_last_of('.') == std::string::npos ? 0 : key.find_last_of('.') + 1);
+  *index = -1;
+  if (const size_t open = last.find('['); open != std::string::npos) {
+    *index = std::atoi(last.c_str() + open + 1);
+    last.resize(open);
+  } else if (!last.empty() && std::isdigit(static_cast<unsigned char>(last[0]))) {
+    // "band.front.tilt.1": the index as a segment of its own.
+    *index = std::atoi(last.c_str());
+    const std::string head = key.substr(0, key.find_last_of('.'));
+    last = head.substr(head.find_last_of('.') == std::string::npos ? 0 : head.find_last_of('.') + 1);
+  }
+  return last;
+}
+
+void ShiftElements(const CaseSpec& spec, const std::string& part_name, double step, ShotModelContents& c) {
+  const ShotMesh& mesh = c.mesh;
+  const PartSpec* part = nullptr;
+  for (const PartSpec& p : spec.parts)
+    if (p.name == part_name) part = &p;
+  if (part == nullptr) throw std::invalid_argument("no part named '" + part_name + "'");
+  // ν exactly as MakeElementStiffness recovers it from E and G.
+  const double nu = part->material.youngs_modulus_pa / (2.0 * part->material.shear_modulus_pa) - 1.0;
+  int shifted = 0;
+  for (std::unique_ptr<Contribution>& contribution : c.contributions) {
+    const auto* beam = dynamic_cast<const BeamContribution*>(contribution.get());
+    if (beam == nullptr) continue;
+    const int p = mesh.PartOfNode(beam->NodeA());
+    const PartMesh& pm = mesh.Parts()[static_cast<size_t>(p)];
+    if (pm.name != part_name) continue;
+    const int e = beam->NodeA() - mesh.GlobalNode(p, 0);
+    BeamElementData data = beam->Data();
+    data.k_local += step * LocalStiffnessPoissonDerivative(data.stiffness, pm.element_sections[static_cast<size_t>(e)], nu);
+    contribution = std::make_unique<BeamContribution>(beam->Name(), data, beam->NodeA(), beam->NodeB(),
+                                                      beam->Damped(), beam->RatesInResidual());
+    ++shifted;
+  }
+  if (shifted == 0)
+    throw std::invalid_argument("part '" + part_name + "' has no beam elements (a rigid part): its Poisson ratio does "
+                                "not enter the model");
+}
+
+void ShiftBandAxis(const CaseSpec& spec, const TangentTarget& target, double step, ShotModelContents& c) {
+  const BandSpec* band = nullptr;
+  for (const BandSpec& b : spec.bands)
+    if (b.name == target.name) band = &b;
+  if (band == nullptr) throw std::invalid_argument("no band named '" + target.name + "'");
+  for (const BandContact*& view : c.views.bands) {
+    if (view->Params().name != target.name) continue;
+    BandContactParams params = view->Params();
+    params.axis_L += step * BandAxisDerivative(band->tilt_y_rad, band->tilt_z_rad, target.component);
+    auto replacement = std::make_unique<BandContact>(std::move(params), c.mesh.GetBore());
+    const BandContact* old = view;
+    for (std::unique_ptr<Contribution>& contribution : c.contributions) {
+      const auto* load = dynamic_cast<const LoadContribution*>(contribution.get());
+      if (load == nullptr || &load->GetLoad() != old) continue;
+      for (const Load*& l : c.views.loads)
+        if (l == old) l = replacement.get();
+      view = replacement.get();
+      contribution = std::make_unique<LoadContribution>(std::move(replacement));
+      return;
+    }
+    throw std::logic_error("band '" + target.name + "' is in the views but not among the contributions");
+  }
+  throw std::invalid_argument("band '" + target.name +
+                              "' is not a band against the rigid bore (with a [barrel] its tilt is not differentiated)");
+}
+
+}  // namespace
+
+TangentTarget FindTangentTarget(const std::string& key, const CaseSpec& base, const CaseSpec& moved) {
+  int index = -1;
+  const std::string last = LastName(key, &index);
+  TangentTarget target;
+  if (last == "nu") {
+    for (size_t i = 0; i < base.parts.size() && i < moved.parts.size(); ++i)
+      if (base.parts[i].material.shear_modulus_pa != moved.parts[i].material.shear_modulus_pa &&
+          base.parts[i].material.youngs_modulus_pa == moved.parts[i].material.youngs_modulus_pa) {
+        target.kind = TangentTarget::Kind::kPoissonRatio;
+        target.name = base.parts[i].name;
+      }
+  } else if (last == "tilt" && (index == 0 || index == 1)) {
+    for (size_t i = 0; i < base.bands.size() && i < moved.bands.size(); ++i)
+      if ((index == 0 ? base.bands[i].tilt_y_rad != moved.bands[i].tilt_y_rad
+                      : base.bands[i].tilt_z_rad != moved.bands[i].tilt_z_rad)) {
+        target.kind = TangentTarget::Kind::kBandTilt;
+        target.name = base.bands[i].name;
+        target.component = index;
+      }
+  }
+  return target;
+}
+
+std::unique_ptr<const DaeSystem> TangentModel(const CaseSpec& spec, const TangentTarget& target, double step) {
+  ShotModelContents contents = BuildShotModel(spec);
+  switch (target.kind) {
+    case TangentTarget::Kind::kPoissonRatio: ShiftElements(spec, target.name, step, contents); break;
+    case TangentTarget::Kind::kBandTilt: ShiftBandAxis(spec, target, step, contents); break;
+    case TangentTarget::Kind::kNone: throw std::logic_error("TangentModel: no tangent target");
+  }
+  return std::make_unique<const ShotModel>(std::move(contents));
+}
+
+LocalStiffness LocalStiffnessPoissonDerivative(const ElementStiffness& s, const TubeSection& section, double nu) {
+  LocalStiffness dk = LocalStiffness::Zero();
+  const double l = s.length_m;
+  // G = E / (2(1+ν)): dG/dν = −G/(1+ν).
+  const double dkt = -s.gj_n_m2 / (l * (1.0 + nu));
+  dk(1, 1) = dkt;
+  dk(4, 4) = dkt;
+  dk(1, 4) = -dkt;
+  dk(4, 1) = -dkt;
+  const double m = section.inner_diameter_m / section.outer_diameter_m;
+  const double m2 = m * m, a = (1.0 + m2) * (1.0 + m2);
+  const double dphi = s.phi * (6.0 * a + 12.0 * m2) / ((7.0 + 6.0 * nu) * a + (20.0 + 12.0 * nu) * m2);
+  // d/dΦ of EI(4+Φ)/(l(1+Φ)) and of EI(2−Φ)/(l(1+Φ)): both −3EI/(l(1+Φ)²).
+  const double d_bend = -3.0 * s.ei_n_m2 / (l * (1.0 + s.phi) * (1.0 + s.phi)) * dphi;
+  for (int axis : {2, 3}) {
+    dk(axis, axis) = d_bend;
+    dk(axis + 3, axis + 3) = d_bend;
+    dk(axis, axis + 3) = d_bend;
+    dk(axis + 3, axis) = d_bend;
+  }
+  return dk;
+}
+
+Vec3<double> BandAxis(double ty, double tz) {
+  return {std::cos(ty) * std::cos(tz), std::cos(ty) * std::sin(tz), -std::sin(ty)};
+}
+
+Vec3<double> BandAxisDerivative(double ty, double tz, int component) {
+  if (component == 0) return {-std::sin(ty) * std::cos(tz), -std::sin(ty) * std::sin(tz), -std::cos(ty)};
+  return {-std::cos(ty) * std::sin(tz), std::cos(ty) * std::cos(tz), 0.0};
+}
+
+}  // namespace shotdyn
