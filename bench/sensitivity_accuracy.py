@@ -8,7 +8,7 @@ at p (1 +- REL) at the case's tolerance and at a tighter reference tolerance. Us
 each child process from getrusage, side by side in one run.
 
 Usage: bench/sensitivity_accuracy.py --value P [--shotdyn B] [--case C] [--set KEY=VALUE]... [--key KEY]
-           [--rel 1e-2] [--ref-rtol 1e-10] ["--variant=ARGS"]...   (--variant=... with the =)
+           [--rel 1e-2 | --step H] [--ref-rtol 1e-10] ["--variant=ARGS"]...   (--variant=... with the =)
 """
 import argparse
 import csv
@@ -47,6 +47,8 @@ def main():
     ap.add_argument("--key", default="part.projectile.material.E")
     ap.add_argument("--value", type=float, required=True, help="the key's value in the case (after --set)")
     ap.add_argument("--rel", type=float, default=1e-2)
+    ap.add_argument("--step", type=float, default=None,
+                    help="the difference step h itself (for a key whose value is 0, e.g. a band's tilt)")
     ap.add_argument("--ref-rtol", type=float, default=1e-10)
     ap.add_argument("--variant", action="append", default=[],
                     help="extra `shotdyn sensitivity` arguments of one variant (repeatable)")
@@ -54,7 +56,8 @@ def main():
     variants = args.variant or ["--sensitivity-error-test", "--no-sensitivity-error-test"]
     tmp = tempfile.mkdtemp()
     try:
-        p, h = args.value, args.rel * args.value
+        p = args.value
+        h = args.step if args.step is not None else args.rel * args.value
         base_cpu, base, base_steps = plain(args, args.set, os.path.join(tmp, "base"))
         print(f"plain run: {base_cpu:.2f} s user, {base_steps} steps")
         fd = {}
@@ -69,7 +72,7 @@ def main():
                 steps.append(st)
                 sides.append(v)
             fd[label] = {q: (sides[0][q] - sides[1][q]) / (2 * h) for q in QUANTITIES}
-            print(f"central differences ({label}, step {args.rel:g} p): 2 runs {cpu:.2f} s user, steps {steps}")
+            print(f"central differences ({label}, step h = {h:g}): 2 runs {cpu:.2f} s user, steps {steps}")
         ref = fd[f"rtol {args.ref_rtol:g}"]
         rows = [("FD case rtol", None, None, fd["case rtol"])]
         for i, v in enumerate(variants):

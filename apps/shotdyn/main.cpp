@@ -109,6 +109,10 @@ int main(int argc, char** argv) {
                        "How (dF/dy) s + (dF/dy') s' is evaluated: central (directional central difference of the "
                        "residual, default), forward, jacobian (the exact sparse Jacobian, one per step)")
       ->check(CLI::IsMember({"central", "forward", "jacobian"}));
+  sens_cmd->add_option("--sensitivity-corrector", sensitivity.corrector,
+                       "IDAS' sensitivity corrector: staggered (after the state's Newton iteration, default) or "
+                       "simultaneous (in it); measured: docs/solvers.md")
+      ->check(CLI::IsMember({"staggered", "simultaneous"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

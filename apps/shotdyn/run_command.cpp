@@ -49,6 +49,9 @@ std::unique_ptr<AffineSensitivity> MakeRunSensitivity(const CaseSpec& spec, cons
   if (!ParseJacobianActionMethod(options.sensitivity_jacobian, method))
     throw InputError(spec.source, "--sensitivity-jacobian", 0,
                      "central, forward or jacobian, got " + options.sensitivity_jacobian);
+  if (options.sensitivity_corrector != "staggered" && options.sensitivity_corrector != "simultaneous")
+    throw InputError(spec.source, "--sensitivity-corrector", 0,
+                     "staggered or simultaneous, got " + options.sensitivity_corrector);
   return MakeCaseSensitivity(model, case_text, spec.source, SolverNames(), spec.sensitivity.params, 0.0, method);
 }
 
@@ -57,6 +60,7 @@ std::string SensitivitySolverJson(const CaseSpec& spec, const RunCommandOptions&
   return nlohmann::json{{"error_test", spec.sensitivity.error_test},
                         {"tolerance_factor", options.sensitivity_tolerance_factor},
                         {"jacobian_action", options.sensitivity_jacobian},
+                        {"corrector", options.sensitivity_corrector},
                         {"residual_calls", st.residual_calls},
                         {"newton_iterations", st.newton_iterations},
                         {"convergence_failures", st.convergence_failures},
@@ -155,7 +159,7 @@ int RunCommand(const RunCommandOptions& options) {
                                    sp_now.assign(sp.begin(), sp.end());
                                  },
                                  spec.sensitivity.error_test, options.sensitivity_tolerance_factor,
-                                 &sensitivity_statistics});
+                                 &sensitivity_statistics, options.sensitivity_corrector == "simultaneous"});
       solver = std::move(ida);
       sensitivity_outputs =
           std::make_unique<SensitivityOutputs>(*model, *sensitivity, CaseHistoryNodes(spec, *model));

@@ -35,6 +35,8 @@ struct RunCommandOptions {
   /// tolerances as a factor of the state's (SensitivityRequest::tolerance_factor).
   std::string sensitivity_jacobian = "central";
   double sensitivity_tolerance_factor = 1.0;
+  /// "staggered" (default) or "simultaneous": IDAS' sensitivity corrector (SensitivityRequest).
+  std::string sensitivity_corrector = "staggered";
   /// `shotdyn sensitivity`: a case without sensitivity parameters is bad input.
   bool require_sensitivity = false;
 };

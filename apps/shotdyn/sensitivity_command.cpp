@@ -34,6 +34,7 @@ int SensitivityCommand(const SensitivityCommandOptions& options) {
     run.overrides.push_back(std::string("sensitivity.error_test=") + (*options.error_control ? "true" : "false"));
   run.sensitivity_jacobian = options.jacobian_action;
   run.sensitivity_tolerance_factor = options.tolerance_factor;
+  run.sensitivity_corrector = options.corrector;
   run.require_sensitivity = true;
   run.quiet = options.quiet;
   run.interrupt = &InterruptFlag();

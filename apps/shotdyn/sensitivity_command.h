@@ -26,6 +26,7 @@ struct SensitivityCommandOptions {
   std::optional<bool> error_control;
   double tolerance_factor = 1.0;            ///< SensitivityRequest::tolerance_factor
   std::string jacobian_action = "central";  ///< JacobianActionMethod by name
+  std::string corrector = "staggered";      ///< RunCommandOptions::sensitivity_corrector
   bool quiet = false;
 };
 

@@ -31,7 +31,8 @@ Run::Run(void* ida, SUNContext context, const SensitivityRequest& request, doubl
   yps_ = N_VCloneVectorArray(count_, y_template);
   if (ys_ == nullptr || yps_ == nullptr) throw sundials::SundialsError("N_VCloneVectorArray failed");
   for (int i = 0; i < count_; ++i) request_.system->InitialSensitivity(i, t0, View(ys_[i], n_), View(yps_[i], n_));
-  Check(IDASensInit(ida, count_, IDA_STAGGERED, residual, ys_, yps_), "IDASensInit");
+  Check(IDASensInit(ida, count_, request_.simultaneous ? IDA_SIMULTANEOUS : IDA_STAGGERED, residual, ys_, yps_),
+        "IDASensInit");
   pbar_.resize(static_cast<size_t>(count_));
   for (int i = 0; i < count_; ++i) pbar_[static_cast<size_t>(i)] = request_.system->ParameterScale(i);
   // Tolerances of s_i: the state's, scaled by 1/pbar_i (IDAS' estimated tolerances), times

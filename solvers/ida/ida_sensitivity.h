@@ -32,6 +32,9 @@ struct SensitivityRequest {
   /// IDASensSVtolerances); 1 is IDAS' estimated tolerances (IDASensEEtolerances).
   double tolerance_factor = 1.0;
   SensitivityStatistics* statistics = nullptr;  ///< filled at every output when not null
+  /// IDA_SIMULTANEOUS (the sensitivities in the state's Newton iteration) instead of
+  /// IDA_STAGGERED (solved after it has converged, the default); measured: docs/solvers.md.
+  bool simultaneous = false;
 };
 
 }  // namespace shotdyn
