@@ -17,6 +17,8 @@
 
 #include "models/sensitivity/launch_sensitivity.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -146,3 +148,183 @@ TEST(LaunchSensitivity, RateDiagonalIsTheJacobianInYpOnTheRifledRound) {
 
 }  // namespace
 }  // namespace shotdyn
+
+namespace shotdyn {
+namespace {
+
+// The keys with exact tangents (models/sensitivity/tangent_models.h) against central
+// differences of two runs, on the rifled round at 12 elements (IDAS at the case's rtol 1e-8,
+// error test on; the differences at rtol 1e-10, whose run-to-run noise is ~1e-6 relative).
+
+/// IDAS sensitivities of `key` for the case text; calls `observe(t, y, s)` at every output.
+template <class Observe>
+void RunWithSensitivity(const std::string& text, const std::string& key, const std::vector<double>& times,
+                        Observe observe, double* value = nullptr) {
+  const CaseInput input = ReadCaseInputString(text, "rifled", SolverNames());
+  const ShotModel model(input.spec);
+  const auto sens = MakeCaseSensitivity(model, text, "rifled", SolverNames(), {key}, 0.0);
+  if (value != nullptr) *value = sens->Parameter(0).value;
+  std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size());
+  model.InitialState(0.0, y, yp);
+  std::vector<std::span<const double>> s_now, sp_now;
+  IdaSolver solver(IdaLinearSolverKind::kKlu, input.spec.solver);
+  solver.RequestSensitivities({sens.get(), [&](double, std::span<const std::span<const double>> s,
+                                               std::span<const std::span<const double>> sp) {
+                                 s_now.assign(s.begin(), s.end());
+                                 sp_now.assign(sp.begin(), sp.end());
+                               }});
+  const SolverSummary summary = solver.Solve(model, 0.0, y, yp, times,
+                                             [&](double t, std::span<const double> yy, std::span<const double> yyp) {
+                                               return observe(model, t, yy, yyp, s_now, sp_now);
+                                             });
+  ASSERT_TRUE(summary.Succeeded()) << summary.message;
+}
+
+/// The state at t of a plain run.
+std::vector<double> PlainState(const std::string& text, double t) {
+  const CaseInput input = ReadCaseInputString(text, "rifled", SolverNames());
+  const ShotModel model(input.spec);
+  std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size()), out;
+  model.InitialState(0.0, y, yp);
+  IdaSolver solver(IdaLinearSolverKind::kKlu, input.spec.solver);
+  const std::vector<double> times = {t};
+  const SolverSummary s = solver.Solve(model, 0.0, y, yp, times, [&](double, std::span<const double> yy,
+                                                                  std::span<const double>) {
+    out.assign(yy.begin(), yy.end());
+    return true;
+  });
+  EXPECT_TRUE(s.Succeeded()) << s.message;
+  return out;
+}
+
+struct StateKey {
+  const char* key;
+  double h;          // the difference step
+  bool tight_atol;   // absolute tolerances / 1000 (see below)
+};
+
+class TangentStateSensitivity : public ::testing::TestWithParam<StateKey> {};
+
+// The state's sensitivity at 1 ms, before the bourrelet's first contact (1.07 ms): the
+// transverse positions and velocities of every node, s against central differences of two
+// runs at ±h and at ±h/3. The launch values at exit are rough in ν on this round (at rtol
+// 1e-10 the pitch rate's secant slope over ±0.0025 of ν is 0.63, over ±0.00125 0.46 and 0.81
+// on either side: contact onsets moving), so ν is checked where the dependence is smooth;
+// the two steps agreeing within 0.5 % shows that it is (truncation and noise both small).
+// Measured: ν 0.17 % / 0.18 % (positions / velocities; steps 0.21 %), tilt about z 0.00 %.
+TEST_P(TangentStateSensitivity, MatchesCentralDifferencesOfTwoRunsBeforeContact) {
+  const StateKey sk = GetParam();
+  const double t = 1.0e-3;
+  const std::vector<CaseOverride> mesh = {{"part.projectile.elements", "12"}, {"run.t_end", "1.0e-3"}};
+  std::vector<double> s_end;
+  double p = 0.0;
+  // Both IDAS and the differences at rtol 1e-10. The ν-sensitivity of the positions at 1 ms
+  // (2e-7 m per unit ν, 6e-8 m in p s) is only ~60 times the case's atol_position = 1e-9 m:
+  // with it, IDAS and the differences both carry ~2 % (measured: 1.7 % apart, and the
+  // differences 7 % from those at the tighter atol), so ν is run with atol / 1000.
+  std::vector<CaseOverride> tight = mesh;
+  tight.push_back({"solver.rtol", "1e-10"});
+  if (sk.tight_atol)
+    tight.insert(tight.end(), {{"solver.atol_position", "1e-12"}, {"solver.atol_velocity", "1e-8"},
+                               {"solver.atol_angular_velocity", "1e-5"}});
+  RunWithSensitivity(
+      RifledText(tight), sk.key, {t},
+      [&](const ShotModel&, double, std::span<const double>, std::span<const double>,
+          const std::vector<std::span<const double>>& s, const std::vector<std::span<const double>>&) {
+        s_end.assign(s[0].begin(), s[0].end());
+        return true;
+      },
+      &p);
+  ASSERT_FALSE(s_end.empty());
+  auto fd = [&](double h) {
+    std::vector<CaseOverride> plus = tight, minus = tight;
+    plus.push_back({sk.key, Full(p + h)});
+    minus.push_back({sk.key, Full(p - h)});
+    const std::vector<double> yp = PlainState(RifledText(plus), t), ym = PlainState(RifledText(minus), t);
+    std::vector<double> d(yp.size());
+    for (size_t j = 0; j < d.size(); ++j) d[j] = (yp[j] - ym[j]) / (2.0 * h);
+    return d;
+  };
+  const std::vector<double> coarse = fd(sk.h), fine = fd(sk.h / 3.0);
+  ASSERT_EQ(coarse.size(), s_end.size());
+  for (const int offset : {node_offset::kPosition, node_offset::kVelocity}) {
+    double scale = 0.0, worst = 0.0, steps = 0.0;
+    for (size_t j = 0; j + kNodeStateSize <= s_end.size(); j += kNodeStateSize)
+      for (const int k : {1, 2}) {
+        const size_t i = j + static_cast<size_t>(offset + k);
+        scale = std::max(scale, std::abs(fine[i]));
+        worst = std::max(worst, std::abs(s_end[i] - fine[i]));
+        steps = std::max(steps, std::abs(coarse[i] - fine[i]));
+      }
+    std::printf("%s %s: |s| %.4e, IDAS vs FD(h/3) %.3e (%.2f %%), FD(h) vs FD(h/3) %.2f %%\n", sk.key,
+                offset == node_offset::kPosition ? "positions" : "velocities", scale, worst, 100.0 * worst / scale,
+                100.0 * steps / scale);
+    ASSERT_GT(scale, 0.0);
+    EXPECT_LT(steps, 0.005 * scale) << sk.key << ": the differences are not converged in the step";
+    // The 2 %.
+    EXPECT_LT(worst, 0.02 * scale) << sk.key;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(NuAndTilt, TangentStateSensitivity,
+                         ::testing::Values(StateKey{"part.projectile.material.nu", 3e-3, true},
+                                           StateKey{"band.driving.tilt[1]", 1e-5, false},
+                                           StateKey{"band.driving.tilt[0]", 1e-5, false}),
+                         [](const ::testing::TestParamInfo<StateKey>& param_info) {
+                           std::string name = param_info.param.key;
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
+// The launch values at exit against central differences of two runs for the driving band's
+// tilt about z_L (1 mrad). Difference step, from a study at rtol 1e-10 (h in rad):
+//   h        d(pitch)/dθ   d(pitch rate)/dθ   d(bounce y)/dθ
+//   1e-5     4.874         26184              0.198
+//   3e-6     4.972         28030              0.2010
+//   1e-6     5.106         29083              0.2054
+// IDAS (rtol 1e-8): 4.988, 28442, 0.2015. The exit values are strongly non-linear in the
+// tilt (the pitch rate is 0.92, 0.11, 0.30 and 3.15 rad/s at 0, 0.5, 1 and 1.5 mrad): at 1e-5
+// the truncation shows (8 % in the pitch rate), at 1e-6 the runs' noise; 3e-6 is used.
+TEST(LaunchSensitivity, BandTiltMatchesCentralDifferencesOfTwoRuns) {
+  const std::string key = "band.driving.tilt[1]";
+  const std::vector<CaseOverride> mesh = {{"part.projectile.elements", "12"}};
+  const CaseInput input = ReadCaseInputString(RifledText(mesh), "rifled", SolverNames());
+  const ShotModel model(input.spec);
+  const auto sens = MakeCaseSensitivity(model, RifledText(mesh), "rifled", SolverNames(), {key}, 0.0);
+  const double p = sens->Parameter(0).value;
+  LaunchSensitivity launch(model, {p});
+  std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size());
+  model.InitialState(0.0, y, yp);
+  std::vector<std::span<const double>> s_now, sp_now;
+  IdaSolver solver(IdaLinearSolverKind::kKlu, input.spec.solver);
+  solver.RequestSensitivities({sens.get(), [&](double, std::span<const std::span<const double>> s,
+                                               std::span<const std::span<const double>> sp) {
+                                 s_now.assign(s.begin(), s.end());
+                                 sp_now.assign(sp.begin(), sp.end());
+                               }});
+  (void)solver.Solve(model, 0.0, y, yp, CaseOutputTimes(input.spec),
+                     [&](double t, std::span<const double> yy, std::span<const double> yyp) {
+                       launch.Observe(t, yy, yyp, s_now, sp_now);
+                       return !launch.Exited();
+                     });
+  ASSERT_TRUE(launch.Exited());
+  const double h = 3e-6;  // the study above
+  std::vector<CaseOverride> plus = mesh, minus = mesh;
+  for (auto* o : {&plus, &minus}) o->push_back({"solver.rtol", "1e-10"});
+  plus.push_back({"band.driving.tilt", "[0.0, " + Full(p + h) + "]"});
+  minus.push_back({"band.driving.tilt", "[0.0, " + Full(p - h) + "]"});
+  const std::vector<double> vp = PlainExit(RifledText(plus)), vm = PlainExit(RifledText(minus));
+  const auto& columns = launch.Columns();
+  for (const char* name : {"pitch_rad", "pitch_rate_rad_s", "bounce_y_m"}) {
+    const size_t c = static_cast<size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+    ASSERT_LT(c, columns.size()) << name;
+    const double fd = (vp[c] - vm[c]) / (2.0 * h), exact = launch.ExitDerivatives(0)[c];
+    std::printf("tilt %-18s IDAS %.6e  FD %.6e  ratio %.5f\n", name, exact, fd, exact / fd);
+    EXPECT_NEAR(exact, fd, 0.02 * std::abs(fd)) << name;  // the 2 %
+  }
+}
+
+}  // namespace
+}  // namespace shotdyn
+
