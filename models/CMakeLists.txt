@@ -47,6 +47,7 @@ add_library(shotdyn_models
   sensitivity/launch_sensitivity.cpp
   sensitivity/sensitivity_outputs.cpp
   sensitivity/tangent_models.cpp
+  sensitivity/band_clearance_derivative.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)
 target_link_libraries(shotdyn_models

@@ -82,11 +82,13 @@ struct RigidBoreWall {
     edz = v(2) - b.rate_m_s(1) - b.slope(1) * v(0);
   }
   S GrooveRate(const BodyPoint<S>& pt, const TwistLaw& twist) const { return twist.Rate<S>(pt.r_G(0)) * pt.v_G(0); }
-  void RingSlip(const BodyPoint<S>& pt, const S& groove, double radius, S& sa, S& sc) const {
+  template <class R>  // R = double, or S for a derivative in the band radius (BandForceLawAt)
+  void RingSlip(const BodyPoint<S>& pt, const S& groove, const R& radius, S& sa, S& sc) const {
     sa = pt.v_G(0);
     sc = (pt.w_G(0) - groove) * radius;
   }
-  void PointSlip(const Vec3<S>& v_c, const Vec3<S>& /*lever*/, const Vec3<S>& e_theta, const S& groove, double radius,
+  template <class R>
+  void PointSlip(const Vec3<S>& v_c, const Vec3<S>& /*lever*/, const Vec3<S>& e_theta, const S& groove, const R& radius,
                  S& sa, S& sc) const {
     sa = v_c(0);
     const S wall_y = b.rate_m_s(0) + b.slope(0) * v_c(0), wall_z = b.rate_m_s(1) + b.slope(1) * v_c(0);
@@ -118,9 +120,14 @@ Friction<S> Coulomb(const S& normal, const S& s_a, const S& s_c, double mu_a, do
 
 }  // namespace band_law_detail
 
-/// The law for band parameters p at the band's point pt against `wall`.
-template <class S, class Wall>
-BandLawResult<S> BandForceLaw(const BandContactParams& p, const BodyPoint<S>& pt, const Wall& wall) {
+/// The law for band parameters p at the band's point pt against `wall`, with the clearance
+/// and the band radius given apart (R = double: p's own; R = S: their derivative carried by
+/// a dual number, models/sensitivity/band_clearance_derivative.h, against a wall whose slip
+/// functions take an S radius). The side of an interference fit (the sign of p.clearance_m)
+/// stays p's.
+template <class S, class R, class Wall>
+BandLawResult<S> BandForceLawAt(const BandContactParams& p, const BodyPoint<S>& pt, const Wall& wall, const R& clearance,
+                                const R& radius) {
   using std::sqrt;
   using band_law_detail::Coulomb;
   using band_law_detail::Friction;
@@ -129,10 +136,10 @@ BandLawResult<S> BandForceLaw(const BandContactParams& p, const BodyPoint<S>& pt
   const double eps = p.smoothing_m;
   const S e = sqrt(ey * ey + ez * ez + S(1e-6 * eps * eps));  // |e| regularised 1e-3 ε at e = 0
   const S uy = ey / e, uz = ez / e;
-  const S near = SmoothRamp<S>(e - p.clearance_m, eps), far = SmoothRamp<S>(-e - p.clearance_m, eps);
+  const S near = SmoothRamp<S>(e - clearance, eps), far = SmoothRamp<S>(-e - clearance, eps);
   const S f_near = p.stiffness * PositivePower<S>(near, p.exponent);
   const S f_far = p.stiffness * PositivePower<S>(far, p.exponent);
-  const S in_contact = SmoothStep<S>(e - p.clearance_m, eps);
+  const S in_contact = SmoothStep<S>(e - clearance, eps);
   // Leaving the muzzle: the band's forces fade over an eighth of its width.
   const S on = SmoothStep<S>(wall.Muzzle(pt.r_G), std::max(0.125 * p.width_m, 1e-6));
   // Radial approach rate relative to the (possibly moving, inclined) centreline.
@@ -142,7 +149,7 @@ BandLawResult<S> BandForceLaw(const BandContactParams& p, const BodyPoint<S>& pt
   // F = f_el · r(1 + f_d / f_el) with r a smooth max(·, 0) of width 0.05, so a band that
   // separates fast never pulls on the bore, and F → f_el + f_d wherever |f_d| ≪ f_el.
   const S approach = uy * edy + uz * edz;
-  const S near_touch = in_contact, far_touch = SmoothStep<S>(-e - p.clearance_m, eps);
+  const S near_touch = in_contact, far_touch = SmoothStep<S>(-e - clearance, eps);
   const double c_side = p.clearance_m < 0.0 ? 0.5 * p.damping_n_s_m : p.damping_n_s_m;
   auto side = [&](const S& f_el, const S& f_damp) -> S {  // -> S: an AD expression would outlive its operands
     return f_el * SmoothRamp<S>(S(1) + f_damp / (f_el + S(1e-30)), 0.05);
@@ -166,22 +173,22 @@ BandLawResult<S> BandForceLaw(const BandContactParams& p, const BodyPoint<S>& pt
   // Ring: every element of the ring slips axially with v_x and circumferentially with
   // (ω_x − Ω_g) r, both relative to the wall; the ring's net transverse friction is zero.
   S ring_sa, ring_sc;
-  wall.RingSlip(pt, groove, p.radius_m, ring_sa, ring_sc);
+  wall.RingSlip(pt, groove, radius, ring_sa, ring_sc);
   const Friction<S> ring = Coulomb<S>(n_ring, ring_sa, ring_sc, mu_a, mu_c, v_s, p.grooves_turn);
   // Point: the contact point q = c + ℓ, ℓ = r d, slips against the wall (moving with the
   // centreline, and turning at Ω_g for a slipping band) with s = v_c + ω × ℓ − v_wall,
   // taken in the wall's tangent plane (e_x, e_θ = e_x × d).
   const Vec3<S> e_theta(S(0), -d_G(2), d_G(1));
-  const Vec3<S> lever = d_G * S(p.radius_m);
+  const Vec3<S> lever = d_G * S(radius);
   const Vec3<S> v_c = pt.v_G + pt.w_G.cross(lever);
   S sa, sc;
-  wall.PointSlip(v_c, lever, e_theta, groove, p.radius_m, sa, sc);
+  wall.PointSlip(v_c, lever, e_theta, groove, radius, sa, sc);
   const Friction<S> point = Coulomb<S>(n_point, sa, sc, mu_a, mu_c, v_s, p.grooves_turn);
   const Vec3<S> f_point = Vec3<S>::UnitX() * point.f_a + e_theta * point.f_c;
   out.f_G(0) = ring.f_a;
   out.f_G += f_point;
   out.m_G = lever.cross(f_point);
-  out.m_G(0) += ring.f_c * p.radius_m;
+  out.m_G(0) += ring.f_c * radius;
   out.torque = out.m_G(0);
   const Vec3<S> f_friction = f_point + Vec3<S>::UnitX() * ring.f_a;
   // Friction power against the wall (against the band for a slipping band's s_c): f·s ≤ 0.
@@ -191,9 +198,15 @@ BandLawResult<S> BandForceLaw(const BandContactParams& p, const BodyPoint<S>& pt
     out.m_G += (p.tilt_stiffness_n_m_rad * in_contact * on) * a_G.cross(wall.Tangent());
   }
   out.normal = radial;
-  out.penetration = e - p.clearance_m;
+  out.penetration = e - clearance;
   out.friction_force = sqrt(f_friction.squaredNorm() + S(1e-30));
   return out;
+}
+
+/// The law for band parameters p at the band's point pt against `wall`.
+template <class S, class Wall>
+BandLawResult<S> BandForceLaw(const BandContactParams& p, const BodyPoint<S>& pt, const Wall& wall) {
+  return BandForceLawAt<S, double>(p, pt, wall, p.clearance_m, p.radius_m);
 }
 
 }  // namespace shotdyn

@@ -18,8 +18,14 @@ CaseSpec SpecAt(std::string_view case_text, const std::string& source_name, cons
 }
 
 /// The step of a tangent key at a zero base value (the tilt of an untilted band): a typical
-/// size of the key (1 mrad of tilt, 0.1 of a Poisson ratio). The secant is exact whatever it is.
-double ZeroValueStep(TangentTarget::Kind kind) { return kind == TangentTarget::Kind::kBandTilt ? 1e-3 : 0.1; }
+/// size of the key (1 mrad of tilt, 10 µm of clearance, 0.1 of a Poisson ratio). The secant is exact whatever it is.
+double ZeroValueStep(TangentTarget::Kind kind) {
+  switch (kind) {
+    case TangentTarget::Kind::kBandTilt: return 1e-3;       // rad
+    case TangentTarget::Kind::kBandClearance: return 1e-5;  // m
+    default: return 0.1;                                    // a Poisson ratio
+  }
+}
 
 }  // namespace
 
@@ -79,9 +85,9 @@ std::unique_ptr<AffineSensitivity> MakeCaseSensitivity(const ShotModel& base, st
     throw NotAffineError(e.key(), std::string(e.what()) +
                                       ". Differentiated exactly: the keys the residual is affine in (E at a given nu, "
                                       "rho, dampings, band stiffness, damping, friction, tilt_stiffness, seat_force, "
-                                      "interface stiffnesses, pressure peak and shot_start), a part's nu and a band's "
-                                      "tilt[0] / tilt[1] (exact tangents); not a clearance, an axis offset, a bow or "
-                                      "the pressure's time_to_peak");
+                                      "interface stiffnesses, pressure peak and shot_start), a part's nu, a band's "
+                                      "tilt[0] / tilt[1] and clearance (exact tangents and AD); not an axis offset, "
+                                      "a bow or the pressure's time_to_peak");
   }
 }
 

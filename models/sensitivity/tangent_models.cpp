@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "models/contact/band_contact.h"
+#include "models/sensitivity/band_clearance_derivative.h"
 #include "models/shot/beam_contribution.h"
 #include "models/shot/load_contribution.h"
 #include "models/shot/shot_model.h"
@@ -83,6 +84,22 @@ void ShiftBandAxis(const CaseSpec& spec, const TangentTarget& target, double ste
                               "' is not a band against the rigid bore (with a [barrel] its tilt is not differentiated)");
 }
 
+void AddClearanceDerivative(const CaseSpec& spec, const TangentTarget& target, double step, ShotModelContents& c) {
+  const BandSpec* band = nullptr;
+  for (const BandSpec& b : spec.bands)
+    if (b.name == target.name) band = &b;
+  if (band == nullptr) throw std::invalid_argument("no band named '" + target.name + "'");
+  for (const BandContact* view : c.views.bands) {
+    if (view->Params().name != target.name) continue;
+    c.contributions.push_back(std::make_unique<LoadContribution>(std::make_unique<BandClearanceDerivative>(
+        view->Params(), c.mesh.GetBore(), step, !(band->band_radius_m > 0.0))));
+    return;
+  }
+  throw std::invalid_argument("band '" + target.name +
+                              "' is not a band against the rigid bore (with a [barrel] its clearance is not "
+                              "differentiated)");
+}
+
 }  // namespace
 
 TangentTarget FindTangentTarget(const std::string& key, const CaseSpec& base, const CaseSpec& moved) {
@@ -95,6 +112,12 @@ TangentTarget FindTangentTarget(const std::string& key, const CaseSpec& base, co
           base.parts[i].material.youngs_modulus_pa == moved.parts[i].material.youngs_modulus_pa) {
         target.kind = TangentTarget::Kind::kPoissonRatio;
         target.name = base.parts[i].name;
+      }
+  } else if (last == "clearance") {
+    for (size_t i = 0; i < base.bands.size() && i < moved.bands.size(); ++i)
+      if (base.bands[i].clearance_m != moved.bands[i].clearance_m) {
+        target.kind = TangentTarget::Kind::kBandClearance;
+        target.name = base.bands[i].name;
       }
   } else if (last == "tilt" && (index == 0 || index == 1)) {
     for (size_t i = 0; i < base.bands.size() && i < moved.bands.size(); ++i)
@@ -113,6 +136,7 @@ std::unique_ptr<const DaeSystem> TangentModel(const CaseSpec& spec, const Tangen
   switch (target.kind) {
     case TangentTarget::Kind::kPoissonRatio: ShiftElements(spec, target.name, step, contents); break;
     case TangentTarget::Kind::kBandTilt: ShiftBandAxis(spec, target, step, contents); break;
+    case TangentTarget::Kind::kBandClearance: AddClearanceDerivative(spec, target, step, contents); break;
     case TangentTarget::Kind::kNone: throw std::logic_error("TangentModel: no tangent target");
   }
   return std::make_unique<const ShotModel>(std::move(contents));

@@ -15,7 +15,12 @@
 //   Bᵀ k_local d, damping β k_local ḋ);
 // - a band's tilt angle (`band.NAME.tilt[0|1]`, about y_L and z_L): it enters only the band
 //   axis a_L = R_z(θ_z) R_y(θ_y) e_x, which appears only in the tilt moment
-//   k_θ (R_GL a_L) × t, linear in a_L.
+//   k_θ (R_GL a_L) × t, linear in a_L;
+// - a band's clearance (`band.NAME.clearance`): the law is not affine in it (the smoothed
+//   ramps, the band radius r_bore − c), so the copy is the base model plus a load whose
+//   wrench is Δ ∂W/∂c of that band, by forward-mode AD through the same law
+//   (models/sensitivity/band_clearance_derivative.h); F is linear in an added load. The
+//   side of an interference fit (the sign of c) and the seating it decides stay the base's.
 //
 // Nothing else (mesh, initial state, other loads) depends on these keys, which the affinity
 // check of the initial state and of the residual (at 2Δ along the tangent) confirms.
@@ -32,7 +37,7 @@
 namespace shotdyn {
 
 struct TangentTarget {
-  enum class Kind { kNone, kPoissonRatio, kBandTilt };
+  enum class Kind { kNone, kPoissonRatio, kBandTilt, kBandClearance };
   Kind kind = Kind::kNone;
   std::string name;   ///< the part's or band's name
   int component = 0;  ///< tilt: 0 about y_L, 1 about z_L
@@ -42,7 +47,8 @@ struct TangentTarget {
 /// value (`moved`): kNone for any other key (the affine path).
 [[nodiscard]] TangentTarget FindTangentTarget(const std::string& key, const CaseSpec& base, const CaseSpec& moved);
 
-/// The model of `spec` with the target's θ moved by `step` θ'(p) (see above). Throws
+/// The model of `spec` with the target's θ moved by `step` θ'(p), or with `step` ∂W/∂c added
+/// (see above). Throws
 /// std::invalid_argument when the target is not in the model (a rigid part has no elements;
 /// a band on a flexible barrel is not a BandContact).
 [[nodiscard]] std::unique_ptr<const DaeSystem> TangentModel(const CaseSpec& spec, const TangentTarget& target,

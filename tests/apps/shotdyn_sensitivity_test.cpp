@@ -129,7 +129,7 @@ TEST(SensitivityCommand, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("part.rod.bow.amplitude_y"), std::string::npos) << r.output;
   // The refusal says which keys can be differentiated.
-  EXPECT_NE(r.output.find("a part's nu and a band's tilt"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("a part's nu, a band's tilt"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -271,12 +271,12 @@ TEST(SensitivityParameters, KeysTheResidualIsNotAffineInAreRefusedByName) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
   }
-  // The fired rounds' keys that enter nonlinearly and have no exact tangent here: a band's
-  // clearance (in the smoothed contact law), an axis offset of a band (in its geometry), the
-  // pressure's time to peak (in the curve's shape); a bow (the stress-free shape) above.
+  // The fired rounds' keys that enter nonlinearly and have no exact derivative here: an
+  // axis offset of a band (in its geometry and the seating), the pressure's time to peak (in
+  // the curve's shape); a bow (the stress-free shape) above.
   const std::string rifled = CoarseRifled();
   const ShotModel rifled_model = ModelOf(rifled);
-  for (const char* key : {"band.bourrelet.clearance", "band.driving.offset[0]", "pressure.time_to_peak"}) {
+  for (const char* key : {"band.driving.offset[0]", "band.bourrelet.offset[0]", "pressure.time_to_peak"}) {
     try {
       (void)MakeCaseSensitivity(rifled_model, rifled, "rifled", SolverNames(), {key}, 0.0);
       ADD_FAILURE() << key << " was accepted";
@@ -299,10 +299,11 @@ TEST(SensitivityParameters, KeysTheResidualIsNotAffineInAreRefusedByName) {
                InputError);  // an integer count
 }
 
-// Keys with an exact tangent (models/sensitivity/tangent_models.h): a Poisson ratio and a
-// band's tilt angles. The residual is not affine in them, so the central difference of the
+// Keys with an exact tangent or AD derivative (models/sensitivity/tangent_models.h): a
+// Poisson ratio, a band's tilt angles, a band's clearance. The residual is not affine in them, so the central difference of the
 // residual in p that checks ∂F/∂p has a truncation error: (h/p_s)² relative, p_s the scale
-// on which F bends (ν: the distance to the Möbius pole of Φ(ν)'s entries, ≥ 1; tilt: 1 rad),
+// on which F bends (ν: the distance to the Möbius pole of Φ(ν)'s entries, ≥ 1; tilt: 1 rad;
+// clearance: the contact smoothing ε = 1 µm),
 // ≤ 1e-8 at the steps below; it is allowed 1e-6 of the scale, a wrong derivative (a missing
 // torsion or bending term, a wrong sign) is off by O(10 %) of it or more.
 struct TangentKey {
@@ -311,9 +312,9 @@ struct TangentKey {
   double h;           // the difference step
 };
 
-class TangentParameterDerivative : public ::testing::TestWithParam<TangentKey> {};
+class SensitivityTangentParameterDerivative : public ::testing::TestWithParam<TangentKey> {};
 
-TEST_P(TangentParameterDerivative, MatchesCentralDifferenceOfResidual) {
+TEST_P(SensitivityTangentParameterDerivative, MatchesCentralDifferenceOfResidual) {
   const TangentKey tk = GetParam();
   const std::string key = tk.key, which = tk.round;
   const std::string text = which == "whirl"    ? CoarseWhirl({{"part.rod.damping.stiffness_proportional", "1e-5"}})
@@ -345,13 +346,19 @@ TEST_P(TangentParameterDerivative, MatchesCentralDifferenceOfResidual) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    NuAndTilt, TangentParameterDerivative,
+    NuTiltClearance, SensitivityTangentParameterDerivative,
     ::testing::Values(TangentKey{"whirl", "part.rod.material.nu", 3e-5}, TangentKey{"rifled", "part.projectile.material.nu", 3e-5},
                       TangentKey{"apfsds", "part.penetrator.material.nu", 3e-5},
                       TangentKey{"apfsds", "part.sabot.material.nu", 3e-5},
                       TangentKey{"rifled", "band.driving.tilt[1]", 1e-7},   // tilt 1 mrad
                       TangentKey{"rifled", "band.driving.tilt[0]", 1e-7},   // tilt 0: the zero-value step
-                      TangentKey{"apfsds", "band.driving.tilt[0]", 5e-8}),  // 0.5 mrad
+                      TangentKey{"apfsds", "band.driving.tilt[0]", 5e-8},   // 0.5 mrad
+                      // Clearances: the law bends on the smoothing ε = 1 µm, so h ≪ ε
+                      // ((h/ε)² ≤ 1e-8) and the rounding term stays below 1e-6 of the scale.
+                      TangentKey{"rifled", "band.bourrelet.clearance", 1e-10},   // 0.1 mm
+                      TangentKey{"rifled", "band.driving.clearance", 1e-10},     // −0.1 mm, engraved
+                      TangentKey{"apfsds", "band.front.clearance", 1e-10},       // 0.2 mm
+                      TangentKey{"apfsds", "band.driving.clearance", 1e-10}),    // interference
     [](const ::testing::TestParamInfo<TangentKey>& param_info) {
       std::string name = std::string(param_info.param.round) + "_" + param_info.param.key;
       for (char& c : name)
@@ -363,7 +370,7 @@ INSTANTIATE_TEST_SUITE_P(
 // ν ± h (MakeElementStiffness with G = E/(2(1+ν)), MakeBeamElement), for a tube and a solid
 // section, short (shear-flexible, Φ ≈ 1) and long: truncation (h/(1+ν))² ≈ 1e-10 relative,
 // rounding eps |k| / h ≈ 1e-11 relative; allowed 1e-7 of the largest entry.
-TEST(TangentModels, PoissonDerivativeOfLocalStiffnessMatchesDifferences) {
+TEST(SensitivityTangentModels, PoissonDerivativeOfLocalStiffnessMatchesDifferences) {
   const double e = 205e9, nu = 0.29, h = 1e-5;
   for (const TubeSection section : {TubeSection{0.030, 0.016}, TubeSection{0.020, 0.0}}) {
     for (const double l : {0.004, 0.05}) {
@@ -386,7 +393,7 @@ TEST(TangentModels, PoissonDerivativeOfLocalStiffnessMatchesDifferences) {
 // The band axis and its tilt derivatives against the quaternion composition R_z(θ_z) R_y(θ_y)
 // the case's tilt is built with (models/loads/build_loads.cpp) and its central differences:
 // truncation h²/6 ≈ 2e-13, rounding eps / h ≈ 2e-10; allowed 1e-8.
-TEST(TangentModels, BandAxisDerivativeMatchesDifferencesOfTheRotation) {
+TEST(SensitivityTangentModels, BandAxisDerivativeMatchesDifferencesOfTheRotation) {
   auto axis = [](double ty, double tz) {
     const Quat<double> q = QuatMultiply<double>(QuatFromRotationVector(Vec3<double>(0, 0, tz)),
                                                 QuatFromRotationVector(Vec3<double>(0, ty, 0)));

@@ -266,10 +266,12 @@ TEST_P(TangentStateSensitivity, MatchesCentralDifferencesOfTwoRunsBeforeContact)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(NuAndTilt, TangentStateSensitivity,
+INSTANTIATE_TEST_SUITE_P(NuTiltClearance, TangentStateSensitivity,
                          ::testing::Values(StateKey{"part.projectile.material.nu", 3e-3, true},
                                            StateKey{"band.driving.tilt[1]", 1e-5, false},
-                                           StateKey{"band.driving.tilt[0]", 1e-5, false}),
+                                           StateKey{"band.driving.tilt[0]", 1e-5, false},
+                                           // the engraved band (interference, always in contact)
+                                           StateKey{"band.driving.clearance", 1e-6, false}),
                          [](const ::testing::TestParamInfo<StateKey>& param_info) {
                            std::string name = param_info.param.key;
                            for (char& c : name)
