@@ -128,7 +128,8 @@ std::string SensitivityOutputs::Finish(const std::function<std::filesystem::path
   if (fired_) write("sensitivity_history.csv", history_);
   section["parameters"] = parameters;
   section["method"] =
-      "IDAS forward sensitivities (staggered) on ida-klu; dF/dp exact (the secant of the affine residual); "
+      "IDAS forward sensitivities on ida-klu (corrector: solver.corrector); dF/dp exact (the secant of the affine "
+      "residual, or of its exact tangent copy for nu, tilt and clearance: docs/workflows.md); "
       "(dF/dy) s + (dF/dy') s' by " + std::string(JacobianActionMethodName(sensitivity_.Method())) +
       " (docs/solvers.md)";
   section["at"] = fired_ ? (launch_.Exited() ? "shot exit (launch values, exit-time correction included)"
