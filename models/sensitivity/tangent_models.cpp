@@ -42,7 +42,7 @@ void ShiftElements(const CaseSpec& spec, const std::string& part_name, double st
   int shifted = 0;
   for (std::unique_ptr<Contribution>& contribution : c.contributions) {
     const auto* beam = dynamic_cast<const BeamContribution*>(contribution.get());
-    if (beam == nullptr) continue;
+    if (beam == nullptr || beam->NodeA() >= mesh.NodeCount()) continue;  // not a shot element (a barrel's)
     const int p = mesh.PartOfNode(beam->NodeA());
     const PartMesh& pm = mesh.Parts()[static_cast<size_t>(p)];
     if (pm.name != part_name) continue;
