@@ -29,7 +29,13 @@ double BarrelRollStiffness(const BarrelSpec& spec, const PartMesh& mesh) {
 }
 
 void AddBarrelContributions(const BarrelSpec& spec, const PartMesh& mesh, const GravitySpec& gravity,
-                            const BarrelContributionOptions& o, std::vector<std::unique_ptr<Contribution>>& out) {
+                            const BarrelContributionOptions& o, std::vector<std::unique_ptr<Contribution>>& out,
+                            BarrelContributionViews* views) {
+  // Moves a load into a contribution, listing it in `views` first.
+  auto add_load = [&](std::unique_ptr<Load> load) {
+    if (views != nullptr) views->loads.push_back(load.get());
+    out.push_back(std::make_unique<LoadContribution>(std::move(load)));
+  };
   const int n0 = o.first_node;
   for (int i = 0; i < mesh.NodeCount(); ++i) {
     const MeshNode& n = mesh.nodes[static_cast<size_t>(i)];
@@ -49,8 +55,8 @@ void AddBarrelContributions(const BarrelSpec& spec, const PartMesh& mesh, const 
       const BreechSpec& b = spec.breech;
       const Vec3<double> m_G = i == 0 ? Vec3<double>(Vec3<double>(b.cg_x_m, b.cg_y_m, b.cg_z_m).cross(b.mass_kg * g))
                                       : Vec3<double>::Zero();
-      out.push_back(std::make_unique<LoadContribution>(std::make_unique<ConstantNodalForce>(
-          "gravity at barrel.node[" + std::to_string(i) + "]", n0 + i, mesh.nodes[static_cast<size_t>(i)].mass_kg * g, m_G)));
+      add_load(std::make_unique<ConstantNodalForce>("gravity at barrel.node[" + std::to_string(i) + "]", n0 + i,
+                                                    mesh.nodes[static_cast<size_t>(i)].mass_kg * g, m_G));
     }
   const BeamPath path = BarrelPath(mesh, n0);
   // Segments from a little ahead of each bearing (the barrel's forward give, and its droop's
@@ -59,12 +65,14 @@ void AddBarrelContributions(const BarrelSpec& spec, const PartMesh& mesh, const 
   for (size_t b = 0; b < spec.bearings.size(); ++b) {
     const BarrelBearingSpec& bs = spec.bearings[b];
     const Eigen::Vector2d centre = BowOffset(BarrelBow(spec), mesh.length_m, bs.x_m - spec.rear_x_m);
-    out.push_back(std::make_unique<SlidingBearing>("bearing[" + std::to_string(b) + "]", path, bs, centre,
-                                                   spec.recoil.max_stroke_m, ahead));
+    auto bearing = std::make_unique<SlidingBearing>("bearing[" + std::to_string(b) + "]", path, bs, centre,
+                                                    spec.recoil.max_stroke_m, ahead);
+    if (views != nullptr) views->bearings.push_back(bearing.get());
+    out.push_back(std::move(bearing));
   }
   const MeshNode& rear = mesh.nodes.front();
-  out.push_back(std::make_unique<LoadContribution>(std::make_unique<RecoilSystem>(
-      n0, spec.recoil, rear.p0_GN_G(0), rear.q0_GL, BarrelRollStiffness(spec, mesh), o.latch_stiffness_n_m)));
+  add_load(std::make_unique<RecoilSystem>(n0, spec.recoil, rear.p0_GN_G(0), rear.q0_GL, BarrelRollStiffness(spec, mesh),
+                                          o.latch_stiffness_n_m));
 }
 
 }  // namespace shotdyn

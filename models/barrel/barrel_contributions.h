@@ -17,6 +17,9 @@
 
 namespace shotdyn {
 
+class Load;
+class SlidingBearing;
+
 struct BarrelContributionOptions {
   int first_node = 0;
   /// An axial spring holding the breech at its reference x [N/m] (the static solve's battery
@@ -32,8 +35,17 @@ struct BarrelContributionOptions {
 /// rear element over its length (a key far stiffer than the barrel in torsion).
 [[nodiscard]] double BarrelRollStiffness(const BarrelSpec& spec, const PartMesh& mesh);
 
-/// Appends the contributions (above) in summation order; `gravity` weighs every node.
+/// Typed views of what AddBarrelContributions made, for the model's queries (outputs, the
+/// energy audit), taken as each is created so nobody has to ask a contribution its kind.
+struct BarrelContributionViews {
+  std::vector<const Load*> loads;               ///< the weight of every node, then the recoil system
+  std::vector<const SlidingBearing*> bearings;  ///< in case order
+};
+
+/// Appends the contributions (above) in summation order; `gravity` weighs every node. When
+/// `views` is given, the loads and bearings appended are also listed there.
 void AddBarrelContributions(const BarrelSpec& spec, const PartMesh& mesh, const GravitySpec& gravity,
-                            const BarrelContributionOptions& options, std::vector<std::unique_ptr<Contribution>>& out);
+                            const BarrelContributionOptions& options, std::vector<std::unique_ptr<Contribution>>& out,
+                            BarrelContributionViews* views = nullptr);
 
 }  // namespace shotdyn

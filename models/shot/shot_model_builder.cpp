@@ -137,15 +137,13 @@ std::vector<const Load*> AddBarrel(const CaseSpec& spec, ShotModelContents& c) {
   BarrelContributionOptions o;
   o.first_node = c.mesh.BarrelFirstNode();
   o.gyro_factor = spec.run.test_only_gyroscopic_factor;
-  const size_t first = c.contributions.size();
-  AddBarrelContributions(spec.barrel, *barrel, spec.gravity, o, c.contributions);
-  for (size_t i = first; i < c.contributions.size(); ++i) {
-    if (const auto* lc = dynamic_cast<const LoadContribution*>(c.contributions[i].get())) {
-      c.views.barrel_loads.push_back(&lc->GetLoad());
-      if (lc->GetLoad().ChannelCount() > 0) reported.push_back(&lc->GetLoad());
-    }
-    if (const auto* bearing = dynamic_cast<const SlidingBearing*>(c.contributions[i].get())) c.views.bearings.push_back(bearing);
+  BarrelContributionViews made;
+  AddBarrelContributions(spec.barrel, *barrel, spec.gravity, o, c.contributions, &made);
+  for (const Load* load : made.loads) {
+    c.views.barrel_loads.push_back(load);
+    if (load->ChannelCount() > 0) reported.push_back(load);
   }
+  c.views.bearings = std::move(made.bearings);
   return reported;
 }
 
