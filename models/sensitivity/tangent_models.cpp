@@ -31,6 +31,13 @@ std::string LastName(const std::string& key, int* index) {
   return last;
 }
 
+/// Where `target` is in c.contributions (by identity).
+size_t ContributionIndex(const ShotModelContents& c, const Contribution* target) {
+  for (size_t i = 0; i < c.contributions.size(); ++i)
+    if (c.contributions[i].get() == target) return i;
+  throw std::logic_error("a contribution in the model's views is not among its contributions");
+}
+
 void ShiftElements(const CaseSpec& spec, const std::string& part_name, double step, ShotModelContents& c) {
   const ShotMesh& mesh = c.mesh;
   const PartSpec* part = nullptr;
@@ -40,17 +47,18 @@ void ShiftElements(const CaseSpec& spec, const std::string& part_name, double st
   // ν exactly as MakeElementStiffness recovers it from E and G.
   const double nu = part->material.youngs_modulus_pa / (2.0 * part->material.shear_modulus_pa) - 1.0;
   int shifted = 0;
-  for (std::unique_ptr<Contribution>& contribution : c.contributions) {
-    const auto* beam = dynamic_cast<const BeamContribution*>(contribution.get());
-    if (beam == nullptr || beam->NodeA() >= mesh.NodeCount()) continue;  // not a shot element (a barrel's)
+  for (const BeamContribution*& beam : c.views.beams) {  // the shot's elements only
     const int p = mesh.PartOfNode(beam->NodeA());
     const PartMesh& pm = mesh.Parts()[static_cast<size_t>(p)];
     if (pm.name != part_name) continue;
     const int e = beam->NodeA() - mesh.GlobalNode(p, 0);
     BeamElementData data = beam->Data();
     data.k_local += step * LocalStiffnessPoissonDerivative(data.stiffness, pm.element_sections[static_cast<size_t>(e)], nu);
-    contribution = std::make_unique<BeamContribution>(beam->Name(), data, beam->NodeA(), beam->NodeB(),
-                                                      beam->Damped(), beam->RatesInResidual());
+    auto replacement = std::make_unique<BeamContribution>(beam->Name(), data, beam->NodeA(), beam->NodeB(),
+                                                          beam->Damped(), beam->RatesInResidual());
+    const size_t at = ContributionIndex(c, beam);
+    beam = replacement.get();
+    c.contributions[at] = std::move(replacement);
     ++shifted;
   }
   if (shifted == 0)
@@ -63,22 +71,20 @@ void ShiftBandAxis(const CaseSpec& spec, const TangentTarget& target, double ste
   for (const BandSpec& b : spec.bands)
     if (b.name == target.name) band = &b;
   if (band == nullptr) throw std::invalid_argument("no band named '" + target.name + "'");
-  for (const BandContact*& view : c.views.bands) {
-    if (view->Params().name != target.name) continue;
-    BandContactParams params = view->Params();
+  for (size_t k = 0; k < c.views.bands.size(); ++k) {
+    const BandContact* old = c.views.bands[k];
+    if (old->Params().name != target.name) continue;
+    BandContactParams params = old->Params();
     params.axis_L += step * BandAxisDerivative(band->tilt_y_rad, band->tilt_z_rad, target.component);
     auto replacement = std::make_unique<BandContact>(std::move(params), c.mesh.GetBore());
-    const BandContact* old = view;
-    for (std::unique_ptr<Contribution>& contribution : c.contributions) {
-      const auto* load = dynamic_cast<const LoadContribution*>(contribution.get());
-      if (load == nullptr || &load->GetLoad() != old) continue;
-      for (const Load*& l : c.views.loads)
-        if (l == old) l = replacement.get();
-      view = replacement.get();
-      contribution = std::make_unique<LoadContribution>(std::move(replacement));
-      return;
-    }
-    throw std::logic_error("band '" + target.name + "' is in the views but not among the contributions");
+    for (const Load*& l : c.views.loads)
+      if (l == old) l = replacement.get();
+    c.views.bands[k] = replacement.get();
+    auto contribution = std::make_unique<LoadContribution>(std::move(replacement));
+    const size_t at = ContributionIndex(c, c.views.band_contributions[k]);
+    c.views.band_contributions[k] = contribution.get();
+    c.contributions[at] = std::move(contribution);
+    return;
   }
   throw std::invalid_argument("band '" + target.name +
                               "' is not a band against the rigid bore (with a [barrel] its tilt is not differentiated)");

@@ -10,6 +10,7 @@
 #include "models/barrel/barrel_loads.h"
 #include "models/barrel/barrel_model.h"
 #include "models/barrel/sliding_bearing.h"
+#include "models/contact/band_contact.h"
 #include "models/coupling/band_barrel_contact.h"
 #include "models/coupling/rifling_barrel_coupling.h"
 #include "models/loads/build_loads.h"
@@ -38,9 +39,11 @@ void AddNodesAndElements(const CaseSpec& spec, ShotModelContents& c) {
     const PartMesh& part = mesh.Parts()[p];
     for (int e = 0; e < part.ElementCount(); ++e) {
       const int a = mesh.GlobalNode(static_cast<int>(p), e);
-      c.contributions.push_back(std::make_unique<BeamContribution>(
+      auto beam = std::make_unique<BeamContribution>(
           "beam element " + part.name + "[" + std::to_string(e) + "]", part.elements[static_cast<size_t>(e)], a, a + 1,
-          part.damping.stiffness_proportional_s > 0.0, any_damped));
+          part.damping.stiffness_proportional_s > 0.0, any_damped);
+      c.views.beams.push_back(beam.get());
+      c.contributions.push_back(std::move(beam));
     }
   }
 }
@@ -113,6 +116,7 @@ void AddSupports(const CaseSpec& spec, ShotModelContents& c) {
 void AddLoads(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loads, ShotModelContents& c) {
   CaseLoads built = BuildLoads(spec, c.mesh);
   c.views.bands = std::move(built.bands);
+  c.views.band_contributions.assign(c.views.bands.size(), nullptr);
   c.views.constant_forces = std::move(built.constant_forces);
   c.views.interface_links = std::move(built.interface_links);
   for (auto& load : extra_loads) built.loads.push_back(std::move(load));
@@ -124,7 +128,10 @@ void AddLoads(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loa
       if (n < 0 || n >= c.mesh.StateNodeCount())
         throw std::invalid_argument(load->Name() + " refers to node " + std::to_string(n) + ", outside the model");
     c.views.loads.push_back(load.get());
-    c.contributions.push_back(std::make_unique<LoadContribution>(std::move(load)));
+    auto contribution = std::make_unique<LoadContribution>(std::move(load));
+    for (size_t b = 0; b < c.views.bands.size(); ++b)
+      if (c.views.bands[b] == &contribution->GetLoad()) c.views.band_contributions[b] = contribution.get();
+    c.contributions.push_back(std::move(contribution));
   }
 }
 

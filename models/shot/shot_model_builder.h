@@ -25,6 +25,7 @@
 namespace shotdyn {
 
 class BandContact;
+class BeamContribution;
 class BandBarrelContact;
 class ConstantNodalForce;
 class PartInterfaceLink;
@@ -39,6 +40,11 @@ class SpinDrive;
 struct ContributionViews {
   std::vector<const Load*> loads;
   std::vector<const BandContact*> bands;
+  /// Parallel to `bands`: the contribution that carries each, and the shot's beam elements (not
+  /// the barrel's), so that a tangent model (models/sensitivity/tangent_models.h) can swap one
+  /// out by identity without asking any contribution its kind.
+  std::vector<const Contribution*> band_contributions;
+  std::vector<const BeamContribution*> beams;
   std::vector<const ConstantNodalForce*> constant_forces;
   std::vector<const PartInterfaceLink*> interface_links;
   std::vector<const SpinDrive*> drives;
