@@ -54,8 +54,8 @@ struct SolverOptions {
   /// the unresolved FE modes (rotary inertia, ~1e5 rad/s and above) by 20 % per step while
   /// the resolved bending modes (hω ≪ 1) lose only O((hω)³) per step: the method stays second order.
   double rho_infinity = 0.8;
-  /// Generalised-α only: fixed step [s]; 0 = adaptive steps from a local error estimate
-  /// held at rtol / atol.
+  /// Generalised-α only: its fixed step [s], required (> 0): genalpha has no adaptive step
+  /// control yet and refuses every system while this is 0.
   double fixed_step_s = 0.0;
   /// IDA only (tuning, no case key): re-evaluate the Jacobian when cj has changed by more than
   /// this fraction since the last one (IDASetDeltaCjLSetup; SUNDIALS' default 0.25).
