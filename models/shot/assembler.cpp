@@ -24,6 +24,13 @@ std::vector<CscPattern::Index> NodeRows(int node, int block, int count) {
   return rows;
 }
 
+void Contribution::AddResidual(const EvalPoint& at, std::span<const CscPattern::Index> rows, std::span<double> r) const {
+  std::array<double, kMaxLocalRows> local;
+  const size_t n = rows.size();
+  Residual(at, std::span(local.data(), n));
+  for (size_t k = 0; k < n; ++k) r[static_cast<size_t>(rows[k])] += local[k];
+}
+
 Assembler::Assembler(int size, std::vector<std::unique_ptr<Contribution>> contributions)
     : size_(size), contributions_(std::move(contributions)) {
   std::vector<Footprint> footprints;
@@ -97,13 +104,12 @@ EvalStatus Assembler::Residual(double t, std::span<const double> y, std::span<co
     const size_t begin = row_begin_[fp], n = row_begin_[fp + 1] - begin;
     if (seg) {
       seg->SegmentResidual(s, at, std::span(local.data(), n));
+      for (size_t k = 0; k < n; ++k) r[static_cast<size_t>(rows_[begin + k])] += local[k];
     } else if (residual_in_place_[fp]) {  // the first term of each of its rows: −0 + x = x
       contributions_[i]->Residual(at, r.subspan(static_cast<size_t>(rows_[begin]), n));
-      continue;
     } else {
-      contributions_[i]->Residual(at, std::span(local.data(), n));
+      contributions_[i]->AddResidual(at, std::span(rows_).subspan(begin, n), r);
     }
-    for (size_t k = 0; k < n; ++k) r[static_cast<size_t>(rows_[begin + k])] += local[k];
   }
   for (double v : r)
     if (!std::isfinite(v)) return EvalStatus::kRecoverable;

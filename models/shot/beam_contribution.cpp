@@ -28,12 +28,23 @@ void BeamContribution::Declare(Footprint& f) const {
   if (damped_) f.AddBlock(rows, rate_cols);
 }
 
-void BeamContribution::Residual(const EvalPoint& at, std::span<double> r) const {
+ElementLoads BeamContribution::Loads(const EvalPoint& at) const {
   const ElementState ys = GatherElementState(at.y, a_, b_);
   const ElementRates rates = rates_in_residual_ ? GatherElementRates(at.y, a_, b_) : ElementRates::Zero();
   ElementLoads loads;
   ElementLoadsEval(data_, ys, rates, loads);
+  return loads;
+}
+
+void BeamContribution::Residual(const EvalPoint& at, std::span<double> r) const {
+  const ElementLoads loads = Loads(at);
   for (int i = 0; i < 12; ++i) r[static_cast<size_t>(i)] = -loads(i);
+}
+
+void BeamContribution::AddResidual(const EvalPoint& at, std::span<const CscPattern::Index> rows,
+                                   std::span<double> r) const {
+  const ElementLoads loads = Loads(at);
+  for (int i = 0; i < 12; ++i) r[static_cast<size_t>(rows[static_cast<size_t>(i)])] -= loads(i);  // = r + (−loads)
 }
 
 void BeamContribution::Jacobian(const EvalPoint& at, double /*cj*/, std::span<double> jac) const {

@@ -18,10 +18,14 @@ class BeamContribution final : public Contribution {
   [[nodiscard]] std::string Name() const override { return name_; }
   void Declare(Footprint& footprint) const override;
   void Residual(const EvalPoint& at, std::span<double> r) const override;
+  /// Subtracts the element's nodal loads straight from r's rows (no local copy).
+  void AddResidual(const EvalPoint& at, std::span<const CscPattern::Index> rows, std::span<double> r) const override;
   void Jacobian(const EvalPoint& at, double cj, std::span<double> jac) const override;
   void AddStoredEnergy(std::span<const double> y, double& u_j) const override;
 
  private:
+  /// The element's nodal loads at this state, in ElementLoads order (= its declared rows).
+  [[nodiscard]] ElementLoads Loads(const EvalPoint& at) const;
   std::string name_;
   BeamElementData data_;
   int a_, b_;

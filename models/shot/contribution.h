@@ -87,6 +87,12 @@ class Contribution {
   /// Local residual: r has one value per declared row.
   virtual void Residual(const EvalPoint& at, std::span<double> r) const = 0;
 
+  /// Adds the local residual into the global one: r[rows[k]] += local[k], k in declared order,
+  /// where `rows` are its declared rows (the assembler's row map). The default evaluates
+  /// Residual into a stack array and adds it; a kind that can add straight into r overrides it,
+  /// bitwise the same sums (a load subtracts its wrenches in place: a − w = a + (−w) exactly).
+  virtual void AddResidual(const EvalPoint& at, std::span<const CscPattern::Index> rows, std::span<double> r) const;
+
   /// Local Jacobian ∂F/∂y + cj ∂F/∂y': jac has one value per declared entry (not called
   /// when none are declared).
   virtual void Jacobian(const EvalPoint& at, double cj, std::span<double> jac) const = 0;

@@ -25,16 +25,33 @@ void LoadContribution::Declare(Footprint& f) const {
   if (!load_->ConstantInState()) f.AddBlock(rows, cols);
 }
 
-void LoadContribution::Residual(const EvalPoint& at, std::span<double> r) const {
+size_t LoadContribution::Wrenches(const EvalPoint& at, std::span<NodeWrench<double>, kMaxLoadNodes> w) const {
   std::array<NodeKinematics<double>, kMaxLoadNodes> x;
-  std::array<NodeWrench<double>, kMaxLoadNodes> w;
   const size_t k_nodes = nodes_.size();
   for (size_t k = 0; k < k_nodes; ++k) x[k] = GatherNode(at.y, nodes_[k]);
-  load_->Evaluate(at.t, std::span<const NodeKinematics<double>>(x.data(), k_nodes), std::span(w.data(), k_nodes));
+  load_->Evaluate(at.t, std::span<const NodeKinematics<double>>(x.data(), k_nodes), w.first(k_nodes));
+  return k_nodes;
+}
+
+void LoadContribution::Residual(const EvalPoint& at, std::span<double> r) const {
+  std::array<NodeWrench<double>, kMaxLoadNodes> w;
+  const size_t k_nodes = Wrenches(at, w);
   for (size_t k = 0; k < k_nodes; ++k)
     for (int c = 0; c < 3; ++c) {
       r[6 * k + static_cast<size_t>(c)] = -w[k].f_G(c);
       r[6 * k + 3 + static_cast<size_t>(c)] = -w[k].m_L(c);
+    }
+}
+
+void LoadContribution::AddResidual(const EvalPoint& at, std::span<const CscPattern::Index> rows,
+                                   std::span<double> r) const {
+  std::array<NodeWrench<double>, kMaxLoadNodes> w;
+  const size_t k_nodes = Wrenches(at, w);
+  // rows: [v, ω] per node, as declared; r − w is r + (−w) exactly, as Residual's −w added.
+  for (size_t k = 0; k < k_nodes; ++k)
+    for (int c = 0; c < 3; ++c) {
+      r[static_cast<size_t>(rows[6 * k + static_cast<size_t>(c)])] -= w[k].f_G(c);
+      r[static_cast<size_t>(rows[6 * k + 3 + static_cast<size_t>(c)])] -= w[k].m_L(c);
     }
 }
 

@@ -16,11 +16,15 @@ class LoadContribution final : public Contribution {
   [[nodiscard]] std::string Name() const override { return load_->Name(); }
   void Declare(Footprint& footprint) const override;
   void Residual(const EvalPoint& at, std::span<double> r) const override;
+  /// Subtracts the wrenches straight from r's rows (no local copy; the model's hot loop).
+  void AddResidual(const EvalPoint& at, std::span<const CscPattern::Index> rows, std::span<double> r) const override;
   void Jacobian(const EvalPoint& at, double cj, std::span<double> jac) const override;
 
   [[nodiscard]] const Load& GetLoad() const { return *load_; }
 
  private:
+  /// Gathers the nodes' states and evaluates the load's wrenches into w; the node count.
+  size_t Wrenches(const EvalPoint& at, std::span<NodeWrench<double>, kMaxLoadNodes> w) const;
   std::unique_ptr<Load> load_;
   std::span<const int> nodes_;  // load_->Nodes(), fixed for the run: asked once, not per evaluation
 };
