@@ -65,21 +65,21 @@ RunLimits::RunLimits(const SolverOptions& options)
       max_wall_time_s_(options.max_wall_time_s),
       interrupt_(options.interrupt) {}
 
-double RunLimits::ElapsedSeconds() const {
+double RunLimits::ElapsedSeconds() const noexcept {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-std::optional<TerminationReason> RunLimits::Exceeded() const {
+std::optional<TerminationReason> RunLimits::Exceeded() const noexcept {
   if (interrupt_ != nullptr && interrupt_->load(std::memory_order_relaxed)) return TerminationReason::kInterrupted;
   if (max_wall_time_s_ > 0.0 && ElapsedSeconds() > max_wall_time_s_) return TerminationReason::kWallClockLimit;
   return std::nullopt;
 }
 
 std::string LimitMessage(TerminationReason reason, const SolverOptions& options, double t) {
-  if (reason == TerminationReason::kWallClockLimit)
-    return "stopped at t = " + FormatDouble(t) + " s: the wall-clock budget of " +
-           FormatDouble(options.max_wall_time_s) + " s was used up";
-  return "interrupted at t = " + FormatDouble(t) + " s";
+  return (reason == TerminationReason::kWallClockLimit
+              ? "stopped: the wall-clock limit of " + FormatDouble(options.max_wall_time_s) + " s was reached"
+              : std::string("stopped: interrupted")) +
+         " at t = " + FormatDouble(t) + " s";
 }
 
 std::string StepBudgetMessage(const SolverOptions& options, double t) {

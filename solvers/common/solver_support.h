@@ -41,13 +41,15 @@ inline constexpr double kMultiplierAtol = 1e6;
 [[nodiscard]] std::vector<double> AbsoluteTolerances(const DaeSystem& system, const SolverOptions& options,
                                                      double multiplier_atol);
 
-/// The wall-clock budget and interrupt flag of SolverOptions, polled once per internal step.
+/// The wall-clock budget and interrupt flag of SolverOptions, the one stop check of every
+/// solver: polled once per internal step (genalpha, the ODE forms) or at every residual
+/// evaluation (IDA, from its C callback: hence noexcept). The budget runs from construction.
 class RunLimits {
  public:
   explicit RunLimits(const SolverOptions& options);
-  /// kWallClockLimit or kInterrupted once one applies, nothing otherwise.
-  [[nodiscard]] std::optional<TerminationReason> Exceeded() const;
-  [[nodiscard]] double ElapsedSeconds() const;
+  /// kInterrupted or kWallClockLimit once one applies (the interrupt first), nothing otherwise.
+  [[nodiscard]] std::optional<TerminationReason> Exceeded() const noexcept;
+  [[nodiscard]] double ElapsedSeconds() const noexcept;
 
  private:
   std::chrono::steady_clock::time_point start_;
@@ -55,7 +57,8 @@ class RunLimits {
   const std::atomic<bool>* interrupt_;
 };
 
-/// Message of a stop for `reason` (wall clock, interrupt) at time t.
+/// Message of a stop for `reason` (wall clock, interrupt) at time t: "stopped: the wall-clock
+/// limit of … s was reached at t = … s" or "stopped: interrupted at t = … s".
 [[nodiscard]] std::string LimitMessage(TerminationReason reason, const SolverOptions& options, double t);
 
 /// "the budget of N steps was used up at t = ... s" (SolverOptions::max_steps spent).

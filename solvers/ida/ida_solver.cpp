@@ -8,7 +8,6 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -61,13 +60,11 @@ struct CallbackData {
   sundials::CallbackDiagnostics diagnostics;  // assigned only when something went wrong
   double residual_s = 0.0;         // time in the residual callback
   double jacobian_s = 0.0;         // time in the Jacobian callback (evaluation and copy into IDA's matrix)
-  // Stopping on request (SolverOptions::interrupt, max_wall_time_s): polled at every
-  // residual evaluation, i.e. several times per internal step and during IDACalcIC.
+  // Stopping on request (SolverOptions::interrupt, max_wall_time_s): `limits` is polled at
+  // every residual evaluation, i.e. several times per internal step and during IDACalcIC.
   // A stop makes the residual fail unrecoverably, so IDA returns at once with the
-  // last completed step; `stop` tells that apart from a real residual failure.
-  const std::atomic<bool>* interrupt = nullptr;
-  bool has_deadline = false;
-  std::chrono::steady_clock::time_point deadline;
+  // last completed step; `stop` latches the reason and tells that apart from a real residual failure.
+  const solver_support::RunLimits* limits = nullptr;
   TerminationReason stop = TerminationReason::kSuccess;
   const ida_sensitivity::Run* sensitivity = nullptr;  // forward sensitivities, when requested
 };
@@ -77,13 +74,10 @@ int SensitivityResidualCallback(int, sunrealtype t, N_Vector y, N_Vector yp, N_V
   return static_cast<CallbackData*>(user)->sensitivity->Residual(t, y, yp, ys, yps, rs);
 }
 
-/// True (and `data.stop` set) once an interrupt is flagged or the wall-clock budget is spent.
-bool StopRequested(CallbackData& data) noexcept {
-  if (data.stop != TerminationReason::kSuccess) return true;
-  if (data.interrupt != nullptr && data.interrupt->load(std::memory_order_relaxed))
-    data.stop = TerminationReason::kInterrupted;
-  else if (data.has_deadline && std::chrono::steady_clock::now() >= data.deadline)
-    data.stop = TerminationReason::kWallClockLimit;
+/// True once the run's limits say stop; the first reason stays in `data.stop`.
+bool LatchStop(CallbackData& data) noexcept {
+  if (data.stop == TerminationReason::kSuccess)
+    if (const auto reason = data.limits->Exceeded()) data.stop = *reason;
   return data.stop != TerminationReason::kSuccess;
 }
 
@@ -122,7 +116,7 @@ std::string JacobianEntryLabel(const DaeSystem& system, const CscPattern& patter
 
 int ResidualCallback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* user_data) noexcept {
   auto& data = *static_cast<CallbackData*>(user_data);
-  if (StopRequested(data)) return -1;
+  if (LatchStop(data)) return -1;
   const solver_support::ScopedTimer timer(data.residual_s);
   try {
     const std::span<double> residual = View(r, data.n);
@@ -365,7 +359,7 @@ IdaSolver::IdaSolver(IdaLinearSolverKind kind, const SolverOptions& options)
 SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<const double> y0,
                                std::span<const double> yp0, std::span<const double> output_times,
                                const OutputObserver& observer) {
-  const auto wall_start = std::chrono::steady_clock::now();
+  const solver_support::RunLimits limits(options_);  // the wall-clock budget runs from here
   solver_support::ValidateProblem(system, t0, y0, yp0, output_times);
   if (sensitivity_.system != nullptr && &sensitivity_.system->System() != &system)
     throw std::invalid_argument("IdaSolver: the sensitivity request is for another system than the one solved");
@@ -383,13 +377,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   data.pattern = &pattern;
   data.n = size;
   data.kind = kind_;
-  data.interrupt = options_.interrupt;
-  // Beyond 1e9 s (31 years) there is no deadline to keep, and time_point arithmetic would overflow.
-  if (options_.max_wall_time_s > 0.0 && options_.max_wall_time_s < 1e9) {
-    data.has_deadline = true;
-    data.deadline = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                     std::chrono::duration<double>(options_.max_wall_time_s));
-  }
+  data.limits = &limits;
   if (kind_ == IdaLinearSolverKind::kDense) data.jacobian_values.assign(static_cast<size_t>(pattern.NonZeros()), 0.0);
 
   // Declaration order is release order reversed: IDA memory first, the context last.
@@ -409,12 +397,6 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   CjShiftedJacobian shifted(system, pattern, system.HasAlgebraic() ? 0 : kMaxCjShifts);
   data.shifted = &shifted;
 
-  const auto StopMessage = [&](TerminationReason reason, double t) {
-    return (reason == TerminationReason::kWallClockLimit
-                ? "stopped: the wall-clock limit of " + FormatDouble(options_.max_wall_time_s) + " s was reached"
-                : std::string("stopped: interrupted")) +
-           " at t = " + FormatDouble(t) + " s";
-  };
   const auto finish = [&](TerminationReason reason, const std::string& what) {
     if (ida) CollectStatistics(ida.Get(), summary);
     summary.jacobian_evaluations -= shifted.Shifts();  // IDA counts requests; these are model evaluations
@@ -422,9 +404,8 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     // and a requested stop is not trouble (IDA reports it as a failed residual).
     const bool failed = solver_support::IsFailure(reason) && reason != TerminationReason::kWallClockLimit &&
                         reason != TerminationReason::kInterrupted;
-    solver_support::FinishSummary(
-        summary, reason, what, failed ? data.diagnostics.Text() : std::string(),
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    solver_support::FinishSummary(summary, reason, what, failed ? data.diagnostics.Text() : std::string(),
+                                  limits.ElapsedSeconds());
     summary.residual_time_s = data.residual_s;
     summary.jacobian_time_s = data.jacobian_s;
     summary.factorisation_time_s = linear_timings.setup_s;
@@ -502,7 +483,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   if (system.HasAlgebraic() && options_.compute_initial_conditions) {
     // Algebraic y and differential y' from the differential y, so that F(t0, y0, y'0) = 0.
     const int flag = IDACalcIC(ida.Get(), IDA_YA_YDP_INIT, output_times.front());
-    if (flag < 0 && data.stop != TerminationReason::kSuccess) return finish(data.stop, StopMessage(data.stop, t0));
+    if (flag < 0 && data.stop != TerminationReason::kSuccess) return finish(data.stop, solver_support::LimitMessage(data.stop, options_, t0));
     if (flag < 0) {
       std::string what = "IDACalcIC returned " + FlagName(flag) + " at t = " + FormatDouble(t0) + " s";
       if (const std::string cause = LikelyCause(flag, ida.Get(), system, context); !cause.empty())
@@ -519,7 +500,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
 
   for (const double t_out : output_times) {
     // Also between outputs: IDA may reach t_out by interpolation, with no residual call.
-    if (StopRequested(data)) return finish(data.stop, StopMessage(data.stop, summary.t_reached_s));
+    if (LatchStop(data)) return finish(data.stop, solver_support::LimitMessage(data.stop, options_, summary.t_reached_s));
     // max_steps is a budget for the whole run, IDA's limit is per IDASolve call.
     long steps_taken = 0;
     IDAGetNumSteps(ida.Get(), &steps_taken);
@@ -532,7 +513,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     const int flag = error_log ? SolveLogged(ida.Get(), t_out, t_returned, y.Get(), yp.Get(), remaining, *error_log, context)
                                : IDASolve(ida.Get(), t_out, &t_returned, y.Get(), yp.Get(), IDA_NORMAL);
     summary.t_reached_s = t_returned;
-    if (flag < 0 && data.stop != TerminationReason::kSuccess) return finish(data.stop, StopMessage(data.stop, t_returned));
+    if (flag < 0 && data.stop != TerminationReason::kSuccess) return finish(data.stop, solver_support::LimitMessage(data.stop, options_, t_returned));
     if (flag < 0) {
       std::string what = "IDASolve returned " + FlagName(flag) + " at t = " + FormatDouble(t_returned) + " s";
       if (flag == IDA_TOO_MUCH_WORK) what += " after using the budget of " + std::to_string(options_.max_steps) + " steps";
