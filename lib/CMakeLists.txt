@@ -18,6 +18,7 @@ add_library(shotdyn_core
   io/case/run.cpp
   io/case/sensitivity.cpp
   io/case/solver.cpp
+  io/case_checks.cpp
   io/case_input.cpp
   io/csv_table.cpp
   io/csv_writer.cpp

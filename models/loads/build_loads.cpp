@@ -1,6 +1,8 @@
 #include "models/loads/build_loads.h"
 #include "models/loads/load_registry.h"
 
+#include "lib/io/case_checks.h"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -55,8 +57,12 @@ BandContactParams MakeBandParams(const CaseSpec& spec, const ShotMesh& model, co
 namespace {
 
 void AddBands(const CaseSpec& spec, const ShotMesh& model, CaseLoads& out) {
+  if (const std::string e = case_checks::BandsWithoutBore(spec.bands.size(), spec.bore); !e.empty())
+    throw std::invalid_argument("key 'band': " + e);
+  if (spec.rifling.type != RiflingSpec::Type::kSmooth)
+    if (const std::string e = case_checks::RiflingBand(spec.rifling.band, spec.bands); !e.empty())
+      throw std::invalid_argument("key 'bore.rifling.band': " + e);
   if (spec.bands.empty()) return;
-  if (!model.GetBore()) throw std::invalid_argument("key 'band': bands need a [bore]");
   const TwistLaw twist = TwistLaw::FromSpec(spec.rifling, spec.bore);
   for (const BandSpec& b : spec.bands) {
     // With a [barrel] the bands bear on it instead (BuildShotModel: BandBarrelContact).
@@ -67,10 +73,9 @@ void AddBands(const CaseSpec& spec, const ShotMesh& model, CaseLoads& out) {
     out.loads.push_back(std::move(band));
   }
   if (spec.rifling.type == RiflingSpec::Type::kEngraved) {
-    const BandSpec* band = nullptr;
+    const BandSpec* band = &spec.bands.front();  // the one named, which exists (checked above)
     for (const BandSpec& b : spec.bands)
       if (b.name == spec.rifling.band) band = &b;
-    if (band == nullptr) throw std::invalid_argument("key 'bore.rifling.band': no band named '" + spec.rifling.band + "'");
     const double c = model.PolarInertia_kg_m2() / spec.rifling.coupling_time_s;
     out.loads.push_back(std::make_unique<RiflingCoupling>(
         band->name, model.PointAt(band->part, band->station_m, band->offset_y_m, band->offset_z_m), twist, c,
@@ -87,7 +92,9 @@ void AddPressure(const CaseSpec& spec, const ShotMesh& model, CaseLoads& out) {
   const double base_x0 = part->base_x_m;
   const double muzzle = model.GetBore() ? model.GetBore()->MuzzleX_m() : std::numeric_limits<double>::infinity();
   PressureSpec p = spec.pressure;
-  if (p.area_m2 <= 0.0 && model.GetBore()) p.area_m2 = M_PI * spec.bore.radius_m * spec.bore.radius_m;
+  if (p.area_m2 <= 0.0 && !spec.bore.present)
+    throw std::invalid_argument("key 'pressure.area': expected " + std::string(case_checks::kPressureAreaExpectation));
+  if (p.area_m2 <= 0.0) p.area_m2 = case_checks::DefaultPressureArea_m2(spec.bore);
   out.loads.push_back(std::make_unique<BasePressure>(p, at.node, at.offset_L, base_x0, muzzle));
 }
 
@@ -139,11 +146,14 @@ CaseLoads BuildLoads(const CaseSpec& spec, const ShotMesh& model) {
   AddPressure(spec, model, out);
   AddBands(spec, model, out);
   // A fused rigid shot has its interfaces inside the one body.
-  for (size_t i = 0; i < spec.interfaces.size() && !model.FusedRigid(); ++i)
+  for (size_t i = 0; i < spec.interfaces.size() && !model.FusedRigid(); ++i) {
+    if (const case_checks::Failure f = case_checks::InterfaceParts(spec.interfaces[i], spec.parts, spec.run.shot_model))
+      throw std::invalid_argument("key 'interface[" + std::to_string(i) + "]." + f.key + "': " + f.expectation);
     for (auto& link : BuildPartInterface(spec.interfaces[i], i, model)) {
       out.interface_links.push_back(link.get());
       out.loads.push_back(std::move(link));
     }
+  }
   for (auto& user : BuildUserLoads(spec, model)) out.loads.push_back(std::move(user));
   return out;
 }

@@ -1,6 +1,7 @@
 #include "models/loads/part_interface.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 
@@ -92,21 +93,10 @@ void PartInterfaceLink::Channels(double /*t*/, std::span<const NodeKinematics<do
 
 std::vector<std::unique_ptr<PartInterfaceLink>> BuildPartInterface(const InterfaceSpec& spec, size_t index, const ShotMesh& model) {
   const std::string key = "key 'interface[" + std::to_string(index) + "]";
-  auto part_index = [&](const std::string& name, const char* field) {
-    const auto& parts = model.Parts();
-    for (size_t p = 0; p < parts.size(); ++p)
-      if (parts[p].name == name) {
-        if (parts[p].NodeCount() < 2)
-          throw std::invalid_argument(key + "." + field + "': part '" + name +
-                                      "' is rigid (one node, no beam elements): an interface cannot join a rigid part, "
-                                      "its links interpolate along the outer part's elements and attach to the inner "
-                                      "part's nodes (the case reader refuses this; docs/firing.md section 6)");
-        return static_cast<int>(p);
-      }
-    throw std::invalid_argument(key + "." + field + "': no part named '" + name + "'");
-  };
-  const int outer = part_index(spec.outer, "outer"), inner = part_index(spec.inner, "inner");
-  if (outer == inner) throw std::invalid_argument(key + "': outer and inner are the same part '" + spec.outer + "'");
+  // The parts exist, differ and are flexible: BuildLoads checks it first (case_checks::InterfaceParts).
+  const int outer = model.PartIndex(spec.outer), inner = model.PartIndex(spec.inner);
+  assert(outer != inner && model.Parts()[static_cast<size_t>(outer)].NodeCount() >= 2 &&
+         model.Parts()[static_cast<size_t>(inner)].NodeCount() >= 2);
   const PartMesh& om = model.Parts()[static_cast<size_t>(outer)];
   const PartMesh& im = model.Parts()[static_cast<size_t>(inner)];
   auto x0 = [](const PartMesh& m, int i) { return m.nodes[static_cast<size_t>(i)].p0_GN_G(0); };

@@ -69,9 +69,10 @@ class PartInterfaceLink final : public AutoDiffLoad<PartInterfaceLink, 3> {
   InterfaceLinkData data_;
 };
 
-/// The links of interface `index` of the case (one per inner node in range). Throws
-/// std::invalid_argument (naming the key) for unknown parts, an empty range or an inner
-/// node outside the outer part.
+/// The links of interface `index` of the case (one per inner node in range), for parts that
+/// exist, differ and are flexible (case_checks::InterfaceParts, which BuildLoads asks first).
+/// Throws std::invalid_argument (naming the key) for an empty range or an inner node outside
+/// the outer part.
 [[nodiscard]] std::vector<std::unique_ptr<PartInterfaceLink>> BuildPartInterface(const InterfaceSpec& spec, size_t index,
                                                                                  const ShotMesh& model);
 

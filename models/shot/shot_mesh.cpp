@@ -27,7 +27,7 @@ std::vector<double> RequiredStations(const CaseSpec& spec, const PartSpec& part)
     double from = i.from_x_m, to = i.to_x_m;
     if (!(to > from)) {  // not given: the parts' overlap (as BuildPartInterface takes it)
       const auto outer = std::find_if(spec.parts.begin(), spec.parts.end(), [&](const PartSpec& p) { return p.name == i.outer; });
-      if (outer == spec.parts.end()) continue;  // BuildPartInterface reports it
+      if (outer == spec.parts.end()) continue;  // BuildLoads reports it (case_checks::InterfaceParts)
       from = std::max(outer->base_x_m, part.base_x_m);
       to = std::min(outer->base_x_m + PartLength(*outer), part.base_x_m + PartLength(part));
     }

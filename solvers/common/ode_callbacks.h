@@ -38,14 +38,14 @@ inline int RhsCallback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data
     if (status != EvalStatus::kOk) return sundials::ToSundials(status);
     if (const auto bad = solver_support::FirstNonFinite(out); bad >= 0) {
       Record(data.diagnostics.nonfinite, "right-hand side produced a non-finite value at t = " +
-                                             solver_support::FormatDouble(t) + " s (entry " +
+                                             solver_support::MessageNumber(t) + " s (entry " +
                                              std::to_string(bad) + ")");
       return 1;  // let the integrator cut the step
     }
     return 0;
   } catch (const std::exception& e) {
     Record(data.diagnostics.callback_error,
-           "right-hand side threw at t = " + solver_support::FormatDouble(t) + " s: " + e.what());
+           "right-hand side threw at t = " + solver_support::MessageNumber(t) + " s: " + e.what());
   } catch (...) {
     Record(data.diagnostics.callback_error, "right-hand side threw an unknown exception");
   }
@@ -66,13 +66,13 @@ inline int JacobianCallback(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatri
     if (status != EvalStatus::kOk) return sundials::ToSundials(status);
     if (const auto bad = solver_support::FirstNonFinite(values); bad >= 0) {
       Record(data.diagnostics.nonfinite,
-             "Jacobian produced a non-finite value at t = " + solver_support::FormatDouble(t) + " s");
+             "Jacobian produced a non-finite value at t = " + solver_support::MessageNumber(t) + " s");
       return 1;
     }
     return 0;
   } catch (const std::exception& e) {
     Record(data.diagnostics.callback_error,
-           "Jacobian threw at t = " + solver_support::FormatDouble(t) + " s: " + e.what());
+           "Jacobian threw at t = " + solver_support::MessageNumber(t) + " s: " + e.what());
   } catch (...) {
     Record(data.diagnostics.callback_error, "Jacobian threw an unknown exception");
   }

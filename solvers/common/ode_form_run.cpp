@@ -12,7 +12,7 @@ const DaeSystem& Checked(const DaeSystem& system, double t0, std::span<const dou
 
 }  // namespace
 
-using solver_support::FormatDouble;
+using solver_support::MessageNumber;
 
 OdeFormRun::OdeFormRun(const OneStepCalls& calls, const std::string& solver, const SolverOptions& options,
                        const DaeSystem& system, double t0, std::span<const double> y0,
@@ -57,7 +57,7 @@ SolverSummary OdeFormRun::Integrate(void* memory, const OutputObserver& observer
   // The observer sees the consistent y' of the ODE form, f(t0, y0).
   if (ode_.Rhs(t0_, ConstView(y_.Get(), size_), View(yp_.Get(), size_)) != EvalStatus::kOk)
     return Finish(TerminationReason::kResidualFailure,
-                  "the right-hand side failed at t0 = " + FormatDouble(t0_) + " s", memory);
+                  "the right-hand side failed at t0 = " + MessageNumber(t0_) + " s", memory);
   if (!observer(t0_, ConstView(y_.Get(), size_), ConstView(yp_.Get(), size_)))
     return Finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t0_), memory);
 
@@ -81,7 +81,7 @@ SolverSummary OdeFormRun::Integrate(void* memory, const OutputObserver& observer
       if (flag < 0)
         return Finish(calls_.reason_for(flag),
                       std::string(calls_.step_name) + " returned " + FlagName(flag) + " at t = " +
-                          FormatDouble(t_returned) + " s",
+                          MessageNumber(t_returned) + " s",
                       memory);
       summary_.t_reached_s = t_returned;
       if (flag == calls_.tstop_return || t_returned >= t_out) break;

@@ -9,7 +9,7 @@
 
 namespace shotdyn::solver_support {
 
-std::string FormatDouble(double value) { return FormatSignificant(value, 9); }
+std::string MessageNumber(double value) { return FormatSignificant(value, 9); }
 
 void ValidateCommonOptions(const SolverOptions& options) {
   if (std::string error; !options.IsValid(&error)) throw std::invalid_argument(error);
@@ -32,13 +32,13 @@ void ValidateProblem(const DaeSystem& system, double t0, std::span<const double>
   if (y0.size() != size || yp0.size() != size)
     throw std::invalid_argument("initial state has " + std::to_string(y0.size()) + " values and " +
                                 std::to_string(yp0.size()) + " derivatives, expected " + std::to_string(n));
-  if (!std::isfinite(t0)) throw std::invalid_argument("t0 = " + FormatDouble(t0) + ": expected a finite time");
+  if (!std::isfinite(t0)) throw std::invalid_argument("t0 = " + MessageNumber(t0) + ": expected a finite time");
   if (output_times.empty()) throw std::invalid_argument("output_times is empty: expected at least one time > t0");
   double previous = t0;
   for (size_t i = 0; i < output_times.size(); ++i) {
     if (!(output_times[i] > previous) || !std::isfinite(output_times[i]))
-      throw std::invalid_argument("output_times[" + std::to_string(i) + "] = " + FormatDouble(output_times[i]) +
-                                  ": expected finite, strictly increasing times after t0 = " + FormatDouble(t0));
+      throw std::invalid_argument("output_times[" + std::to_string(i) + "] = " + MessageNumber(output_times[i]) +
+                                  ": expected finite, strictly increasing times after t0 = " + MessageNumber(t0));
     previous = output_times[i];
   }
 }
@@ -77,18 +77,18 @@ std::optional<TerminationReason> RunLimits::Exceeded() const noexcept {
 
 std::string LimitMessage(TerminationReason reason, const SolverOptions& options, double t) {
   return (reason == TerminationReason::kWallClockLimit
-              ? "stopped: the wall-clock limit of " + FormatDouble(options.max_wall_time_s) + " s was reached"
+              ? "stopped: the wall-clock limit of " + MessageNumber(options.max_wall_time_s) + " s was reached"
               : std::string("stopped: interrupted")) +
-         " at t = " + FormatDouble(t) + " s";
+         " at t = " + MessageNumber(t) + " s";
 }
 
 std::string StepBudgetMessage(const SolverOptions& options, double t) {
-  return "the budget of " + std::to_string(options.max_steps) + " steps was used up at t = " + FormatDouble(t) + " s";
+  return "the budget of " + std::to_string(options.max_steps) + " steps was used up at t = " + MessageNumber(t) + " s";
 }
 
-std::string ObserverStopMessage(double t) { return "stopped by the observer at t = " + FormatDouble(t) + " s"; }
+std::string ObserverStopMessage(double t) { return "stopped by the observer at t = " + MessageNumber(t) + " s"; }
 
-std::string ReachedMessage(double t) { return "reached t = " + FormatDouble(t) + " s"; }
+std::string ReachedMessage(double t) { return "reached t = " + MessageNumber(t) + " s"; }
 
 bool IsFailure(TerminationReason reason) {
   return reason != TerminationReason::kSuccess && reason != TerminationReason::kStoppedByObserver;
@@ -119,7 +119,7 @@ std::string OdeFormRefusal(const DaeSystem& system, const std::string& solver) {
            instead;
   for (size_t i = 0; i < d.size(); ++i)
     if (!(d[i] != 0.0) || !std::isfinite(d[i]))
-      return "its rate diagonal D is " + FormatDouble(d[i]) + " at " + system.ComponentName(static_cast<int>(i)) +
+      return "its rate diagonal D is " + MessageNumber(d[i]) + " at " + system.ComponentName(static_cast<int>(i)) +
              ", so it has no ODE form y' = -F(t, y, 0)/D for " + solver + "; " + instead;
   return {};
 }

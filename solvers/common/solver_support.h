@@ -20,7 +20,9 @@
 
 namespace shotdyn::solver_support {
 
-[[nodiscard]] std::string FormatDouble(double value);
+/// A value as the solvers' messages quote it, for people: 9 significant digits
+/// (FormatSignificant; lib/io's FormatDouble is the round-trip form the output files use).
+[[nodiscard]] std::string MessageNumber(double value);
 
 /// Throws std::invalid_argument with SolverOptions::IsValid's message unless the options are valid.
 void ValidateCommonOptions(const SolverOptions& options);

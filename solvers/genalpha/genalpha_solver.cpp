@@ -18,7 +18,7 @@
 namespace shotdyn {
 namespace {
 
-using solver_support::FormatDouble;
+using solver_support::MessageNumber;
 using solver_support::ScopedTimer;
 
 using solver_support::kMultiplierAtol;
@@ -187,14 +187,14 @@ class GenAlphaRun {
     try {
       status = system_.Residual(t, ya, ypa, residual_);
     } catch (const std::exception& e) {
-      failure_detail_ = "residual threw at t = " + FormatDouble(t) + " s: " + e.what();
+      failure_detail_ = "residual threw at t = " + MessageNumber(t) + " s: " + e.what();
       return EvalStatus::kFatal;
     }
     if (status == EvalStatus::kOk && !AllFinite(residual_)) {
-      failure_detail_ = "residual produced a non-finite value at t = " + FormatDouble(t) + " s";
+      failure_detail_ = "residual produced a non-finite value at t = " + MessageNumber(t) + " s";
       return EvalStatus::kRecoverable;
     }
-    if (status == EvalStatus::kFatal) failure_detail_ = "residual failed at t = " + FormatDouble(t) + " s";
+    if (status == EvalStatus::kFatal) failure_detail_ = "residual failed at t = " + MessageNumber(t) + " s";
     return status;
   }
 
@@ -206,21 +206,21 @@ class GenAlphaRun {
       const ScopedTimer timer(summary_.jacobian_time_s);
       status = system_.Jacobian(t, ya, ypa, cj, klu_->Values());
     } catch (const std::exception& e) {
-      failure_detail_ = "Jacobian threw at t = " + FormatDouble(t) + " s: " + e.what();
+      failure_detail_ = "Jacobian threw at t = " + MessageNumber(t) + " s: " + e.what();
       return EvalStatus::kFatal;
     }
     if (status != EvalStatus::kOk) {
-      if (status == EvalStatus::kFatal) failure_detail_ = "Jacobian failed at t = " + FormatDouble(t) + " s";
+      if (status == EvalStatus::kFatal) failure_detail_ = "Jacobian failed at t = " + MessageNumber(t) + " s";
       return status;
     }
     if (!AllFinite(klu_->Values())) {
-      failure_detail_ = "Jacobian produced a non-finite value at t = " + FormatDouble(t) + " s";
+      failure_detail_ = "Jacobian produced a non-finite value at t = " + MessageNumber(t) + " s";
       return EvalStatus::kRecoverable;
     }
     ++summary_.linear_setups;
     const ScopedTimer timer(summary_.factorisation_time_s);
     if (!klu_->Factor()) {
-      failure_detail_ = "KLU could not factor the iteration matrix at t = " + FormatDouble(t) + " s";
+      failure_detail_ = "KLU could not factor the iteration matrix at t = " + MessageNumber(t) + " s";
       return EvalStatus::kRecoverable;
     }
     cj_factored_ = cj;
@@ -248,7 +248,7 @@ class GenAlphaRun {
     for (int iteration = 0; iteration < kMaxInitialIterations && !converged; ++iteration) {
       if (ResidualAt(t0_, y_, yp_) != EvalStatus::kOk || FactorAt(t0_, y_, yp_, cj) != EvalStatus::kOk ||
           !SolveCorrection())
-        return "the consistent initial values could not be computed at t = " + FormatDouble(t0_) + " s";
+        return "the consistent initial values could not be computed at t = " + MessageNumber(t0_) + " s";
       ++summary_.newton_iterations;
       const std::span<const double> delta = klu_->Solution();
       double sum = 0.0;
@@ -266,7 +266,7 @@ class GenAlphaRun {
     }
     if (!converged)
       return "the consistent initial values did not converge in " + std::to_string(kMaxInitialIterations) +
-             " Newton iterations at t = " + FormatDouble(t0_) + " s";
+             " Newton iterations at t = " + MessageNumber(t0_) + " s";
     return std::nullopt;
   }
 
@@ -301,7 +301,7 @@ class GenAlphaRun {
         if (factored == EvalStatus::kRecoverable) return Attempt::kNewtonFailed;
       }
       if (!SolveCorrection()) {
-        failure_detail_ = "KLU solve failed at t = " + FormatDouble(t_alpha) + " s";
+        failure_detail_ = "KLU solve failed at t = " + MessageNumber(t_alpha) + " s";
         return Attempt::kNewtonFailed;
       }
       ++summary_.newton_iterations;
@@ -360,10 +360,10 @@ class GenAlphaRun {
       const Attempt result = AttemptStep(t, h, fresh);
       if (result == Attempt::kResidualFatal)
         return Finish(TerminationReason::kResidualFailure,
-                      "the residual failed in the step from t = " + FormatDouble(t) + " s");
+                      "the residual failed in the step from t = " + MessageNumber(t) + " s");
       if (result == Attempt::kJacobianFatal)
         return Finish(TerminationReason::kConvergenceFailures,
-                      "the iteration matrix could not be set up in the step from t = " + FormatDouble(t) + " s");
+                      "the iteration matrix could not be set up in the step from t = " + MessageNumber(t) + " s");
       if (result == Attempt::kNewtonFailed || result == Attempt::kResidualRecoverable) {
         ++summary_.convergence_failures;
         need_jacobian_ = true;
@@ -374,8 +374,8 @@ class GenAlphaRun {
             const bool in_residual = result == Attempt::kResidualRecoverable;
             return Finish(in_residual ? TerminationReason::kResidualFailure : TerminationReason::kConvergenceFailures,
                           std::string(in_residual ? "the residual" : "Newton") + " failed " +
-                              std::to_string(kMaxCutsInARow + 1) + " times in a row at t = " + FormatDouble(t) +
-                              " s, last step " + FormatDouble(h) + " s");
+                              std::to_string(kMaxCutsInARow + 1) + " times in a row at t = " + MessageNumber(t) +
+                              " s, last step " + MessageNumber(h) + " s");
           }
           h_try = kCutFactor * h;
         }

@@ -31,7 +31,7 @@ namespace shotdyn {
 namespace {
 
 using solver_support::FirstNonFinite;
-using solver_support::FormatDouble;
+using solver_support::MessageNumber;
 using sundials::ConstView;
 using sundials::View;
 
@@ -86,7 +86,7 @@ std::string FlagName(int flag) { return sundials::FlagName(IDAGetReturnFlagName,
 // The recorders run only on failure paths; they must not let bad_alloc escape into C.
 void RecordException(std::string& out, const char* where, double t, const char* what) noexcept {
   try {
-    out = std::string(where) + " threw at t = " + FormatDouble(t) + " s: " + what;
+    out = std::string(where) + " threw at t = " + MessageNumber(t) + " s: " + what;
   } catch (...) {
   }
 }
@@ -95,7 +95,7 @@ void RecordException(std::string& out, const char* where, double t, const char* 
 void RecordNonFinite(CallbackData& data, const char* where, double t, const std::string& what) noexcept {
   try {
     data.diagnostics.nonfinite =
-        std::string(where) + " produced a non-finite value at t = " + FormatDouble(t) + " s (" + what + ")";
+        std::string(where) + " produced a non-finite value at t = " + MessageNumber(t) + " s (" + what + ")";
   } catch (...) {
   }
 }
@@ -249,7 +249,7 @@ std::string LikelyCause(int flag, void* ida, const DaeSystem& system, const sund
     }
     if (worst < 0) return {};
     return "the step size is limited most by " + ComponentLabel(system, worst) +
-           " (weighted local error estimate " + FormatDouble(worst_value) + "; 1 = at its tolerance)";
+           " (weighted local error estimate " + MessageNumber(worst_value) + "; 1 = at its tolerance)";
   } catch (...) {
     return {};  // a diagnostic must not turn a reported failure into a crash
   }
@@ -310,9 +310,9 @@ class ErrorLog {
     const double wrms = counted > 0 ? std::sqrt(sum / counted) : 0.0;
     for (size_t r = 0; r < k; ++r) {
       const int i = ranked_[r].second;
-      out_ << steps << ',' << FormatDouble(t) << ',' << FormatDouble(h) << ',' << order << ',' << r << ','
-           << ComponentLabel(system_, i) << ',' << FormatDouble(ranked_[r].first) << ','
-           << FormatDouble(yv[static_cast<size_t>(i)]) << ',' << FormatDouble(wrms) << '\n';
+      out_ << steps << ',' << MessageNumber(t) << ',' << MessageNumber(h) << ',' << order << ',' << r << ','
+           << ComponentLabel(system_, i) << ',' << MessageNumber(ranked_[r].first) << ','
+           << MessageNumber(yv[static_cast<size_t>(i)]) << ',' << MessageNumber(wrms) << '\n';
     }
   }
 
@@ -485,7 +485,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     const int flag = IDACalcIC(ida.Get(), IDA_YA_YDP_INIT, output_times.front());
     if (flag < 0 && data.stop != TerminationReason::kSuccess) return finish(data.stop, solver_support::LimitMessage(data.stop, options_, t0));
     if (flag < 0) {
-      std::string what = "IDACalcIC returned " + FlagName(flag) + " at t = " + FormatDouble(t0) + " s";
+      std::string what = "IDACalcIC returned " + FlagName(flag) + " at t = " + MessageNumber(t0) + " s";
       if (const std::string cause = LikelyCause(flag, ida.Get(), system, context); !cause.empty())
         what += "; likely cause: " + cause;
       return finish(TerminationReason::kSetupFailure, what);
@@ -515,14 +515,14 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     summary.t_reached_s = t_returned;
     if (flag < 0 && data.stop != TerminationReason::kSuccess) return finish(data.stop, solver_support::LimitMessage(data.stop, options_, t_returned));
     if (flag < 0) {
-      std::string what = "IDASolve returned " + FlagName(flag) + " at t = " + FormatDouble(t_returned) + " s";
+      std::string what = "IDASolve returned " + FlagName(flag) + " at t = " + MessageNumber(t_returned) + " s";
       if (flag == IDA_TOO_MUCH_WORK) what += " after using the budget of " + std::to_string(options_.max_steps) + " steps";
       if (const std::string cause = LikelyCause(flag, ida.Get(), system, context); !cause.empty())
         what += "; likely cause: " + cause;
       return finish(ReasonFor(flag), what);
     }
     if (sensitivity && sensitivity->Observe(ida.Get(), t_returned, false) < 0)
-      return finish(TerminationReason::kSetupFailure, "IDAGetSens failed at t = " + FormatDouble(t_returned) + " s");
+      return finish(TerminationReason::kSetupFailure, "IDAGetSens failed at t = " + MessageNumber(t_returned) + " s");
     if (!observer(t_returned, ConstView(y.Get(), size), ConstView(yp.Get(), size)))
       return finish(TerminationReason::kStoppedByObserver, solver_support::ObserverStopMessage(t_returned));
   }

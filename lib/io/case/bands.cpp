@@ -83,10 +83,8 @@ std::vector<BandSpec> ReadBands(const Table& root, const std::vector<PartSpec>& 
       root.Tables("band", {"name", "part", "x", "width", "clearance", "radius", "stiffness", "exponent", "damping",
                            "tilt_stiffness", "friction", "friction_circumferential", "seat_force", "tilt", "offset",
                            "smoothing", "slip_velocity"});
-  if (!band_tables.empty() && !bore.present) {
-    Fail(root.file(), band_tables.front().path(), band_tables.front().line(),
-         "a band needs a [bore] to bear on; add a [bore] table (radius, muzzle_x)");
-  }
+  if (std::string e = case_checks::BandsWithoutBore(band_tables.size(), bore); !e.empty())
+    Fail(root.file(), band_tables.front().path(), band_tables.front().line(), std::move(e));
   for (const Table& t : band_tables) bands.push_back(ReadBand(t, parts, bore));
   RequireUniqueBandNames(band_tables, bands);
   return bands;

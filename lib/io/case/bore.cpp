@@ -66,12 +66,7 @@ RiflingSpec ReadRiflingTable(const Table& t, const std::vector<BandSpec>& bands)
            "a rifled bore needs a [[band]] to engage the rifling; the case has no [[band]] tables");
   }
   if (const auto name = t.OptionalString("band", "the name of a band")) {
-    if (std::find(names.begin(), names.end(), *name) == names.end()) {
-      std::string message = "no band named " + Quoted(*name, '"');
-      if (const auto best = Closest(*name, names)) message += "; did you mean " + Quoted(*best, '"') + "?";
-      message += " (bands: " + JoinQuoted(names, '"') + ")";
-      t.Fail("band", std::move(message));
-    }
+    if (std::string e = case_checks::RiflingBand(*name, bands); !e.empty()) t.Fail("band", std::move(e));
     rifling.band = *name;
   } else if (bands.size() == 1) {
     rifling.band = bands.front().name;

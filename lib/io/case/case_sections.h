@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lib/io/case/case_table.h"
+#include "lib/io/case_checks.h"
 #include "lib/io/case_spec.h"
 
 namespace shotdyn::case_reading {

@@ -19,11 +19,9 @@ PressureSpec ReadPressureTable(const Table& t, const std::vector<PartSpec>& part
       "curve", {{"built-in", PressureSpec::Curve::kBuiltIn}, {"table", PressureSpec::Curve::kTable}}, std::nullopt);
   pressure.part = PartOrFirst(t, "part", parts).name;
   if (bore.present) {
-    pressure.area_m2 = t.NumberOr("area", std::numbers::pi * bore.radius_m * bore.radius_m,
-                                  "a positive number [m^2]", kPositive);
+    pressure.area_m2 = t.NumberOr("area", case_checks::DefaultPressureArea_m2(bore), "a positive number [m^2]", kPositive);
   } else {
-    pressure.area_m2 = t.Number("area", "a positive number [m^2] (required without a [bore]; with one the default is pi r_bore^2)",
-                                kPositive);
+    pressure.area_m2 = t.Number("area", std::string(case_checks::kPressureAreaExpectation), kPositive);
   }
   const char* const kBuiltInOnly = "unless curve = \"built-in\"";
   const char* const kTableOnly = "unless curve = \"table\"";
@@ -81,21 +79,7 @@ InterfaceSpec ReadInterface(const Table& t, const std::vector<PartSpec>& parts, 
   const PartSpec& inner = RequiredPart(t, "inner", parts);
   coupling.outer = outer.name;
   coupling.inner = inner.name;
-  if (outer.name == inner.name) {
-    t.Fail("inner", "expected a part other than the outer part " + Quoted(outer.name, '"') +
-                        ", got the same part (an interface joins two different parts)");
-  }
-  // The links interpolate along the outer part's beam elements and attach to the inner part's
-  // nodes, neither of which a rigid part has. A fused rigid shot ignores its interfaces.
-  const auto require_flexible = [&](std::string_view key, const PartSpec& part) {
-    if (shot_model == RunSpec::ShotModel::kFlexible && part.model == PartSpec::Model::kRigid)
-      t.Fail(key, "expected a flexible part, got " + Quoted(part.name, '"') +
-                      ", which has part.model = \"rigid\": an interface cannot join a rigid part (its links"
-                      " interpolate along the outer part's beam elements and attach to the inner part's nodes);"
-                      " for a stiff part raise its material.E, or fuse the whole shot with run.shot_model = \"rigid\"");
-  };
-  require_flexible("outer", outer);
-  require_flexible("inner", inner);
+  if (const case_checks::Failure f = case_checks::InterfaceParts(coupling, parts, shot_model)) t.Fail(f.key, f.expectation);
   const double outer_end_m = outer.base_x_m + PartLength(outer);
   const double inner_end_m = inner.base_x_m + PartLength(inner);
   const double from_m = std::max(outer.base_x_m, inner.base_x_m);
