@@ -82,6 +82,11 @@ Assembler::Assembler(int size, std::vector<std::unique_ptr<Contribution>> contri
     for (Index row : rows) touched[static_cast<size_t>(row)] = 1;
     residual_in_place_.push_back(in_place);
   }
+  for (size_t i = 0; i < contributions_.size(); ++i) {
+    const size_t fp = footprint_begin_[i];
+    residual_slots_.push_back({contributions_[i].get(), segmented_[i], row_begin_[fp], row_begin_[fp + 1] - row_begin_[fp],
+                               residual_in_place_[fp] != 0});
+  }
 }
 
 size_t Assembler::ActiveFootprint(size_t i, int segment) const {
@@ -96,19 +101,20 @@ EvalStatus Assembler::Residual(double t, std::span<const double> y, std::span<co
   std::fill(r.begin(), r.end(), -0.0);
   const EvalPoint at{t, y, yp};
   std::array<double, kMaxLocalRows> local;
-  for (size_t i = 0; i < contributions_.size(); ++i) {
-    const SegmentedContribution* seg = segmented_[i];
-    const int s = seg ? seg->ActiveSegment(at) : 0;
-    if (s < 0) continue;  // a segmented contribution acting nowhere now
-    const size_t fp = ActiveFootprint(i, s);
-    const size_t begin = row_begin_[fp], n = row_begin_[fp + 1] - begin;
-    if (seg) {
-      seg->SegmentResidual(s, at, std::span(local.data(), n));
+  const std::span<const Index> rows(rows_);
+  for (size_t i = 0; i < residual_slots_.size(); ++i) {
+    const ResidualSlot& slot = residual_slots_[i];
+    if (slot.segmented != nullptr) {
+      const int s = slot.segmented->ActiveSegment(at);
+      if (s < 0) continue;  // a segmented contribution acting nowhere now
+      const size_t fp = ActiveFootprint(i, s);
+      const size_t begin = row_begin_[fp], n = row_begin_[fp + 1] - begin;
+      slot.segmented->SegmentResidual(s, at, std::span(local.data(), n));
       for (size_t k = 0; k < n; ++k) r[static_cast<size_t>(rows_[begin + k])] += local[k];
-    } else if (residual_in_place_[fp]) {  // the first term of each of its rows: −0 + x = x
-      contributions_[i]->Residual(at, r.subspan(static_cast<size_t>(rows_[begin]), n));
+    } else if (slot.in_place) {  // the first term of each of its rows: −0 + x = x
+      slot.contribution->Residual(at, r.subspan(static_cast<size_t>(rows[slot.row_begin]), slot.row_count));
     } else {
-      contributions_[i]->AddResidual(at, std::span(rows_).subspan(begin, n), r);
+      slot.contribution->AddResidual(at, rows.subspan(slot.row_begin, slot.row_count), r);
     }
   }
   for (double v : r)

@@ -53,6 +53,15 @@ class Assembler {
   // inertia), so its local residual is written straight into r, bitwise as if added; never
   // a segment of a segmented contribution.
   std::vector<char> residual_in_place_;
+  // What Residual reads per contribution, in one record rather than from five arrays (the
+  // residual is the hot loop: thousands of contributions, each a few tens of nanoseconds).
+  struct ResidualSlot {
+    const Contribution* contribution;
+    const SegmentedContribution* segmented;  // null when ordinary; then the fields below apply
+    size_t row_begin, row_count;             // its rows: rows_[row_begin .. row_begin + row_count)
+    bool in_place;                           // residual_in_place_ of its footprint
+  };
+  std::vector<ResidualSlot> residual_slots_;
 };
 
 }  // namespace shotdyn
