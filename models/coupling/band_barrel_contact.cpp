@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "models/coupling/action_reaction.h"
 #include "models/coupling/moving_station.h"
 #include "models/loads/material_point.h"
 
@@ -104,13 +105,8 @@ BandLawResult<S> BandBarrelContact::Evaluate(int s, const std::array<NodeKinemat
   const auto& ref = barrel_.ReferenceX_m(e);
   const BarrelWall<S> wall{st, pt.r_G, x[3].p_GN_G(0) + S(ref_muzzle - ref[1]), ref[0], ref[1]};
   const BandLawResult<S> law = BandForceLaw<S>(p_, pt, wall);
-  std::array<NodeWrench<S>, 2> shot{}, barrel{};
-  AddAtMaterialPoint<S>(shot, p_.point, x[0], x[1], pt, law.f_G, law.m_G);
-  // Reaction: −f at the band centre c, i.e. −f at the barrel's point r with −m − (c − r) × f.
-  const Vec3<S> f_r = -law.f_G;
-  const Vec3<S> m_r = -law.m_G + (pt.r_G - st.r_G).cross(f_r);
-  AddAtBeamStation<S>(barrel, x[2], x[3], st, f_r, m_r);
-  out = {shot[0], shot[1], barrel[0], barrel[1]};
+  // The reaction: −f at the band centre c, i.e. −f at the barrel's point r with −m − (c − r) × f.
+  AddActionAndReaction<S>(p_.point, x, pt, st, law.f_G, law.m_G, out);
   return law;
 }
 

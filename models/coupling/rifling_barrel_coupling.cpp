@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "models/coupling/action_reaction.h"
 #include "models/coupling/moving_station.h"
 #include "models/loads/smooth.h"
 
@@ -52,12 +53,7 @@ S RiflingBarrelCoupling::Evaluate(int s, const std::array<NodeKinematics<S>, 4>&
   const S slip = (pt.w_G(0) - st.w_G(0)) - k * (pt.v_G(0) - v_wall(0));
   const S torque = -c_ * slip * on;
   const Vec3<S> f(-torque * k, S(0), S(0)), m(torque, S(0), S(0));
-  std::array<NodeWrench<S>, 2> shot{}, barrel{};
-  AddAtMaterialPoint<S>(shot, point_, x[0], x[1], pt, f, m);
-  const Vec3<S> f_r = -f;
-  const Vec3<S> m_r = -m + (pt.r_G - st.r_G).cross(f_r);
-  AddAtBeamStation<S>(barrel, x[2], x[3], st, f_r, m_r);
-  out = {shot[0], shot[1], barrel[0], barrel[1]};
+  AddActionAndReaction<S>(point_, x, pt, st, f, m, out);
   return torque;
 }
 
