@@ -67,12 +67,9 @@ BandBarrelContact::BandBarrelContact(BandContactParams band, BeamPath barrel, do
                                      std::array<int, 2> elements)
     : p_(std::move(band)), barrel_(std::move(barrel)), bore_radius_m_(bore_radius_m) {
   p_.twist = twist;
-  first_ = elements[0];
-  last_ = elements[1] < 0 ? barrel_.ElementCount() - 1 : elements[1];
-  if (first_ < 0 || last_ < first_ || last_ >= barrel_.ElementCount())
-    throw std::invalid_argument(Name() + ": barrel elements [" + std::to_string(elements[0]) + ", " +
-                                std::to_string(elements[1]) + "]; expected a range inside the barrel's " +
-                                std::to_string(barrel_.ElementCount()) + " elements");
+  const std::array<int, 2> range = barrel_.CheckedRange(elements, Name());
+  first_ = range[0];
+  last_ = range[1];
   if (!(bore_radius_m_ > 0.0)) throw std::invalid_argument(Name() + ": bore radius must be positive");
   fade_m_ = std::max(0.125 * p_.width_m, 1e-6);
 }

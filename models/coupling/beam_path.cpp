@@ -53,4 +53,14 @@ std::array<int, 2> BeamPath::ElementsMeeting(double x_lo_m, double x_hi_m) const
   return {first, last};
 }
 
+std::array<int, 2> BeamPath::CheckedRange(std::array<int, 2> elements, const std::string& owner) const {
+  const int first = elements[0];
+  const int last = elements[1] < 0 ? ElementCount() - 1 : elements[1];
+  if (first < 0 || last < first || last >= ElementCount())
+    throw std::invalid_argument(owner + ": barrel elements [" + std::to_string(elements[0]) + ", " +
+                                std::to_string(elements[1]) + "]; expected a range inside the barrel's " +
+                                std::to_string(ElementCount()) + " elements");
+  return {first, last};
+}
+
 }  // namespace shotdyn

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace shotdyn {
@@ -39,6 +40,10 @@ class BeamPath {
   /// The elements whose reference range meets [x_lo, x_hi] (e.g. a band's travel plus a
   /// margin for recoil and stretch), as [first, last]; the nearest end element when none does.
   [[nodiscard]] std::array<int, 2> ElementsMeeting(double x_lo_m, double x_hi_m) const;
+
+  /// `elements` as [first, last] with a negative last meaning the path's last element; throws
+  /// std::invalid_argument, naming `owner`, unless the range lies inside the path.
+  [[nodiscard]] std::array<int, 2> CheckedRange(std::array<int, 2> elements, const std::string& owner) const;
 
  private:
   std::vector<std::array<int, 2>> elements_;

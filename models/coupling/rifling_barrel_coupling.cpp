@@ -14,12 +14,9 @@ RiflingBarrelCoupling::RiflingBarrelCoupling(std::string band, const MaterialPoi
                                              std::array<int, 2> elements)
     : band_(std::move(band)), point_(point), twist_(twist), c_(coefficient_n_m_s),
       fade_m_(std::max(0.125 * width_m, 1e-6)), barrel_(std::move(barrel)) {
-  first_ = elements[0];
-  last_ = elements[1] < 0 ? barrel_.ElementCount() - 1 : elements[1];
-  if (first_ < 0 || last_ < first_ || last_ >= barrel_.ElementCount())
-    throw std::invalid_argument(Name() + ": barrel elements [" + std::to_string(elements[0]) + ", " +
-                                std::to_string(elements[1]) + "]; expected a range inside the barrel's " +
-                                std::to_string(barrel_.ElementCount()) + " elements");
+  const std::array<int, 2> range = barrel_.CheckedRange(elements, Name());
+  first_ = range[0];
+  last_ = range[1];
 }
 
 std::array<int, 4> RiflingBarrelCoupling::SegmentNodes(int s) const {
