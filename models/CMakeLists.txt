@@ -31,6 +31,7 @@ add_library(shotdyn_models
   shot/pin.cpp
   shot/spin_drive.cpp
   shot/load_contribution.cpp
+  shot/constant_force_contribution.cpp
   shot/shot_model_builder.cpp
   shot/shot_model.cpp
   shot/diagnostics.cpp

@@ -8,6 +8,7 @@
 #include "models/barrel/sliding_bearing.h"
 #include "models/loads/nodal_force.h"
 #include "models/shot/beam_contribution.h"
+#include "models/shot/constant_force_contribution.h"
 #include "models/shot/load_contribution.h"
 #include "models/shot/node_inertia.h"
 
@@ -55,8 +56,11 @@ void AddBarrelContributions(const BarrelSpec& spec, const PartMesh& mesh, const 
       const BreechSpec& b = spec.breech;
       const Vec3<double> m_G = i == 0 ? Vec3<double>(Vec3<double>(b.cg_x_m, b.cg_y_m, b.cg_z_m).cross(b.mass_kg * g))
                                       : Vec3<double>::Zero();
-      add_load(std::make_unique<ConstantNodalForce>("gravity at barrel.node[" + std::to_string(i) + "]", n0 + i,
-                                                    mesh.nodes[static_cast<size_t>(i)].mass_kg * g, m_G));
+      auto weight = std::make_unique<ConstantNodalForce>("gravity at barrel.node[" + std::to_string(i) + "]", n0 + i,
+                                                         mesh.nodes[static_cast<size_t>(i)].mass_kg * g, m_G);
+      const ConstantNodalForce* viewed = weight.get();
+      if (views != nullptr) views->loads.push_back(viewed);
+      out.push_back(LoadAsContribution(std::move(weight), viewed));
     }
   const BeamPath path = BarrelPath(mesh, n0);
   // Segments from a little ahead of each bearing (the barrel's forward give, and its droop's

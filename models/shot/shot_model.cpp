@@ -5,6 +5,7 @@
 //   beam_contribution.*  the co-rotational beam elements
 //   pin.*, spin_drive.*  the supports and drives with their multipliers
 //   load_contribution.*  every Load (models/loads/load.h) through one adapter
+//   constant_force_contribution.*  a constant nodal force (a node's weight) without one
 //   assembler.*          the pattern and scatter maps, built once; F and J by list order
 // What stays here: the state's kinds and names, the initial state, and the queries.
 #include "models/shot/shot_model.h"

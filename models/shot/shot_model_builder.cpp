@@ -14,7 +14,9 @@
 #include "models/coupling/band_barrel_contact.h"
 #include "models/coupling/rifling_barrel_coupling.h"
 #include "models/loads/build_loads.h"
+#include "models/loads/nodal_force.h"
 #include "models/shot/beam_contribution.h"
+#include "models/shot/constant_force_contribution.h"
 #include "models/shot/load_contribution.h"
 #include "models/shot/node_inertia.h"
 #include "models/shot/pin.h"
@@ -120,6 +122,8 @@ void AddLoads(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loa
   c.views.constant_forces = std::move(built.constant_forces);
   c.views.interface_links = std::move(built.interface_links);
   for (auto& load : extra_loads) built.loads.push_back(std::move(load));
+  // The constant forces appear among the loads in the order of their list (BuildLoads).
+  size_t next_constant = 0;
   for (auto& load : built.loads) {
     if (load->Nodes().size() > static_cast<size_t>(kMaxLoadNodes))
       throw std::invalid_argument(load->Name() + " acts on " + std::to_string(load->Nodes().size()) +
@@ -128,9 +132,14 @@ void AddLoads(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loa
       if (n < 0 || n >= c.mesh.StateNodeCount())
         throw std::invalid_argument(load->Name() + " refers to node " + std::to_string(n) + ", outside the model");
     c.views.loads.push_back(load.get());
-    auto contribution = std::make_unique<LoadContribution>(std::move(load));
+    const Load* viewed = load.get();
+    const ConstantNodalForce* constant = nullptr;
+    if (next_constant < c.views.constant_forces.size() &&
+        static_cast<const Load*>(c.views.constant_forces[next_constant]) == viewed)
+      constant = c.views.constant_forces[next_constant++];
+    auto contribution = LoadAsContribution(std::move(load), constant);
     for (size_t b = 0; b < c.views.bands.size(); ++b)
-      if (c.views.bands[b] == &contribution->GetLoad()) c.views.band_contributions[b] = contribution.get();
+      if (c.views.bands[b] == viewed) c.views.band_contributions[b] = contribution.get();
     c.contributions.push_back(std::move(contribution));
   }
 }

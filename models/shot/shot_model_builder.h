@@ -5,7 +5,8 @@
 //   2. the contributions, in the order their terms are summed into each residual entry:
 //      every node's inertia, the beam elements (parts in case order), the pins, the spin
 //      drives, then the loads (the case's, BuildLoads, then `extra_loads`), each load through
-//      the LoadContribution adapter;
+//      the LoadContribution adapter (a constant force without a moment, such as a node's
+//      weight, through ConstantForceContribution: LoadAsContribution);
 //   2b. with a [barrel], its nodes' inertia, elements, weight, bearings and recoil system
 //      (models/barrel/barrel_contributions.h) right after the shot's elements, and the
 //      breech pressure after the loads; its nodes follow the shot's in the state;
