@@ -17,6 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 TARGET = 0.01  # issue 17: "1 % accuracy in every launch rate and bounce velocity"
+SETTING = {"genalpha": "h [s]"}  # what each point is annotated with; rtol for the others
 
 
 def at_target(points):
@@ -34,7 +35,8 @@ def main(csv_path, png_path, title=""):
     for solver in dict.fromkeys(r["solver"] for r in rows):
         pts = [(float(r["user_s"]), float(r["max_err"]), r["parameter"]) for r in rows if r["solver"] == solver]
         pts.sort(key=lambda p: float(p[2]), reverse=solver != "genalpha")  # loosest setting first
-        line, = ax.loglog([p[0] for p in pts], [max(p[1], 1e-16) for p in pts], "o-", label=solver)
+        line, = ax.loglog([p[0] for p in pts], [max(p[1], 1e-16) for p in pts], "o-",
+                          label=f"{solver} (points: {SETTING.get(solver, 'rtol')})")
         for u, e, par in pts:
             ax.annotate(f"{float(par):g}", (u, e), textcoords="offset points", xytext=(4, 3), fontsize=7,
                         color=line.get_color())
