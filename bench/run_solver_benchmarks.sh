@@ -7,7 +7,7 @@
 #   OUT/whirl/   work-precision (50 elements) and scaling (50-3200 elements) of the whirl rod
 #   OUT/fired/   issue 17's side-by-side of the default round at 160 + 48 elements through the
 #                CLI (bench/fired_round_precision.py): ida-klu rtol 1e-4..1e-7 and genalpha
-#                h = 4, 2, 1 us against ida-klu rtol 1e-9
+#                h = 4, 2, 1 us and arkode-dopri5 rtol 1e-4, 1e-5 against ida-klu rtol 1e-9
 #   OUT/whirl_driven/  the driven whirl rod at 0.5 f1 to 0.2 s, 200 and 1600 elements, against
 #                the exact first-mode orbit (bench/whirl_driven_rms.py)
 #   OUT/inbore/  the same for the default in-bore round (cases/apfsds_120mm.toml) to 5.6 ms,
