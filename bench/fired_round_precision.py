@@ -129,7 +129,7 @@ def main():
     for label, solver, parameter, extra in runs:
         s = run(args, label, extra)
         if s is None:
-            rows[label] = {"label": label, "solver": solver, "parameter": parameter, "status": "failed"}
+            rows.setdefault(label, {"label": label, "solver": solver, "parameter": parameter, "status": "failed"})
             continue
         if label in rows and "user_all_s" in rows[label]:
             rows[label]["user_all_s"].append(s["process_user_s"])
