@@ -6,8 +6,8 @@
                               [--set KEY=VALUE]...
 
 The case is cases/whirl_rod_driven.toml (steel 1.0 m x 10 mm, half-sine bow delta0 = 1 mm,
-pinned, spin held by the drive) with the drive and the initial spin at RATIO x f1, f1 = 20.3 Hz
-its analytic first whirling speed, to t_end 0.2 s, the mid-span node recorded every 1 ms.
+pinned, spin held by the drive) with the drive and the initial spin at RATIO x f1, f1 =
+(pi / (2 L^2)) sqrt(E I / (rho A)) = 20.311 Hz its analytic first whirling speed, to t_end 0.2 s, the mid-span node recorded every 1 ms.
 IDA's absolute tolerances are scaled with rtol as WithRtol does.
 
 Exact first-mode answer (Euler-Bernoulli, mode sin(pi x / L), the bow turning with the spin):
@@ -16,7 +16,9 @@ w'(0) = i W delta0 (the bowed rod spinning rigidly, the case's initial state), r
     w = A e^{i W t} + B e^{i w1 t} + C e^{-i w1 t},  A = delta0 / (1 - r^2),
     B + C = delta0 - A,  B - C = r (B + C).
 Rotary inertia, shear and gyroscopic terms shift w1 by O((pi r_g / L)^2) ~ 6e-5 here, below
-the errors reported. The error is RMS_t |w - w_exact| / RMS_t |w_exact| over the outputs.
+the errors reported. (Until 2026-12-21 f1 was rounded to 20.3 Hz, 5.5e-4 low: that alone put a
+0.17 % floor under the error and let an integrator's phase lag partly cancel against it.)
+CPU is the child's user + system time (resource.getrusage), wall the solver's own. The error is RMS_t |w - w_exact| / RMS_t |w_exact| over the outputs.
 """
 import argparse
 import cmath
@@ -25,11 +27,14 @@ import json
 import math
 import os
 import re
+import resource
 import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-F1_HZ = 20.3
+# The case's rod: E [Pa], rho [kg/m^3], diameter [m], length [m].
+E_PA, RHO_KG_M3, DIAMETER_M, LENGTH_M = 210e9, 7850.0, 0.010, 1.0
+F1_HZ = math.pi / (2 * LENGTH_M ** 2) * math.sqrt(E_PA * DIAMETER_M ** 2 / (16 * RHO_KG_M3))  # EI/(rho A) = E d^2 / 16 rho
 BOW_M = 1.0e-3
 
 
@@ -42,10 +47,12 @@ def main():
     p.add_argument("--ratio", type=float, default=0.5)
     p.add_argument("--t-end", type=float, default=0.2)
     p.add_argument("--set", action="append", default=[])
+    p.add_argument("--case", default=os.path.join(ROOT, "cases", "whirl_rod_driven.toml"),
+                   help="a variant of the driven rod (e.g. penalty pins, no drive); same rod and bow")
     args = p.parse_args()
     os.makedirs(args.out, exist_ok=True)
     spin = args.ratio * 2 * math.pi * F1_HZ
-    with open(os.path.join(ROOT, "cases", "whirl_rod_driven.toml")) as f:
+    with open(args.case) as f:
         text = f.read()
     text = re.sub(r"^spin_rate = [0-9.]+", f"spin_rate = {spin:.6f}", text, flags=re.M)
     text = re.sub(r"^nodes = \[.*\]", "nodes = [{ part = \"rod\", x = 0.5 }]", text, flags=re.M)
@@ -73,7 +80,10 @@ def main():
             cmd = [os.path.join(args.build, "apps", "shotdyn"), "run", case, "-o", out, "--quiet"]
             for s in sets + args.set:
                 cmd += ["--set", s]
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
             proc = subprocess.run(cmd, capture_output=True, text=True)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
             if proc.returncode != 0:
                 print(f"{n} elements rtol {rtol:g}: exit {proc.returncode}: {proc.stderr.strip()[-400:]}")
                 continue
@@ -90,9 +100,9 @@ def main():
                 num += abs(complex(float(row[ykey]), float(row[zkey])) - e) ** 2
                 den += abs(e) ** 2
             ss = s["solver_summary"]
-            print(f"{n:5d} el rtol {rtol:7.1e}  wall {s['timing']['solver_wall_time_s']:7.3f} s  steps {ss['steps']:6d}  "
+            print(f"{n:5d} el rtol {rtol:7.1e}  wall {s['timing']['solver_wall_time_s']:7.3f} s  cpu {cpu:7.3f} s  steps {ss['steps']:6d}  "
                   f"ncf {ss['convergence_failures']:4d}  etf {ss['error_test_failures']:4d}  "
-                  f"jac {ss['jacobian_evaluations']:4d}  last step {ss['step_last_s']:.3g} s  "
+                  f"nni {ss['newton_iterations']:5d}  jac {ss['jacobian_evaluations']:4d}  last step {ss['step_last_s']:.3g} s  "
                   f"RMS error {100 * math.sqrt(num / den):.3f} %  ({ykey})", flush=True)
     return 0
 

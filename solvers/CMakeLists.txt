@@ -7,6 +7,7 @@ add_library(shotdyn_solvers
   ida/cj_shifted_jacobian.cpp
   ida/kinematic_schur.cpp
   ida/reduced_klu.cpp
+  ida/refreshing_newton.cpp
   ida/ida_sensitivity.cpp
   common/solver_support.cpp
   common/sundials_support.cpp

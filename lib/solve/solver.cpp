@@ -31,7 +31,7 @@ bool SolverOptions::IsValid(std::string* error) const {
       !Positive(atol_velocity_m_s, "atol_velocity_m_s", error) ||
       !Positive(atol_orientation, "atol_orientation", error) ||
       !Positive(atol_angular_velocity_rad_s, "atol_angular_velocity_rad_s", error) ||
-      !Positive(atol_energy_j, "atol_energy_j", error) ||
+      !Positive(atol_energy_j, "atol_energy_j", error) || !Positive(atol_multiplier, "atol_multiplier", error) ||
       !NonNegative(initial_step_s, "initial_step_s", error) || !NonNegative(max_step_s, "max_step_s", error) ||
       !NonNegative(max_wall_time_s, "max_wall_time_s", error))
     return false;
@@ -45,6 +45,9 @@ bool SolverOptions::IsValid(std::string* error) const {
   if (!NonNegative(fixed_step_s, "fixed_step_s", error)) return false;
   if (!(rho_infinity >= 0.0 && rho_infinity <= 1.0))
     return Fails(error, "rho_infinity = " + Text(rho_infinity) + ": expected a value in [0, 1]");
+  if (!(newton_tolerance > 0.0 && newton_tolerance <= 1.0))
+    return Fails(error, "newton_tolerance = " + Text(newton_tolerance) + ": expected a value in (0, 1]");
+  if (!NonNegative(jacobian_max_turn_rad, "jacobian_max_turn_rad", error)) return false;
   return true;
 }
 

@@ -35,6 +35,14 @@ struct SolverOptions {
   /// On energies [J]: the work states the energy audit appends (models/energy). 1e-3 J is
   /// the work of a 1e5 N force over the position tolerance 1e-8 m of the fired cases.
   double atol_energy_j = 1e-3;
+  /// On the algebraic multipliers (constraint pins, spin drives) in the implicit solvers'
+  /// Newton tests (IDA, and IDACalcIC; genalpha). Multipliers have no common unit and are
+  /// algebraic: IDASetSuppressAlg leaves them out of IDA's local error test, but the Newton
+  /// tests weight them by 1/(rtol |λ| + atol). The default 1e6 keeps those tests driven by
+  /// the differential components. Not scaled by WithRtol. A tight one (with a small
+  /// newton_tolerance) converges the multipliers too: on the driven whirl rod at a step held
+  /// at 0.5 ms that kept IDA at BDF order 2 (docs/solvers.md, "Driven whirl rod").
+  double atol_multiplier = 1e6;
   /// Maximum BDF order (1..5). BDF3–5 are not A-stable near the imaginary axis, where the
   /// undamped high beam modes sit: on the 1 s whirl case order 5 took 3.7e5–1.4e6 steps,
   /// order 2 (A-stable) 1.7e4–2.0e4 (docs/theory.md, "Integrator settings").
@@ -60,6 +68,17 @@ struct SolverOptions {
   /// IDA only (tuning, no case key): re-evaluate the Jacobian when cj has changed by more than
   /// this fraction since the last one (IDASetDeltaCjLSetup; SUNDIALS' default 0.25).
   double ida_delta_cj_lsetup = 0.25;
+  /// IDA only: Newton's convergence coefficient (IDASetNonlinConvCoef; SUNDIALS' 0.33): the
+  /// iteration stops once its estimated error, in the error test's weighted norm, is below
+  /// this. In (0, 1]. Smaller converges the corrections further (docs/solvers.md).
+  double newton_tolerance = 0.33;
+  /// IDA only: rebuild the Newton matrix before a step once the state has turned by more than
+  /// this angle [rad] since the matrix was evaluated (largest |angular-velocity component| at
+  /// that evaluation × time since); 0 = off, IDA's own rule only (a new matrix when cj moved by
+  /// 25 % or after a Newton failure). The matrix is in gun axes, so on a spinning body a held
+  /// one turns against the current one; on the driven whirl rod (63.8 rad/s) that caused about
+  /// 70 Newton convergence failures in 0.2 s, none with 0.05 rad (docs/solvers.md).
+  double jacobian_max_turn_rad = 0.0;
   /// KLU fill-reducing ordering (tuning, no case key): 0 AMD, 1 COLAMD (SUNDIALS' default),
   /// 2 natural. Used by ida-klu, cvode-klu and genalpha. AMD: measured on the whirl rod, factorisations 4–6× faster than
   /// COLAMD at 800–3200 elements (docs/solvers.md).
@@ -70,8 +89,8 @@ struct SolverOptions {
   NewtonLinearSolver newton_linear_solver = NewtonLinearSolver::kKluReduced;
 
   /// Whether every option lies in its range: tolerances finite and > 0; initial, largest and
-  /// fixed steps and the wall-clock budget finite and >= 0; max_order in 1..5; klu_ordering in
-  /// 0..2; max_steps > 0; rho_infinity in [0, 1]. When not, and `error` is not null, `*error`
+  /// fixed steps, the wall-clock budget and jacobian_max_turn_rad finite and >= 0; max_order in
+  /// 1..5; klu_ordering in 0..2; max_steps > 0; rho_infinity in [0, 1]; newton_tolerance in (0, 1]. When not, and `error` is not null, `*error`
   /// names the first offending option, its value and what was expected, e.g.
   /// "SolverOptions::rtol = -1: expected a finite value > 0". Every solver checks it when
   /// created (and throws std::invalid_argument with that text); as Ceres' Options::IsValid.

@@ -64,6 +64,9 @@ void RegisterCase(py::module_& m) {
                                d["rho_infinity"] = o.rho_infinity;
                                d["fixed_step_s"] = o.fixed_step_s;
                                d["max_wall_time_s"] = o.max_wall_time_s;
+                               d["atol_multiplier"] = o.atol_multiplier;
+                               d["newton_tolerance"] = o.newton_tolerance;
+                               d["jacobian_max_turn_rad"] = o.jacobian_max_turn_rad;
                                return d;
                              },
                              "The [solver] options as read (units in the names).")

@@ -62,6 +62,16 @@ class CaseReading(unittest.TestCase):
         self.assertEqual(case.solver_options["max_order"], 3)
         self.assertEqual(shotdyn.default_case().solver_options["linear_solver"], "klu-reduced")
 
+    def test_solver_options_as_read_include_the_newton_settings(self):
+        case = shotdyn.default_case(set={"solver.newton_tolerance": 0.01, "solver.atol_multiplier": 1e-3,
+                                         "solver.jacobian_max_turn": 0.05})
+        self.assertEqual(case.solver_options["newton_tolerance"], 0.01)
+        self.assertEqual(case.solver_options["atol_multiplier"], 1e-3)
+        self.assertEqual(case.solver_options["jacobian_max_turn_rad"], 0.05)
+        defaults = shotdyn.default_case().solver_options
+        self.assertEqual((defaults["newton_tolerance"], defaults["atol_multiplier"], defaults["jacobian_max_turn_rad"]),
+                         (0.33, 1e6, 0.0))
+
 
 class BadInput(unittest.TestCase):
     def assertInputError(self, call, *fragments):

@@ -32,13 +32,6 @@ void ValidateCommonOptions(const SolverOptions& options);
 void ValidateProblem(const DaeSystem& system, double t0, std::span<const double> y0, std::span<const double> yp0,
                      std::span<const double> output_times);
 
-/// atol of the algebraic multipliers in the implicit solvers (IDA, genalpha). Multipliers have
-/// no common unit and are algebraic: IDASetSuppressAlg leaves them out of the local error
-/// test, but the Newton convergence tests (and IDACalcIC) still weight them by
-/// 1/(rtol |λ| + atol). A large atol keeps those tests driven by the differential
-/// components, whose accuracy the multipliers only serve.
-inline constexpr double kMultiplierAtol = 1e6;
-
 /// atol of every component from its kind; `multiplier_atol` for the algebraic ones.
 [[nodiscard]] std::vector<double> AbsoluteTolerances(const DaeSystem& system, const SolverOptions& options,
                                                      double multiplier_atol);

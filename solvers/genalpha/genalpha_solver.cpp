@@ -21,7 +21,6 @@ namespace {
 using solver_support::MessageNumber;
 using solver_support::ScopedTimer;
 
-using solver_support::kMultiplierAtol;
 // Newton: at most 4 iterations per attempt (as IDA); converged when the estimated
 // remaining error ss·‖δ‖ is below 0.1 in the WRMS norm of rtol / atol (IDA uses 0.33 with an
 // error test behind it; a fixed step has none, so Newton is held tighter); a rate above 0.9
@@ -134,7 +133,7 @@ class GenAlphaRun {
         n_(static_cast<size_t>(system.Size())),
         t0_(t0),
         output_times_(output_times),
-        atol_(solver_support::AbsoluteTolerances(system, options, kMultiplierAtol)),
+        atol_(solver_support::AbsoluteTolerances(system, options, options.atol_multiplier)),
         y_(y0.begin(), y0.end()),
         yp_(yp0.begin(), yp0.end()),
         algebraic_(n_),

@@ -26,6 +26,7 @@
 #include "solvers/ida/cj_shifted_jacobian.h"
 #include "solvers/ida/reduced_klu.h"
 #include "solvers/ida/reduced_klu_linear_solver.h"
+#include "solvers/ida/refreshing_newton.h"
 
 namespace shotdyn {
 namespace {
@@ -40,7 +41,6 @@ struct IdaMemoryDeleter {
 };
 using IdaMemory = sundials::UniqueHandle<void*, IdaMemoryDeleter>;
 
-using solver_support::kMultiplierAtol;  // its reason: solvers/common/solver_support.h
 
 // Newton matrices shifted to a new cj (cj_shifted_jacobian.h) before the model is evaluated
 // again. Measured on the fired round (160 + 48, rtol 1e-6): 2 or 3 keep IDA's 2651 steps and
@@ -60,6 +60,14 @@ struct CallbackData {
   sundials::CallbackDiagnostics diagnostics;  // assigned only when something went wrong
   double residual_s = 0.0;         // time in the residual callback
   double jacobian_s = 0.0;         // time in the Jacobian callback (evaluation and copy into IDA's matrix)
+  // The turn bound on IDA's held Newton matrix (refreshing_newton.h): 0 = off.
+  double max_turn_rad = 0.0;
+  std::vector<size_t> angular_velocity;  // components of kind kAngularVelocity
+  bool jacobian_held = false;            // a model Jacobian has been evaluated
+  double jacobian_t = 0.0;               // its time
+  double jacobian_spin_rad_s = 0.0;      // its largest |angular-velocity component|
+  bool force_model_jacobian = false;     // the turn bound fired: evaluate, do not shift
+  long turn_refreshes = 0;
   // Stopping on request (SolverOptions::interrupt, max_wall_time_s): `limits` is polled at
   // every residual evaluation, i.e. several times per internal step and during IDACalcIC.
   // A stop makes the residual fail unrecoverably, so IDA returns at once with the
@@ -137,6 +145,19 @@ int ResidualCallback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* u
 }
 
 // J = ∂F/∂y + cj ∂F/∂y' on the system's fixed CSC pattern.
+/// refreshing_newton::StaleTest: the held Newton matrix has turned by more than the bound
+/// since its model evaluation (largest |ω| then × time since).
+bool HeldJacobianTurned(void* user_data, void* ida_mem) {
+  auto& data = *static_cast<CallbackData*>(user_data);
+  if (data.max_turn_rad <= 0.0 || !data.jacobian_held) return false;
+  sunrealtype t = 0.0;
+  if (IDAGetCurrentTime(ida_mem, &t) < 0) return false;
+  if (data.jacobian_spin_rad_s * std::abs(t - data.jacobian_t) <= data.max_turn_rad) return false;
+  data.force_model_jacobian = true;
+  ++data.turn_refreshes;
+  return true;
+}
+
 int JacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector /*r*/, SUNMatrix jac,
                      void* user_data, N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/) noexcept {
   auto& data = *static_cast<CallbackData*>(user_data);
@@ -155,7 +176,8 @@ int JacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_V
     }
     long steps = 0;
     IDAGetNumSteps(data.ida, &steps);
-    if (!data.shifted->TryShift(steps, t, ConstView(y, data.n), cj, values)) {
+    const bool forced = std::exchange(data.force_model_jacobian, false);
+    if (forced || !data.shifted->TryShift(steps, t, ConstView(y, data.n), cj, values)) {
       const EvalStatus status = data.system->Jacobian(t, ConstView(y, data.n), ConstView(yp, data.n), cj, values);
       if (status != EvalStatus::kOk) return sundials::ToSundials(status);
       if (const auto bad = FirstNonFinite(values); bad >= 0) {
@@ -163,6 +185,12 @@ int JacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_V
         return 1;
       }
       data.shifted->Hold(steps, t, cj, values);
+      const std::span<const double> state = ConstView(y, data.n);
+      data.jacobian_spin_rad_s = 0.0;
+      for (const size_t i : data.angular_velocity)
+        data.jacobian_spin_rad_s = std::max(data.jacobian_spin_rad_s, std::abs(state[i]));
+      data.jacobian_t = t;
+      data.jacobian_held = true;
     }
     if (data.kind == IdaLinearSolverKind::kDense) {
       // Column-major dense storage, already zeroed by IDA; the pattern has no duplicates.
@@ -389,6 +417,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   sundials::LinearSolver linear_solver;
   timed_linear_solver::Timings linear_timings;  // factorisation and solve times of linear_solver
   sundials::LinearSolver timed_solver;  // wraps linear_solver; released before it
+  refreshing_newton::NonlinearSolver newton;  // with a turn bound only; released after IDA
   IdaMemory ida;
   std::unique_ptr<ida_sensitivity::Run> sensitivity;  // released before the IDAS memory
   const std::unique_ptr<ErrorLog> error_log = ErrorLog::FromEnvironment(system);
@@ -429,7 +458,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     Check(IDASetUserData(ida.Get(), &data), "IDASetUserData");
     data.ida = ida.Get();
 
-    const sundials::Vector atol = sundials::MakeToleranceVector(system, options_, kMultiplierAtol, context);
+    const sundials::Vector atol = sundials::MakeToleranceVector(system, options_, options_.atol_multiplier, context);
     Check(IDASVtolerances(ida.Get(), options_.rtol, atol.Get()), "IDASVtolerances");  // IDA keeps a copy
 
     if (kind_ == IdaLinearSolverKind::kKlu) {
@@ -457,6 +486,16 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     Check(IDASetJacFn(ida.Get(), JacobianCallback), "IDASetJacFn");
 
     Check(IDASetMaxOrd(ida.Get(), options_.max_order), "IDASetMaxOrd");
+    Check(IDASetNonlinConvCoef(ida.Get(), options_.newton_tolerance), "IDASetNonlinConvCoef");
+    data.max_turn_rad = options_.jacobian_max_turn_rad;
+    if (data.max_turn_rad > 0.0) {
+      // Our Newton (SUNDIALS' own, forwarding) in place of the one IDAInit made, to add the turn bound.
+      for (size_t i = 0; i < size; ++i)
+        if (system.Kinds()[i] == ComponentKind::kAngularVelocity) data.angular_velocity.push_back(i);
+      newton = refreshing_newton::Make(y.Get(), HeldJacobianTurned, &data, context.Get());
+      Check(IDASetNonlinearSolver(ida.Get(), newton.Get()), "IDASetNonlinearSolver");
+    }
+
     Check(IDASetDeltaCjLSetup(ida.Get(), options_.ida_delta_cj_lsetup), "IDASetDeltaCjLSetup");
     if (options_.initial_step_s > 0.0) Check(IDASetInitStep(ida.Get(), options_.initial_step_s), "IDASetInitStep");
     if (options_.max_step_s > 0.0) Check(IDASetMaxStep(ida.Get(), options_.max_step_s), "IDASetMaxStep");

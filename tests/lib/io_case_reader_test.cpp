@@ -93,6 +93,9 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
   EXPECT_EQ(spec.solver.max_step_s, 1e-5);
   EXPECT_EQ(spec.solver.rho_infinity, 0.7);
   EXPECT_EQ(spec.solver.fixed_step_s, 2e-6);
+  EXPECT_EQ(spec.solver.atol_multiplier, 1e-3);
+  EXPECT_EQ(spec.solver.newton_tolerance, 0.01);
+  EXPECT_EQ(spec.solver.jacobian_max_turn_rad, 0.05);
 
   ASSERT_EQ(spec.parts.size(), 2U);
   const PartSpec& body = spec.parts[0];

@@ -42,6 +42,16 @@ TEST(SolverOptions, EachOutOfRangeOptionIsNamedWithItsValueAndExpectation) {
             "SolverOptions::fixed_step_s = -1e-06: expected a finite value >= 0");
   EXPECT_EQ(ErrorOf([](SolverOptions& o) { o.rho_infinity = 1.5; }),
             "SolverOptions::rho_infinity = 1.5: expected a value in [0, 1]");
+  EXPECT_EQ(ErrorOf([](SolverOptions& o) { o.atol_multiplier = 0.0; }),
+            "SolverOptions::atol_multiplier = 0: expected a finite value > 0");
+  EXPECT_EQ(ErrorOf([](SolverOptions& o) { o.newton_tolerance = 0.0; }),
+            "SolverOptions::newton_tolerance = 0: expected a value in (0, 1]");
+  EXPECT_EQ(ErrorOf([](SolverOptions& o) { o.newton_tolerance = 1.5; }),
+            "SolverOptions::newton_tolerance = 1.5: expected a value in (0, 1]");
+  EXPECT_EQ(ErrorOf([&](SolverOptions& o) { o.newton_tolerance = nan; }).rfind("SolverOptions::newton_tolerance = ", 0),
+            0u);
+  EXPECT_EQ(ErrorOf([](SolverOptions& o) { o.jacobian_max_turn_rad = -0.05; }),
+            "SolverOptions::jacobian_max_turn_rad = -0.05: expected a finite value >= 0");
 }
 
 TEST(SolverOptions, TheFirstOffendingOptionIsReported) {

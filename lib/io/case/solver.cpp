@@ -26,6 +26,14 @@ SolverOptions ReadSolverTable(const Table& t) {
                               [](double v) { return v >= 0.0 && v <= 1.0; });
   o.fixed_step_s =
       t.NumberOr("fixed_step", o.fixed_step_s, "a non-negative number [s] (generalised-alpha step; 0 = none)", kNonNegative);
+  o.atol_multiplier = t.NumberOr("atol_multiplier", o.atol_multiplier,
+                                 "a positive number (constraint and drive multipliers, Newton tests only)", kPositive);
+  o.newton_tolerance = t.NumberOr("newton_tolerance", o.newton_tolerance,
+                                  "a number in (0, 1] (IDA's Newton convergence coefficient)",
+                                  [](double v) { return v > 0.0 && v <= 1.0; });
+  o.jacobian_max_turn_rad =
+      t.NumberOr("jacobian_max_turn", o.jacobian_max_turn_rad,
+                 "a non-negative number [rad] (IDA: a new Newton matrix after this turn; 0 = off)", kNonNegative);
   o.newton_linear_solver = t.Choice<NewtonLinearSolver>(
       "linear_solver", {{"klu", NewtonLinearSolver::kKlu}, {"klu-reduced", NewtonLinearSolver::kKluReduced}},
       o.newton_linear_solver);
@@ -37,7 +45,8 @@ SolverOptions ReadSolverTable(const Table& t) {
 SolverOptions ReadSolverOptions(const Table& root, const Table& run) {
   SolverOptions options = ReadSolverTable(root.TableOrEmpty(
       "solver", {"rtol", "atol_position", "atol_velocity", "atol_orientation", "atol_angular_velocity", "max_order",
-                 "max_steps", "initial_step", "max_step", "rho_infinity", "fixed_step", "linear_solver"}));
+                 "max_steps", "initial_step", "max_step", "rho_infinity", "fixed_step", "linear_solver",
+                 "atol_multiplier", "newton_tolerance", "jacobian_max_turn"}));
   // A budget for the run, kept with the solver options every solver receives.
   options.max_wall_time_s = run.NumberOr("wall_clock_limit", 0.0,
                                          "a number in (0, 1e9] [s] (the wall-clock budget of the run)",
