@@ -3,7 +3,7 @@
 
     bench/whirl_driven_rms.py [--build build/release] [--out out/bench/whirl_driven]
                               [--elements 200,1600] [--rtol 1e-5] [--ratio 0.5] [--t-end 0.2]
-                              [--set KEY=VALUE]...
+                              [--set KEY=VALUE]... [--variant LABEL@RTOL:KEY=VALUE,...]... [--repeats N]
 
 The case is cases/whirl_rod_driven.toml (steel 1.0 m x 10 mm, half-sine bow delta0 = 1 mm,
 pinned, spin held by the drive) with the drive and the initial spin at RATIO x f1, f1 =
@@ -18,7 +18,11 @@ w'(0) = i W delta0 (the bowed rod spinning rigidly, the case's initial state), r
 Rotary inertia, shear and gyroscopic terms shift w1 by O((pi r_g / L)^2) ~ 6e-5 here, below
 the errors reported. (Until 2026-12-21 f1 was rounded to 20.3 Hz, 5.5e-4 low: that alone put a
 0.17 % floor under the error and let an integrator's phase lag partly cancel against it.)
-CPU is the child's user + system time (resource.getrusage), wall the solver's own. The error is RMS_t |w - w_exact| / RMS_t |w_exact| over the outputs.
+CPU is the child's user + system time (resource.getrusage), wall the solver's own.
+--variant runs settings side by side instead of the --rtol sweep: each variant at its own rtol
+with its own extra keys (after --set), all variants one after the other, the whole round
+--repeats times (default 1), so CPU times compare within one run, e.g.
+    --variant default@2e-6: --variant turn@3e-6:solver.jacobian_max_turn=0.05 --repeats 2 The error is RMS_t |w - w_exact| / RMS_t |w_exact| over the outputs.
 """
 import argparse
 import cmath
@@ -47,6 +51,8 @@ def main():
     p.add_argument("--ratio", type=float, default=0.5)
     p.add_argument("--t-end", type=float, default=0.2)
     p.add_argument("--set", action="append", default=[])
+    p.add_argument("--variant", action="append", default=[])
+    p.add_argument("--repeats", type=int, default=1)
     p.add_argument("--case", default=os.path.join(ROOT, "cases", "whirl_rod_driven.toml"),
                    help="a variant of the driven rod (e.g. penalty pins, no drive); same rod and bow")
     args = p.parse_args()
@@ -70,40 +76,50 @@ def main():
         return a * cmath.exp(1j * spin * t) + b * cmath.exp(1j * w1 * t) + c * cmath.exp(-1j * w1 * t)
 
     print(f"spin {spin:.4f} rad/s ({args.ratio} f1), t_end {args.t_end} s")
-    for n in [int(e) for e in args.elements.split(",")]:
-        for rtol in [float(x) for x in args.rtol.split(",")]:
-            scale = rtol / 1e-6  # the case's rtol; atols are the defaults (lib/solve/solver.h) scaled alike
-            out = os.path.join(args.out, f"n{n}-rtol{rtol:g}")
-            sets = [f"part.rod.elements={n}", f"run.t_end={args.t_end}", f"solver.rtol={rtol:g}",
-                    f"solver.atol_position={1e-9 * scale:g}", f"solver.atol_velocity={1e-6 * scale:g}",
-                    f"solver.atol_orientation={1e-9 * scale:g}", f"solver.atol_angular_velocity={1e-3 * scale:g}"]
-            cmd = [os.path.join(args.build, "apps", "shotdyn"), "run", case, "-o", out, "--quiet"]
-            for s in sets + args.set:
-                cmd += ["--set", s]
-            before = resource.getrusage(resource.RUSAGE_CHILDREN)
-            proc = subprocess.run(cmd, capture_output=True, text=True)
-            after = resource.getrusage(resource.RUSAGE_CHILDREN)
-            cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-            if proc.returncode != 0:
-                print(f"{n} elements rtol {rtol:g}: exit {proc.returncode}: {proc.stderr.strip()[-400:]}")
-                continue
-            with open(os.path.join(out, "summary.json")) as f:
-                s = json.load(f)
-            with open(os.path.join(out, "history.csv")) as f:
-                rows = list(csv.DictReader(f))
-            ykey = next(k for k in rows[0] if k.endswith(".y_m") and "rod.node" in k)
-            zkey = ykey[:-3] + "z_m"
-            num = den = 0.0
-            for row in rows:
-                t = float(row["t"])
-                e = exact(t)
-                num += abs(complex(float(row[ykey]), float(row[zkey])) - e) ** 2
-                den += abs(e) ** 2
-            ss = s["solver_summary"]
-            print(f"{n:5d} el rtol {rtol:7.1e}  wall {s['timing']['solver_wall_time_s']:7.3f} s  cpu {cpu:7.3f} s  steps {ss['steps']:6d}  "
-                  f"ncf {ss['convergence_failures']:4d}  etf {ss['error_test_failures']:4d}  "
-                  f"nni {ss['newton_iterations']:5d}  jac {ss['jacobian_evaluations']:4d}  last step {ss['step_last_s']:.3g} s  "
-                  f"RMS error {100 * math.sqrt(num / den):.3f} %  ({ykey})", flush=True)
+    plan = []  # (label, rtol, extra sets)
+    for v in args.variant:
+        head, _, keys = v.partition(":")
+        label, _, rtol_text = head.partition("@")
+        if not label or not rtol_text:
+            sys.exit(f"--variant {v}: expected LABEL@RTOL:KEY=VALUE,...")
+        plan.append((label, float(rtol_text), [k for k in keys.split(",") if k]))
+    repeats = args.repeats if plan else 1
+    if not plan:
+        plan = [("", float(x), []) for x in args.rtol.split(",")]
+    runs = [(n, *entry) for n in [int(e) for e in args.elements.split(",")] for _ in range(repeats) for entry in plan]
+    for n, label, rtol, extra in runs:
+        scale = rtol / 1e-6  # the case's rtol; atols are the defaults (lib/solve/solver.h) scaled alike
+        out = os.path.join(args.out, f"n{n}-rtol{rtol:g}" + (f"-{label}" if label else ""))
+        sets = [f"part.rod.elements={n}", f"run.t_end={args.t_end}", f"solver.rtol={rtol:g}",
+                f"solver.atol_position={1e-9 * scale:g}", f"solver.atol_velocity={1e-6 * scale:g}",
+                f"solver.atol_orientation={1e-9 * scale:g}", f"solver.atol_angular_velocity={1e-3 * scale:g}"]
+        cmd = [os.path.join(args.build, "apps", "shotdyn"), "run", case, "-o", out, "--quiet"]
+        for s in sets + args.set + extra:
+            cmd += ["--set", s]
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+        if proc.returncode != 0:
+            print(f"{n} elements rtol {rtol:g}: exit {proc.returncode}: {proc.stderr.strip()[-400:]}")
+            continue
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)
+        with open(os.path.join(out, "history.csv")) as f:
+            rows = list(csv.DictReader(f))
+        ykey = next(k for k in rows[0] if k.endswith(".y_m") and "rod.node" in k)
+        zkey = ykey[:-3] + "z_m"
+        num = den = 0.0
+        for row in rows:
+            t = float(row["t"])
+            e = exact(t)
+            num += abs(complex(float(row[ykey]), float(row[zkey])) - e) ** 2
+            den += abs(e) ** 2
+        ss = s["solver_summary"]
+        print(f"{label + '  ' if label else ''}{n:5d} el rtol {rtol:7.1e}  wall {s['timing']['solver_wall_time_s']:7.3f} s  cpu {cpu:7.3f} s  steps {ss['steps']:6d}  "
+              f"ncf {ss['convergence_failures']:4d}  etf {ss['error_test_failures']:4d}  "
+              f"nni {ss['newton_iterations']:5d}  jac {ss['jacobian_evaluations']:4d}  last step {ss['step_last_s']:.3g} s  "
+              f"RMS error {100 * math.sqrt(num / den):.3f} %  ({ykey})", flush=True)
     return 0
 
 
