@@ -41,7 +41,6 @@ struct IdaMemoryDeleter {
 };
 using IdaMemory = sundials::UniqueHandle<void*, IdaMemoryDeleter>;
 
-
 // Newton matrices shifted to a new cj (cj_shifted_jacobian.h) before the model is evaluated
 // again. Measured on the fired round (160 + 48, rtol 1e-6): 2 or 3 keep IDA's 2651 steps and
 // cut 15 evaluations to 6 or 4; at 5 and beyond the steps rose to ≈ 9800 (the held matrix
@@ -67,7 +66,6 @@ struct CallbackData {
   double jacobian_t = 0.0;               // its time
   double jacobian_spin_rad_s = 0.0;      // its largest |angular-velocity component|
   bool force_model_jacobian = false;     // the turn bound fired: evaluate, do not shift
-  long turn_refreshes = 0;
   // Stopping on request (SolverOptions::interrupt, max_wall_time_s): `limits` is polled at
   // every residual evaluation, i.e. several times per internal step and during IDACalcIC.
   // A stop makes the residual fail unrecoverably, so IDA returns at once with the
@@ -144,7 +142,6 @@ int ResidualCallback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* u
   return -1;
 }
 
-// J = ∂F/∂y + cj ∂F/∂y' on the system's fixed CSC pattern.
 /// refreshing_newton::StaleTest: the held Newton matrix has turned by more than the bound
 /// since its model evaluation (largest |ω| then × time since).
 bool HeldJacobianTurned(void* user_data, void* ida_mem) {
@@ -154,10 +151,10 @@ bool HeldJacobianTurned(void* user_data, void* ida_mem) {
   if (IDAGetCurrentTime(ida_mem, &t) < 0) return false;
   if (data.jacobian_spin_rad_s * std::abs(t - data.jacobian_t) <= data.max_turn_rad) return false;
   data.force_model_jacobian = true;
-  ++data.turn_refreshes;
   return true;
 }
 
+// J = ∂F/∂y + cj ∂F/∂y' on the system's fixed CSC pattern.
 int JacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector /*r*/, SUNMatrix jac,
                      void* user_data, N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/) noexcept {
   auto& data = *static_cast<CallbackData*>(user_data);
