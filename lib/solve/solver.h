@@ -77,7 +77,8 @@ struct SolverOptions {
   /// that evaluation × time since); 0 = off, IDA's own rule only (a new matrix when cj moved by
   /// 25 % or after a Newton failure). The matrix is in gun axes, so on a spinning body a held
   /// one turns against the current one; on the driven whirl rod (63.8 rad/s) that caused about
-  /// 70 Newton convergence failures in 0.2 s, none with 0.05 rad (docs/solvers.md).
+  /// 70 Newton convergence failures in 0.2 s, none with 0.05 rad (docs/solvers.md). Not applied
+  /// to IDAS' simultaneous sensitivity corrector, which has a Newton of its own.
   double jacobian_max_turn_rad = 0.0;
   /// KLU fill-reducing ordering (tuning, no case key): 0 AMD, 1 COLAMD (SUNDIALS' default),
   /// 2 natural. Used by ida-klu, cvode-klu and genalpha. AMD: measured on the whirl rod, factorisations 4–6× faster than
