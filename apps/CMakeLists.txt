@@ -16,6 +16,9 @@ add_executable(shotdyn
   shotdyn/sweep_command.cpp
   shotdyn/child_runs.cpp
   shotdyn/converge_command.cpp
+  shotdyn/converge_plan.cpp
+  shotdyn/converge_analysis.cpp
+  shotdyn/converge_outputs.cpp
   shotdyn/ensemble.cpp
   shotdyn/sensitivity_command.cpp
   shotdyn/sweep_comm.cpp
