@@ -50,6 +50,37 @@ std::string Full(double v) {
   return s.str();
 }
 
+/// An IDAS run of the case's model from its initial state with the sensitivities `sens`;
+/// calls `observe(t, y, y', s, s')` at every output (false stops the run).
+template <class Observe>
+SolverSummary SolveWithSensitivity(const ShotModel& model, const CaseSpec& spec, const AffineSensitivity& sens,
+                                   const std::vector<double>& times, Observe observe) {
+  std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size());
+  model.InitialState(0.0, y, yp);
+  std::vector<std::span<const double>> s_now, sp_now;
+  IdaSolver solver(IdaLinearSolverKind::kKlu, spec.solver);
+  solver.RequestSensitivities({&sens, [&](double, std::span<const std::span<const double>> s,
+                                          std::span<const std::span<const double>> sp) {
+                                 s_now.assign(s.begin(), s.end());
+                                 sp_now.assign(sp.begin(), sp.end());
+                               }});
+  return solver.Solve(model, 0.0, y, yp, times, [&](double t, std::span<const double> yy, std::span<const double> yyp) {
+    return observe(t, yy, yyp, s_now, sp_now);
+  });
+}
+
+/// The same at the case's output times, observed by `launch` until the shot has left the bore.
+void SolveUntilExit(const ShotModel& model, const CaseSpec& spec, const AffineSensitivity& sens,
+                    LaunchSensitivity& launch) {
+  (void)SolveWithSensitivity(model, spec, sens, CaseOutputTimes(spec),
+                             [&](double t, std::span<const double> yy, std::span<const double> yyp,
+                                 const std::vector<std::span<const double>>& s,
+                                 const std::vector<std::span<const double>>& sp) {
+                               launch.Observe(t, yy, yyp, s, sp);
+                               return !launch.Exited();
+                             });
+}
+
 /// Launch values at exit of a plain run (the recorder's, as `shotdyn run` reports them).
 std::vector<double> PlainExit(const std::string& text) {
   const CaseInput input = ReadCaseInputString(text, "rifled", SolverNames());
@@ -76,20 +107,7 @@ TEST(LaunchSensitivity, RifledRoundMatchesCentralDifferencesOfTwoRuns) {
   const auto sens = MakeCaseSensitivity(model, text, "rifled", SolverNames(), {key}, 0.0);
   const double e = sens->Parameter(0).value;
   LaunchSensitivity launch(model, {e});
-  std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size());
-  model.InitialState(0.0, y, yp);
-  std::vector<std::span<const double>> s_now, sp_now;
-  IdaSolver solver(IdaLinearSolverKind::kKlu, input.spec.solver);
-  solver.RequestSensitivities({sens.get(), [&](double, std::span<const std::span<const double>> s,
-                                               std::span<const std::span<const double>> sp) {
-                                 s_now.assign(s.begin(), s.end());
-                                 sp_now.assign(sp.begin(), sp.end());
-                               }});
-  (void)solver.Solve(model, 0.0, y, yp, CaseOutputTimes(input.spec),
-                     [&](double t, std::span<const double> yy, std::span<const double> yyp) {
-                       launch.Observe(t, yy, yyp, s_now, sp_now);
-                       return !launch.Exited();
-                     });
+  SolveUntilExit(model, input.spec, *sens, launch);
   ASSERT_TRUE(launch.Exited());
 
   const double rel = 1e-2, h = rel * e;  // the step study above
@@ -164,19 +182,12 @@ void RunWithSensitivity(const std::string& text, const std::string& key, const s
   const ShotModel model(input.spec);
   const auto sens = MakeCaseSensitivity(model, text, "rifled", SolverNames(), {key}, 0.0);
   if (value != nullptr) *value = sens->Parameter(0).value;
-  std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size());
-  model.InitialState(0.0, y, yp);
-  std::vector<std::span<const double>> s_now, sp_now;
-  IdaSolver solver(IdaLinearSolverKind::kKlu, input.spec.solver);
-  solver.RequestSensitivities({sens.get(), [&](double, std::span<const std::span<const double>> s,
-                                               std::span<const std::span<const double>> sp) {
-                                 s_now.assign(s.begin(), s.end());
-                                 sp_now.assign(sp.begin(), sp.end());
-                               }});
-  const SolverSummary summary = solver.Solve(model, 0.0, y, yp, times,
-                                             [&](double t, std::span<const double> yy, std::span<const double> yyp) {
-                                               return observe(model, t, yy, yyp, s_now, sp_now);
-                                             });
+  const SolverSummary summary = SolveWithSensitivity(
+      model, input.spec, *sens, times,
+      [&](double t, std::span<const double> yy, std::span<const double> yyp,
+          const std::vector<std::span<const double>>& s, const std::vector<std::span<const double>>& sp) {
+        return observe(model, t, yy, yyp, s, sp);
+      });
   ASSERT_TRUE(summary.Succeeded()) << summary.message;
 }
 
@@ -296,20 +307,7 @@ TEST(LaunchSensitivity, BandTiltMatchesCentralDifferencesOfTwoRuns) {
   const auto sens = MakeCaseSensitivity(model, RifledText(mesh), "rifled", SolverNames(), {key}, 0.0);
   const double p = sens->Parameter(0).value;
   LaunchSensitivity launch(model, {p});
-  std::vector<double> y(static_cast<size_t>(model.Size())), yp(y.size());
-  model.InitialState(0.0, y, yp);
-  std::vector<std::span<const double>> s_now, sp_now;
-  IdaSolver solver(IdaLinearSolverKind::kKlu, input.spec.solver);
-  solver.RequestSensitivities({sens.get(), [&](double, std::span<const std::span<const double>> s,
-                                               std::span<const std::span<const double>> sp) {
-                                 s_now.assign(s.begin(), s.end());
-                                 sp_now.assign(sp.begin(), sp.end());
-                               }});
-  (void)solver.Solve(model, 0.0, y, yp, CaseOutputTimes(input.spec),
-                     [&](double t, std::span<const double> yy, std::span<const double> yyp) {
-                       launch.Observe(t, yy, yyp, s_now, sp_now);
-                       return !launch.Exited();
-                     });
+  SolveUntilExit(model, input.spec, *sens, launch);
   ASSERT_TRUE(launch.Exited());
   const double h = 3e-6;  // the study above
   std::vector<CaseOverride> plus = mesh, minus = mesh;
