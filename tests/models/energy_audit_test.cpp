@@ -349,6 +349,23 @@ TEST(EnergyAudit, LoadsPerNodeAreOneTerm) {
   EXPECT_EQ(names, expected);
 }
 
+/// The case run by RunCase with its outputs in `dir` (emptied first).
+CaseRun RunCaseInFreshDir(const CaseSpec& c, const std::filesystem::path& dir) {
+  const ShotModel model(c);
+  auto solver = CreateSolver(c.run.solver, c.solver);
+  std::filesystem::remove_all(dir);
+  CaseRunOptions options;
+  options.output_dir = dir;
+  return RunCase(c, model, *solver, options);
+}
+
+std::string FirstLine(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
 TEST(EnergyAudit, CaseRunWritesEnergyCsvAndTheSummary) {
   CaseSpec c = testing::RodCase(4);
   c.run.t_end_s = 2e-4;
@@ -358,17 +375,10 @@ TEST(EnergyAudit, CaseRunWritesEnergyCsvAndTheSummary) {
   f.fx_n = 1e3;
   c.forces.push_back(f);
   c.output.energy_audit = true;
-  const ShotModel model(c);
-  auto solver = CreateSolver(c.run.solver, c.solver);
   const auto dir = std::filesystem::temp_directory_path() / "shotdyn_energy_audit_case_run";
-  std::filesystem::remove_all(dir);
-  CaseRunOptions options;
-  options.output_dir = dir;
-  const CaseRun run = RunCase(c, model, *solver, options);
+  const CaseRun run = RunCaseInFreshDir(c, dir);
   ASSERT_TRUE(run.summary.Succeeded()) << run.summary.message;
-  std::ifstream csv(dir / "energy.csv");
-  std::string header;
-  std::getline(csv, header);
+  const std::string header = FirstLine(dir / "energy.csv");
   EXPECT_EQ(header.rfind("t,kinetic_energy_j,strain_energy_j,work_", 0), 0u) << header;
   EXPECT_NE(header.find("residual_rel"), std::string::npos) << header;
   EXPECT_NE(run.summary_json.find("\"energy_audit\": {"), std::string::npos);
@@ -385,17 +395,10 @@ TEST(EnergyAudit, CaseRunWithABarrelWritesItsTerms) {
                               {{"part.penetrator.elements", "10"}, {"part.sabot.elements", "4"}, {"barrel.elements", "12"},
                                {"run.t_end", "2e-4"}, {"output.snapshot_times", "[1e-4]"}, {"output.energy_audit", "true"}});
   ASSERT_TRUE(c.output.energy_audit);
-  const ShotModel model(c);
-  auto solver = CreateSolver(c.run.solver, c.solver);
   const auto dir = std::filesystem::temp_directory_path() / "shotdyn_energy_audit_barrel_case_run";
-  std::filesystem::remove_all(dir);
-  CaseRunOptions options;
-  options.output_dir = dir;
-  const CaseRun run = RunCase(c, model, *solver, options);
+  const CaseRun run = RunCaseInFreshDir(c, dir);
   ASSERT_TRUE(run.summary.Succeeded()) << run.summary.message;
-  std::ifstream csv(dir / "energy.csv");
-  std::string header;
-  std::getline(csv, header);
+  const std::string header = FirstLine(dir / "energy.csv");
   for (const char* column : {"work_breech_pressure_j", "work_bearing_0_j", "work_band_driving_on_the_barrel_j",
                              "work_friction_band_driving_on_the_barrel_j", "barrel_kinetic_energy_j"})
     EXPECT_NE(header.find(column), std::string::npos) << column << " not in " << header;
