@@ -17,33 +17,16 @@
 #include "models/shot/shot_model.h"
 #include "solvers/solver_factory.h"
 #include "support/case_builders.h"
+#include "support/rod_barrel.h"
 
 namespace shotdyn {
 namespace {
 
 TEST(BandBarrelRun, CrossesBarrelElementsConservingMomentum) {
-  CaseSpec spec = testing::RodCase(4, 0.2, 0.02);
-  spec.parts[0].name = "shot";
-  spec.parts[0].base_x_m = 0.1;
-  PartSpec barrel = testing::RodCase(10, 1.0, 0.08).parts[0];
-  barrel.name = "barrel";
-  spec.parts.push_back(barrel);
-  spec.run.t_end_s = 4e-3;
-  NodalForceSpec push;
-  push.at.part = "shot";
-  push.at.node = 0;
-  push.fx_n = 1e4;
-  push.fy_n = 200.0;
-  spec.forces.push_back(push);
+  const CaseSpec spec = testing::ShotInRodBarrel(1e4, 200.0);
+  const NodalForceSpec& push = spec.forces[0];
   ShotModelContents c = BuildShotModel(spec);
   const int barrel_part = 1;
-  std::vector<std::array<int, 2>> elements;
-  std::vector<std::array<double, 2>> ref;
-  for (int e = 0; e < 10; ++e) {
-    const int a = c.mesh.GlobalNode(barrel_part, e);
-    elements.push_back({a, a + 1});
-    ref.push_back({c.mesh.Node(a).p0_GN_G(0), c.mesh.Node(a + 1).p0_GN_G(0)});
-  }
   BandContactParams band;
   band.name = "front";
   band.point = c.mesh.PointAt("shot", 0.15);
@@ -58,7 +41,7 @@ TEST(BandBarrelRun, CrossesBarrelElementsConservingMomentum) {
   band.friction_circumferential = 0.1;
   band.seat_force_n = 500.0;
   band.slip_velocity_m_s = 0.1;
-  auto contact = std::make_unique<BandBarrelContact>(band, BeamPath(elements, ref), 0.01, TwistLaw{});
+  auto contact = std::make_unique<BandBarrelContact>(band, testing::RodBarrelPath(c), 0.01, TwistLaw{});
   const BandBarrelContact* view = contact.get();
   c.contributions.push_back(std::move(contact));
   const ShotModel model(std::move(c));

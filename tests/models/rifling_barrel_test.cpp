@@ -27,6 +27,7 @@
 #include "solvers/solver_factory.h"
 #include "support/case_builders.h"
 #include "support/contribution_check.h"
+#include "support/rod_barrel.h"
 
 namespace shotdyn {
 namespace {
@@ -170,34 +171,16 @@ double AxialAngularMomentum(const ShotModel& model, std::span<const double> y, i
 }
 
 TEST(RiflingBarrel, RunSpinsTheBarrelOppositeToTheShotAndTheAuditCloses) {
-  CaseSpec spec = testing::RodCase(4, 0.2, 0.02);
-  spec.parts[0].name = "shot";
-  spec.parts[0].base_x_m = 0.1;
-  PartSpec barrel = testing::RodCase(10, 1.0, 0.08).parts[0];
-  barrel.name = "barrel";
-  spec.parts.push_back(barrel);
-  spec.run.t_end_s = 4e-3;
+  CaseSpec spec = testing::ShotInRodBarrel(1e4);
   spec.solver.rtol = 1e-8;
-  NodalForceSpec push;
-  push.at.part = "shot";
-  push.at.node = 0;
-  push.fx_n = 1e4;
-  spec.forces.push_back(push);
   ShotModelContents c = BuildShotModel(spec);
-  std::vector<std::array<int, 2>> elements;
-  std::vector<std::array<double, 2>> ref;
-  for (int e = 0; e < 10; ++e) {
-    const int a = c.mesh.GlobalNode(1, e);
-    elements.push_back({a, a + 1});
-    ref.push_back({c.mesh.Node(a).p0_GN_G(0), c.mesh.Node(a + 1).p0_GN_G(0)});
-  }
   TwistLaw twist;
   twist.k_origin_rad_m = twist.k_muzzle_rad_m = 2.0 * M_PI / (20.0 * 0.02);  // 20 calibres per turn
   double j = 0.0;
   for (const MeshNode& n : c.mesh.Parts()[0].nodes) j += n.inertia_L_kg_m2(0);
   // τ = 1e-5 s: ω lags the grooves by τ ω̇ ≈ 0.3 rad/s at ω̇ = k a ≈ 3e4 rad/s².
   auto coupling = std::make_unique<RiflingBarrelCoupling>("band", c.mesh.PointAt("shot", 0.1), twist, j / 1e-5, 0.01,
-                                                          BeamPath(elements, ref));
+                                                          testing::RodBarrelPath(c));
   c.views.barrel_rifling.push_back(coupling.get());
   c.contributions.push_back(std::move(coupling));
   const ShotModel model(std::move(c));
