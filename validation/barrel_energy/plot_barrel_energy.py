@@ -10,7 +10,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-from plotting import plt, read_csv as read  # noqa: E402
+from plotting import finish_axes, plt, read_csv as read, save_figure  # noqa: E402
 
 
 def main(d):
@@ -31,10 +31,7 @@ def main(d):
             if max(abs(v) for v in w) > 1e-4 * max(abs(v) for v in c["kinetic_energy_j"]):
                 ax.plot(t, w, lw=0.9, label=k[5:-2])
     ax.set_yscale("symlog", linthresh=1e2)
-    ax.set_ylabel("energy [J]")
-    ax.set_title("Tank gun: energy balance with the barrel")
-    ax.grid(True, lw=0.3)
-    ax.legend(fontsize=6, ncol=2)
+    finish_axes(ax, "energy [J]", "Tank gun: energy balance with the barrel", fontsize=6, ncol=2)
     for f in files:
         c = read(f)
         t = [1e3 * v for v in c["t"]]
@@ -46,12 +43,8 @@ def main(d):
         label = os.path.basename(f)[len("energy_"):-4].replace("_", " ")
         ax2.semilogy(t, [max(abs(r) / scale, 1e-16) for r in c["residual_j"]], label=label)
     ax2.axhline(1e-4, color="r", lw=0.8, ls="--", label="1e-4 bound")
-    ax2.set_xlabel("t [ms]")
-    ax2.set_ylabel("|KE + SE - KE0 - SE0 - sum W| / largest term at exit")
-    ax2.grid(True, lw=0.3)
-    ax2.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(d, "barrel_energy.png"), dpi=130)
+    finish_axes(ax2, "|KE + SE - KE0 - SE0 - sum W| / largest term at exit", xlabel="t [ms]")
+    save_figure(fig, d, "barrel_energy.png", dpi=130)
 
 
 if __name__ == "__main__":

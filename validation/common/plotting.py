@@ -1,5 +1,6 @@
 """Shared helpers for the validation plot scripts (run under Debian's /usr/bin/python3,
-which has python3-matplotlib): a non-interactive pyplot and a CSV reader."""
+which has python3-matplotlib): a non-interactive pyplot, a CSV reader and the axes' common
+finish."""
 import csv
 import os
 import sys
@@ -15,6 +16,19 @@ def read_csv(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+
+
+def finish_axes(ax, ylabel, title=None, xlabel=None, **legend):
+    """Labels `ax` (and titles it), with the scripts' light grid and a legend (fontsize 8
+    unless `legend` says otherwise)."""
+    if xlabel is not None:
+        ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title is not None:
+        ax.set_title(title)
+    ax.grid(True, lw=0.3)
+    legend.setdefault("fontsize", 8)
+    ax.legend(**legend)
 
 
 def save_figure(fig, d, name, dpi=120):

@@ -8,7 +8,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-from plotting import plt, read_csv as read  # noqa: E402
+from plotting import finish_axes, plt, read_csv as read, save_figure  # noqa: E402
 
 
 def main(d):
@@ -17,19 +17,12 @@ def main(d):
     fig, (ax, ax2) = plt.subplots(2, 1, figsize=(6.5, 6), sharex=True)
     ax.plot(t, c["shot_momentum_kg_m_s"], label="shot")
     ax.plot(t, [-v for v in c["barrel_momentum_kg_m_s"]], "--", label="barrel (sign changed)")
-    ax.set_ylabel("axial momentum [kg m/s]")
-    ax.set_title("Free recoil: shot and barrel momentum")
-    ax.grid(True, lw=0.3)
-    ax.legend(fontsize=8)
+    finish_axes(ax, "axial momentum [kg m/s]", "Free recoil: shot and barrel momentum")
     p_exit = c["shot_momentum_kg_m_s"][-1]
     ax2.semilogy(t, [max(abs(v) / abs(p_exit), 1e-18) for v in c["total_momentum_kg_m_s"]])
     ax2.axhline(1e-6, color="r", lw=0.8, ls="--", label="1e-6 limit")
-    ax2.set_xlabel("t [ms]")
-    ax2.set_ylabel("|p_shot + p_barrel| / p_shot,exit")
-    ax2.grid(True, lw=0.3)
-    ax2.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(d, "free_recoil.png"), dpi=130)
+    finish_axes(ax2, "|p_shot + p_barrel| / p_shot,exit", xlabel="t [ms]")
+    save_figure(fig, d, "free_recoil.png", dpi=130)
 
 
 if __name__ == "__main__":
