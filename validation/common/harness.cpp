@@ -88,6 +88,21 @@ int Report::Finish() const {
   return failed_ == 0 ? 0 : 1;
 }
 
+std::map<std::string, double> LaunchValuesByName(const LaunchState& e) {
+  return {{"t_s", e.t_s},
+          {"axial_velocity_m_s", e.axial_velocity_m_s},
+          {"pitch_rad", e.pitch_rad},
+          {"yaw_rad", e.yaw_rad},
+          {"pitch_rate_rad_s", e.pitch_rate_rad_s},
+          {"yaw_rate_rad_s", e.yaw_rate_rad_s},
+          {"bounce_y_m", e.bounce_y_m},
+          {"bounce_z_m", e.bounce_z_m},
+          {"bounce_velocity_y_m_s", e.bounce_velocity_y_m_s},
+          {"bounce_velocity_z_m_s", e.bounce_velocity_z_m_s},
+          {"spin_rate_rad_s", e.spin_rate_rad_s},
+          {"bend_m", e.bend_m}};
+}
+
 void WriteCsv(const std::string& path, const std::vector<std::string>& columns,
               const std::vector<std::vector<double>>& rows) {
   CsvWriter w(path, columns);

@@ -6,12 +6,14 @@
 // them with their own analytic references.
 
 #include <functional>
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "lib/io/case_spec.h"
 #include "lib/solve/solver.h"
+#include "models/output/launch_parameters.h"
 #include "models/shot/shot_model.h"
 
 namespace shotdyn::validation {
@@ -83,6 +85,12 @@ class Report {
   std::string name_;
   int passed_ = 0, failed_ = 0;
 };
+
+/// The launch values at exit the checks compare, by summary.json's names (t_s,
+/// axial_velocity_m_s, pitch_rad, yaw_rad, pitch_rate_rad_s, yaw_rate_rad_s, bounce_y_m,
+/// bounce_z_m, bounce_velocity_y_m_s, bounce_velocity_z_m_s, spin_rate_rad_s, bend_m), as
+/// LaunchParameterScale (models/output/launch_scale.h) takes them.
+[[nodiscard]] std::map<std::string, double> LaunchValuesByName(const LaunchState& e);
 
 /// Writes a CSV with a header row (simple helper around CsvWriter).
 void WriteCsv(const std::string& path, const std::vector<std::string>& columns,

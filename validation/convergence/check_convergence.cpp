@@ -112,19 +112,7 @@ void Fire(CaseSpec c, Run& run) {
   run.wall_s = s.wall_time_s;
   const RunResults& r = recorder.Results();
   run.ok = r.shot_exited;
-  const LaunchState& e = r.at_exit;
-  run.at_exit = {{"t_s", e.t_s},
-                 {"axial_velocity_m_s", e.axial_velocity_m_s},
-                 {"pitch_rad", e.pitch_rad},
-                 {"yaw_rad", e.yaw_rad},
-                 {"pitch_rate_rad_s", e.pitch_rate_rad_s},
-                 {"yaw_rate_rad_s", e.yaw_rate_rad_s},
-                 {"bounce_y_m", e.bounce_y_m},
-                 {"bounce_z_m", e.bounce_z_m},
-                 {"bounce_velocity_y_m_s", e.bounce_velocity_y_m_s},
-                 {"bounce_velocity_z_m_s", e.bounce_velocity_z_m_s},
-                 {"spin_rate_rad_s", e.spin_rate_rad_s},
-                 {"bend_m", e.bend_m}};
+  run.at_exit = LaunchValuesByName(r.at_exit);
 }
 
 std::string Mesh(const std::vector<int>& elements) {

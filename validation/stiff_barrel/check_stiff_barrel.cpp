@@ -172,17 +172,7 @@ void Fire(const CaseSpec& c, Fired& out, const std::string& launch_csv, bool kee
   out.steps = s.steps;
   const RunResults& r = recorder.Results();
   out.ok = r.shot_exited;
-  const LaunchState& e = r.at_exit;
-  out.at_exit = {{"t_s", e.t_s},
-                 {"axial_velocity_m_s", e.axial_velocity_m_s},
-                 {"pitch_rad", e.pitch_rad},
-                 {"yaw_rad", e.yaw_rad},
-                 {"pitch_rate_rad_s", e.pitch_rate_rad_s},
-                 {"yaw_rate_rad_s", e.yaw_rate_rad_s},
-                 {"bounce_y_m", e.bounce_y_m},
-                 {"bounce_z_m", e.bounce_z_m},
-                 {"bounce_velocity_y_m_s", e.bounce_velocity_y_m_s},
-                 {"bounce_velocity_z_m_s", e.bounce_velocity_z_m_s}};
+  out.at_exit = LaunchValuesByName(r.at_exit);
 }
 
 /// The force comparison at the rigid run's samples: per sample, the net force (y, z) and the
