@@ -4,6 +4,8 @@ add_library(shotdyn_solvers
   solver_factory.cpp
   case_refusal.cpp
   ida/ida_solver.cpp
+  ida/ida_failure_cause.cpp
+  ida/ida_error_log.cpp
   ida/cj_shifted_jacobian.cpp
   ida/kinematic_schur.cpp
   ida/reduced_klu.cpp

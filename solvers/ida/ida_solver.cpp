@@ -24,6 +24,8 @@
 #include "solvers/ida/ida_sensitivity_run.h"
 #include "solvers/common/timed_linear_solver.h"
 #include "solvers/ida/cj_shifted_jacobian.h"
+#include "solvers/ida/ida_error_log.h"
+#include "solvers/ida/ida_failure_cause.h"
 #include "solvers/ida/reduced_klu.h"
 #include "solvers/ida/reduced_klu_linear_solver.h"
 
@@ -98,11 +100,6 @@ void RecordNonFinite(CallbackData& data, const char* where, double t, const std:
         std::string(where) + " produced a non-finite value at t = " + MessageNumber(t) + " s (" + what + ")";
   } catch (...) {
   }
-}
-
-std::string ComponentLabel(const DaeSystem& system, std::ptrdiff_t i) {
-  const std::string name = system.ComponentName(static_cast<int>(i));
-  return name.empty() ? "component " + std::to_string(i) : name;
 }
 
 /// The Jacobian entry k of `pattern` as "∂F[row name]/∂y[column name]".
@@ -218,135 +215,6 @@ void CollectStatistics(void* ida, SolverSummary& summary) {
   IDAGetLastOrder(ida, &order);
   summary.order_last = order;
   IDAGetLastStep(ida, &summary.step_last_s);
-}
-
-/// Where a failed run's trouble most likely is, in model terms. After error-test failures or
-/// a spent step budget: the differential component with the largest weighted local error
-/// estimate (the one forcing the steps down; IDA's guide suggests IDAGetErrWeights and
-/// IDAGetEstLocalErrors for this). After a failed factorisation with constraints: that
-/// the constraints are probably redundant or contradictory. Empty when it cannot tell.
-std::string LikelyCause(int flag, void* ida, const DaeSystem& system, const sundials::Context& context) {
-  if ((flag == IDA_LSETUP_FAIL || flag == IDA_LSOLVE_FAIL) && system.HasAlgebraic())
-    return "the Newton matrix could not be factored; with constraint pins or spin drives this usually means "
-           "constraints that cannot all be met (redundant or contradictory ones on the same node)";
-  if (flag != IDA_ERR_FAIL && flag != IDA_TOO_MUCH_WORK) return {};  // estimates are stale after a Newton failure
-  try {
-    const auto n = static_cast<sunindextype>(system.Size());
-    const sundials::Vector weights = sundials::MakeSerialVector(n, context);
-    const sundials::Vector errors = sundials::MakeSerialVector(n, context);
-    if (IDAGetErrWeights(ida, weights.Get()) < 0 || IDAGetEstLocalErrors(ida, errors.Get()) < 0) return {};
-    const auto w = ConstView(weights.Get(), static_cast<size_t>(n));
-    const auto e = ConstView(errors.Get(), static_cast<size_t>(n));
-    std::ptrdiff_t worst = -1;
-    double worst_value = 0.0;
-    for (size_t i = 0; i < w.size(); ++i) {
-      if (system.IsAlgebraic(static_cast<int>(i))) continue;  // kept out of the error test
-      const double value = std::abs(e[i] * w[i]);
-      if (std::isfinite(value) && value > worst_value) {
-        worst_value = value;
-        worst = static_cast<std::ptrdiff_t>(i);
-      }
-    }
-    if (worst < 0) return {};
-    return "the step size is limited most by " + ComponentLabel(system, worst) +
-           " (weighted local error estimate " + MessageNumber(worst_value) + "; 1 = at its tolerance)";
-  } catch (...) {
-    return {};  // a diagnostic must not turn a reported failure into a crash
-  }
-}
-
-/// Opt-in diagnostic of what limits IDA's step (issue 17): with the environment variable
-/// SHOTDYN_IDA_ERROR_LOG=FILE, IDA is stepped one internal step at a time and after every
-/// accepted step the SHOTDYN_IDA_ERROR_TOP (default 5) differential components with the
-/// largest weighted local error estimate |e_i w_i| are appended to FILE as CSV rows
-/// (step, t_s, h_s, order, rank, component, weighted_error, y). IDA's error test accepts a
-/// step when the WRMS norm of these, sqrt(mean (e_i w_i)^2), is at most 1, so the top
-/// components are what forces the step down. Outputs are then interpolated (IDAGetDky),
-/// which IDA_NORMAL does too: the solution is the same, only slower to reach.
-class ErrorLog {
- public:
-  static std::unique_ptr<ErrorLog> FromEnvironment(const DaeSystem& system) {
-    const char* path = std::getenv("SHOTDYN_IDA_ERROR_LOG");
-    if (path == nullptr || *path == '\0') return nullptr;
-    const char* top = std::getenv("SHOTDYN_IDA_ERROR_TOP");
-    auto log = std::make_unique<ErrorLog>(system, path, top != nullptr ? std::max(1, std::atoi(top)) : 5);
-    if (!log->out_) throw std::runtime_error(std::string("SHOTDYN_IDA_ERROR_LOG: cannot write ") + path);
-    return log;
-  }
-  ErrorLog(const DaeSystem& system, const char* path, int top) : system_(system), out_(path), top_(top) {
-    out_ << "step,t_s,h_s,order,rank,component,weighted_error,y,wrms\n";
-  }
-  void Record(void* ida, const sundials::Context& context, N_Vector y) {
-    const auto n = static_cast<sunindextype>(system_.Size());
-    if (!weights_) {
-      weights_ = sundials::MakeSerialVector(n, context);
-      errors_ = sundials::MakeSerialVector(n, context);
-    }
-    if (IDAGetErrWeights(ida, weights_.Get()) < 0 || IDAGetEstLocalErrors(ida, errors_.Get()) < 0) return;
-    const auto w = ConstView(weights_.Get(), static_cast<size_t>(n));
-    const auto e = ConstView(errors_.Get(), static_cast<size_t>(n));
-    const auto yv = ConstView(y, static_cast<size_t>(n));
-    ranked_.clear();
-    double sum = 0.0;
-    int counted = 0;
-    for (size_t i = 0; i < w.size(); ++i) {
-      if (system_.IsAlgebraic(static_cast<int>(i))) continue;  // suppressed from the error test
-      const double value = std::abs(e[i] * w[i]);
-      sum += value * value;
-      ++counted;
-      ranked_.emplace_back(value, static_cast<int>(i));
-    }
-    const auto k = std::min<size_t>(static_cast<size_t>(top_), ranked_.size());
-    std::partial_sort(ranked_.begin(), ranked_.begin() + static_cast<std::ptrdiff_t>(k), ranked_.end(),
-                      [](const auto& a, const auto& b) { return a.first > b.first; });
-    long steps = 0;
-    int order = 0;
-    double t = 0.0;
-    double h = 0.0;
-    IDAGetNumSteps(ida, &steps);
-    IDAGetLastOrder(ida, &order);
-    IDAGetCurrentTime(ida, &t);
-    IDAGetLastStep(ida, &h);
-    const double wrms = counted > 0 ? std::sqrt(sum / counted) : 0.0;
-    for (size_t r = 0; r < k; ++r) {
-      const int i = ranked_[r].second;
-      out_ << steps << ',' << MessageNumber(t) << ',' << MessageNumber(h) << ',' << order << ',' << r << ','
-           << ComponentLabel(system_, i) << ',' << MessageNumber(ranked_[r].first) << ','
-           << MessageNumber(yv[static_cast<size_t>(i)]) << ',' << MessageNumber(wrms) << '\n';
-    }
-  }
-
- private:
-  const DaeSystem& system_;
-  std::ofstream out_;
-  int top_;
-  sundials::Vector weights_;
-  sundials::Vector errors_;
-  std::vector<std::pair<double, int>> ranked_;
-};
-
-/// IDASolve to t_out one internal step at a time, logging each, then the output by
-/// interpolation; returns IDASolve's flag (IDA_SUCCESS / IDA_TSTOP_RETURN or a failure).
-int SolveLogged(void* ida, double t_out, sunrealtype& t_returned, N_Vector y, N_Vector yp, long max_steps,
-                ErrorLog& log, const sundials::Context& context) {
-  long start = 0;
-  IDAGetNumSteps(ida, &start);
-  int flag = IDA_SUCCESS;
-  while (t_returned < t_out) {
-    long steps = 0;
-    IDAGetNumSteps(ida, &steps);
-    if (steps - start >= max_steps) return IDA_TOO_MUCH_WORK;
-    flag = IDASolve(ida, t_out, &t_returned, y, yp, IDA_ONE_STEP);
-    if (flag < 0) return flag;
-    log.Record(ida, context, y);
-    if (flag == IDA_TSTOP_RETURN) break;
-  }
-  if (t_returned > t_out) {
-    if (const int dky = IDAGetDky(ida, t_out, 0, y); dky < 0) return dky;
-    if (const int dky = IDAGetDky(ida, t_out, 1, yp); dky < 0) return dky;
-    t_returned = t_out;
-  }
-  return flag;
 }
 
 }  // namespace
