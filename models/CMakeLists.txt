@@ -51,6 +51,7 @@ add_library(shotdyn_models
   sensitivity/sensitivity_outputs.cpp
   sensitivity/tangent_models.cpp
   sensitivity/band_clearance_derivative.cpp
+  sensitivity/bow_tangent.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)
 target_link_libraries(shotdyn_models

@@ -247,4 +247,61 @@ void ElementLoadsAndJacobianNested(const BeamElementData& e, const ElementState&
   }
 }
 
+ElementLoads ElementLoadsReferenceDerivative(const BeamElementData& e, const BeamElementDataDerivative& de,
+                                             const ElementState& y, const ElementRates& rates) {
+  // P: a value and its derivative in p; Z: a P and its 11 derivatives in z (B, with dB/dp).
+  using P = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+  using Z = Eigen::AutoDiffScalar<Eigen::Matrix<P, kZ, 1>>;
+  const auto in_p = [](double v, double dv) { return P(v, Eigen::Matrix<double, 1, 1>(dv)); };
+  const auto constant_z = [&](double v, double dv) {
+    Z out;
+    out.value() = in_p(v, dv);
+    out.derivatives().setConstant(in_p(0.0, 0.0));
+    return out;
+  };
+  const ZGrad z = Reduce(y);
+  Eigen::Matrix<Z, kZ, 1> z_ad;
+  for (int j = 0; j < kZ; ++j) {
+    z_ad(j) = constant_z(z(j), 0.0);
+    z_ad(j).derivatives()(j) = in_p(1.0, 0.0);
+  }
+  Quat<Z> c_a, c_b;
+  for (int k = 0; k < 4; ++k) {
+    c_a(k) = constant_z(e.c_a(k), de.c_a(k));
+    c_b(k) = constant_z(e.c_b(k), de.c_b(k));
+  }
+  const Eigen::Matrix<Z, kD, 1> d_ad =
+      ElementDeformationReducedFrom<Z>(c_a, c_b, constant_z(e.stiffness.length_m, de.length_m), z_ad);
+  // ż, the reduced state rate (the damped path of ElementLoadsEval).
+  const Grad ydot = StateRate(y, rates);
+  Eigen::Matrix<double, kZ, 1> zdot;
+  for (int j = 0; j < kZ; ++j) zdot(j) = j < 3 ? ydot(3 + j) - ydot(j) : ydot(3 + j);
+  Eigen::Matrix<P, kD, 1> strain;  // d + β B ż
+  Eigen::Matrix<P, kD, kZ> b;
+  for (int k = 0; k < kD; ++k) {
+    strain(k) = d_ad(k).value();
+    P rate = in_p(0.0, 0.0);
+    for (int j = 0; j < kZ; ++j) {
+      b(k, j) = d_ad(k).derivatives()(j);
+      rate += b(k, j) * zdot(j);
+    }
+    strain(k) += e.stiffness_damping_s * rate;
+  }
+  Eigen::Matrix<P, kD, 1> stress;  // K_l (d + β B ż), K_l with its derivative
+  for (int i = 0; i < kD; ++i) {
+    stress(i) = in_p(0.0, 0.0);
+    for (int k = 0; k < kD; ++k) stress(i) += in_p(e.k_local(i, k), de.k_local(i, k)) * strain(k);
+  }
+  ZGrad dg;  // d/dp of g_z = Bᵀ K_l (d + β B ż)
+  for (int j = 0; j < kZ; ++j) {
+    P g = in_p(0.0, 0.0);
+    for (int k = 0; k < kD; ++k) g += b(k, j) * stress(k);
+    dg(j) = g.derivatives().size() == 0 ? 0.0 : g.derivatives()(0);
+  }
+  // The loads are linear in g at a fixed state: their derivative is the loads of dg.
+  ElementLoads loads;
+  LoadsFromGeneralised(y, ExpandGradient(dg), loads);
+  return loads;
+}
+
 }  // namespace shotdyn

@@ -56,14 +56,17 @@ struct BeamElementData {
 /// d depends on the positions only through the chord, so AD runs over 11 inputs, not 14.
 inline constexpr int kReducedStateSize = 11;
 
+/// d from reduced state z and the element's reference data c_a, c_b, l0 given as scalars of
+/// the same type (so that a derivative with respect to the reference geometry, a bow, can run
+/// through it: models/sensitivity/bow_tangent.h).
 template <class S>
-Eigen::Matrix<S, kElementDeformationSize, 1> ElementDeformationReduced(
-    const BeamElementData& e, const Eigen::Matrix<S, kReducedStateSize, 1>& z) {
+Eigen::Matrix<S, kElementDeformationSize, 1> ElementDeformationReducedFrom(
+    const Quat<S>& c_a, const Quat<S>& c_b, const S& length0_m, const Eigen::Matrix<S, kReducedStateSize, 1>& z) {
   const Vec3<S> chord = z.template segment<3>(0);
   const Quat<S> q_a = QuatNormalized<S>(z.template segment<4>(3));
   const Quat<S> q_b = QuatNormalized<S>(z.template segment<4>(7));
-  const Quat<S> e_a = QuatMultiply<S>(q_a, e.c_a.cast<S>());
-  Quat<S> e_b = QuatMultiply<S>(q_b, e.c_b.cast<S>());
+  const Quat<S> e_a = QuatMultiply<S>(q_a, c_a);
+  Quat<S> e_b = QuatMultiply<S>(q_b, c_b);
   if (e_a.dot(e_b) < S(0)) e_b = -e_b;  // same hemisphere (q and −q are one rotation)
   const Quat<S> q_mean = QuatNormalized<S>(e_a + e_b);
   const Vec3<S> x_mean = QuatUnitXAxis<S>(q_mean);
@@ -73,10 +76,16 @@ Eigen::Matrix<S, kElementDeformationSize, 1> ElementDeformationReduced(
   const Quat<S> q_ge = QuatMultiply<S>(QuatFromTwoUnitVectors<S>(x_mean, x_chord), q_mean);
   const Quat<S> q_ge_conj = QuatConjugate<S>(q_ge);
   Eigen::Matrix<S, kElementDeformationSize, 1> d;
-  d(0) = length - S(e.stiffness.length_m);
+  d(0) = length - length0_m;
   d.template segment<3>(1) = QuatSmallAngleVector<S>(QuatMultiply<S>(q_ge_conj, e_a));
   d.template segment<3>(4) = QuatSmallAngleVector<S>(QuatMultiply<S>(q_ge_conj, e_b));
   return d;
+}
+
+template <class S>
+Eigen::Matrix<S, kElementDeformationSize, 1> ElementDeformationReduced(
+    const BeamElementData& e, const Eigen::Matrix<S, kReducedStateSize, 1>& z) {
+  return ElementDeformationReducedFrom<S>(e.c_a.cast<S>(), e.c_b.cast<S>(), S(e.stiffness.length_m), z);
 }
 
 /// Local deformations d(y_e) (see header comment). Templated for AD.
@@ -111,6 +120,20 @@ void ElementLoadsEval(const BeamElementData& e, const ElementState& y, const Ele
 /// (nested) forward AD of d. `d_rates` is only written with stiffness-proportional damping.
 void ElementLoadsAndJacobian(const BeamElementData& e, const ElementState& y, const ElementRates& rates,
                              ElementLoads& loads, ElementLoadJacobian& d_state, ElementLoadRateJacobian& d_rates);
+
+/// The derivative of an element's reference data with respect to a parameter p of the
+/// stress-free geometry (a bow): dl0/dp, dK_l/dp, dc_a/dp, dc_b/dp.
+struct BeamElementDataDerivative {
+  double length_m = 0.0;
+  LocalStiffness k_local = LocalStiffness::Zero();
+  Quat<double> c_a = Quat<double>::Zero();
+  Quat<double> c_b = Quat<double>::Zero();
+};
+
+/// ∂(loads)/∂p at a fixed state: the loads' derivative along `de` (forward-mode AD in p over
+/// the nested AD of d(z) that gives B, through g = Bᵀ K_l (d + β B ż)), exact to rounding.
+[[nodiscard]] ElementLoads ElementLoadsReferenceDerivative(const BeamElementData& e, const BeamElementDataDerivative& de,
+                                                           const ElementState& y, const ElementRates& rates);
 
 /// The nested-AD path for any element (reference implementation; used with damping).
 void ElementLoadsAndJacobianNested(const BeamElementData& e, const ElementState& y, const ElementRates& rates,

@@ -5,6 +5,7 @@
 #include "lib/io/case_input.h"
 #include "lib/io/input_error.h"
 #include "lib/io/number_text.h"
+#include "models/sensitivity/bow_tangent.h"
 #include "models/sensitivity/tangent_models.h"
 
 namespace shotdyn {
@@ -27,6 +28,10 @@ double ZeroValueStep(TangentTarget::Kind kind) {
   }
 }
 
+/// The step of a bow key at a zero base value (an amplitude_z not set): 0.1 mm, a typical
+/// bow. The secant of BowTangentSystem is exact whatever it is.
+constexpr double kZeroBowStep_m = 1e-4;
+
 }  // namespace
 
 std::unique_ptr<AffineSensitivity> MakeCaseSensitivity(const ShotModel& base, std::string_view case_text,
@@ -48,7 +53,26 @@ std::unique_ptr<AffineSensitivity> MakeCaseSensitivity(const ShotModel& base, st
     // A tangent key (tangent_models.h: a Poisson ratio, a band tilt) is recognised from the
     // case read with the key moved; any other goes the affine way.
     const double probe = value != 0.0 ? 1.25 * value : 1e-3;
-    const TangentTarget target = FindTangentTarget(key, base_spec, SpecAt(case_text, source_name, solver_names, key, probe));
+    const CaseSpec probed = SpecAt(case_text, source_name, solver_names, key, probe);
+    const TangentTarget target = FindTangentTarget(key, base_spec, probed);
+    if (!BowPartMoved(base_spec, probed).empty()) {
+      // A part's bow: the reference geometry's exact derivative (bow_tangent.h).
+      AffineParameter p;
+      p.key = key;
+      p.value = value;
+      p.step = value != 0.0 ? 0.25 * value : kZeroBowStep_m;
+      try {
+        auto derivative = std::make_shared<const BowDerivative>(
+            base, base_spec, SpecAt(case_text, source_name, solver_names, key, value + p.step),
+            SpecAt(case_text, source_name, solver_names, key, value + 2.0 * p.step), p.step);
+        p.shifted = std::make_unique<const BowTangentSystem>(derivative, p.step);
+        p.shifted_twice = std::make_unique<const BowTangentSystem>(derivative, 2.0 * p.step);
+      } catch (const std::invalid_argument& e) {
+        throw NotAffineError(key, "sensitivity parameter " + key + ": " + e.what());
+      }
+      parameters.push_back(std::move(p));
+      continue;
+    }
     if (value == 0.0 && target.kind == TangentTarget::Kind::kNone)
       throw InputError(source_name, key, 0,
                        "a non-zero value to differentiate at (the shifted models are built at 1.25 and 1.5 times it)");
@@ -86,8 +110,9 @@ std::unique_ptr<AffineSensitivity> MakeCaseSensitivity(const ShotModel& base, st
                                       ". Differentiated exactly: the keys the residual is affine in (E at a given nu, "
                                       "rho, dampings, band stiffness, damping, friction, tilt_stiffness, seat_force, "
                                       "interface stiffnesses, pressure peak and shot_start), a part's nu, a band's "
-                                      "tilt[0] / tilt[1] and clearance (exact tangents and AD); not an axis offset, "
-                                      "a bow or the pressure's time_to_peak");
+                                      "tilt[0] / tilt[1] and clearance, a flexible part's bow amplitude_y / amplitude_z "
+                                      "(exact tangents and AD); not an axis offset, the pressure's time_to_peak or "
+                                      "the rifling twist");
   }
 }
 
