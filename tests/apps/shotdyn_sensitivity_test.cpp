@@ -2,7 +2,7 @@
 // run_command.cpp, models/sensitivity/sensitivity_outputs.cpp): the run's own outputs plus
 // sensitivity.csv, sensitivity_history.csv and summary.json's `sensitivity` section, on a
 // short rod and a coarse fired round; bad input (unknown key, non-numeric key, a key the
-// model cannot differentiate exactly (a bow), a solver other than ida-klu, a bad [sensitivity] table) exiting
+// model cannot differentiate exactly (the pressure's time to peak), a solver other than ida-klu, a bad [sensitivity] table) exiting
 // 2 with the key named and nothing written.
 
 #include <gtest/gtest.h>
@@ -97,6 +97,22 @@ TEST(SensitivityCommand, FiredRoundWritesExitSensitivitiesAndHistories) {
     EXPECT_GT(fs::file_size(out / "plots" / png), 1000u) << png << "\n" << plot.output;
 }
 
+// A bow amplitude is a key like any other (models/sensitivity/bow_tangent.h): the rod's
+// nodes start on the bowed line, so the mid-span y moves with it from t = 0 (s(0) ≠ 0).
+TEST(SensitivityCommand, ABowAmplitudeIsDifferentiated) {
+  const fs::path dir = FreshDir("sens_bow");
+  const fs::path file = WriteRodCase(dir, "rod", 0.01);
+  const fs::path out = AbsentDir("sens_bow_out");
+  const ProgramResult r = RunProgram("sensitivity " + file.string() + " --param part.rod.bow.amplitude_y -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json summary = ReadJson(out / "summary.json");
+  const double dy = summary["sensitivity"]["derivatives"]["part.rod.bow.amplitude_y"]["rod.node[3].y_m"].get<double>();
+  // Mid-span of a 1 mm bow: y ≈ d0 (whirl below the critical speed adds to it), so dy/dd0 ≈ 1
+  // up to the orbit's growth over 10 ms; it is positive and of order one, not zero.
+  EXPECT_GT(dy, 0.5) << summary["sensitivity"].dump(2);
+  EXPECT_LT(dy, 2.0) << summary["sensitivity"].dump(2);
+}
+
 TEST(SensitivityCommand, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
   const fs::path dir = FreshDir("sens_bad");
   const fs::path file = WriteRodCase(dir, "rod", 0.01);
@@ -104,14 +120,15 @@ TEST(SensitivityCommand, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
   const fs::path no_keys = WriteRodCase(dir, "no_keys", 0.01);
   const fs::path bad_table = WriteRodCase(dir, "bad_table", 0.01);
   std::ofstream(bad_table, std::ios::app) << "\n[sensitivity]\nparams = \"part.rod.material.E\"\n";
+  // A key the model cannot differentiate exactly: the pressure curve's time to peak (its shape).
+  const std::string rifled = std::string(SHOTDYN_SOURCE_DIR) + "/cases/rifled_30mm.toml --set part.projectile.elements=6";
   struct Case {
     std::string args, named;
   };
   for (const Case& c : {Case{file.string() + " --param part.rod.material.Q", "material.Q"},
                         Case{file.string() + " --param part.rod.name", "part.rod.name"},  // not a number
-                        Case{file.string() + " --param part.rod.bow.amplitude_y", "part.rod.bow.amplitude_y"},
-                        Case{file.string() + " --param part.rod.material.E --param part.rod.bow.amplitude_y",
-                             "part.rod.bow.amplitude_y"},
+                        Case{rifled + " --param pressure.time_to_peak", "pressure.time_to_peak"},
+                        Case{rifled + " --param pressure.peak --param pressure.time_to_peak", "pressure.time_to_peak"},
                         Case{dense.string() + " --param part.rod.material.E", "run.solver"},
                         Case{no_keys.string(), "sensitivity.params"},
                         Case{bad_table.string(), "sensitivity.params"}}) {
@@ -122,12 +139,13 @@ TEST(SensitivityCommand, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
     EXPECT_FALSE(fs::exists(out)) << c.args;
   }
   // The same refusals from `shotdyn run` of a case whose table names a key it cannot take.
-  const fs::path bow_table = WriteRodCase(dir, "bow_table", 0.01);
-  std::ofstream(bow_table, std::ios::app) << "\n[sensitivity]\nparams = [\"part.rod.bow.amplitude_y\"]\n";
+  const fs::path ttp_table = dir / "ttp_table.toml";
+  fs::copy_file(std::string(SHOTDYN_SOURCE_DIR) + "/cases/rifled_30mm.toml", ttp_table);
+  std::ofstream(ttp_table, std::ios::app) << "\n[sensitivity]\nparams = [\"pressure.time_to_peak\"]\n";
   const fs::path out = AbsentDir("sens_bad_run_out");
-  const ProgramResult r = RunProgram("run " + bow_table.string() + " -o " + out.string());
+  const ProgramResult r = RunProgram("run " + ttp_table.string() + " --set part.projectile.elements=6 -o " + out.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("part.rod.bow.amplitude_y"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("pressure.time_to_peak"), std::string::npos) << r.output;
   // The refusal says which keys can be differentiated.
   EXPECT_NE(r.output.find("a part's nu, a band's tilt"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));

@@ -7,6 +7,7 @@
 // analytic derivative.
 
 #include "models/sensitivity/case_parameters.h"
+#include "models/sensitivity/bow_tangent.h"
 #include "models/sensitivity/tangent_models.h"
 
 #include <cctype>
@@ -262,21 +263,27 @@ INSTANTIATE_TEST_SUITE_P(Models, DirectionalJacobianAction, ::testing::Values("w
 TEST(SensitivityParameters, KeysTheResidualIsNotAffineInAreRefusedByName) {
   const std::string text = CoarseWhirl();
   const ShotModel base = ModelOf(text);
+  // A bow is exact (bow_tangent.h) except where something else follows the bowed
+  // reference geometry nonlinearly: here a penalty pin's default stiffness, 1e4 · 12EI/l³ of
+  // the bowed element.
+  const std::string penalty = CoarseWhirl({{"pin[0].method", "\"penalty\""}});
   for (const char* key : {"part.rod.bow.amplitude_y"}) {
     try {
-      (void)MakeCaseSensitivity(base, text, "whirl", SolverNames(), {key}, 0.0);
+      (void)MakeCaseSensitivity(ModelOf(penalty), penalty, "whirl", SolverNames(), {key}, 0.0);
       ADD_FAILURE() << key << " was accepted";
     } catch (const NotAffineError& e) {
       EXPECT_EQ(e.key(), key);
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("penalty stiffness"), std::string::npos) << e.what();
     }
   }
   // The fired rounds' keys that enter nonlinearly and have no exact derivative here: an
   // axis offset of a band (in its geometry and the seating), the pressure's time to peak (in
-  // the curve's shape); a bow (the stress-free shape) above.
+  // the curve's shape), the rifling's twist (k = 2π/(twist · calibre) in the coupling).
   const std::string rifled = CoarseRifled();
   const ShotModel rifled_model = ModelOf(rifled);
-  for (const char* key : {"band.driving.offset[0]", "band.bourrelet.offset[0]", "pressure.time_to_peak"}) {
+  for (const char* key : {"band.driving.offset[0]", "band.bourrelet.offset[0]", "pressure.time_to_peak",
+                          "bore.rifling.twist"}) {
     try {
       (void)MakeCaseSensitivity(rifled_model, rifled, "rifled", SolverNames(), {key}, 0.0);
       ADD_FAILURE() << key << " was accepted";
@@ -358,7 +365,10 @@ INSTANTIATE_TEST_SUITE_P(
                       TangentKey{"rifled", "band.bourrelet.clearance", 1e-10},   // 0.1 mm
                       TangentKey{"rifled", "band.driving.clearance", 1e-10},     // −0.1 mm, engraved
                       TangentKey{"apfsds", "band.front.clearance", 1e-10},       // 0.2 mm
-                      TangentKey{"apfsds", "band.driving.clearance", 1e-10}),    // interference
+                      TangentKey{"apfsds", "band.driving.clearance", 1e-10},     // interference
+                      // The bow (1 mm): F bends on the scale of the elements' length (0.1 m)
+                      // and of the chord angles' π d0/L, so (h/p_s)² ≤ 1e-10 at h = 0.1 µm.
+                      TangentKey{"whirl", "part.rod.bow.amplitude_y", 1e-7}),
     [](const ::testing::TestParamInfo<TangentKey>& param_info) {
       std::string name = std::string(param_info.param.round) + "_" + param_info.param.key;
       for (char& c : name)
@@ -414,18 +424,42 @@ TEST(SensitivityTangentModels, BandAxisDerivativeMatchesDifferencesOfTheRotation
 // mode q'' + c q' + ω₁² (q − d₀ e^{iΩt}) = 0 (complex transverse displacement at mid-span)
 // the steady radius is
 //   a = d₀ W / √D,  W = ω₁²,  D = (W − Ω²)² + c² Ω²   (→ d₀ / (1 − Ω²/ω₁²) as c → 0),
-// and with W ∝ E:  E ∂a/∂E = W ∂a/∂W = a (1 − W (W − Ω²) / D).
-TEST(WhirlSensitivity, SteadyRadiusSensitivityToEMatchesAnalytic) {
+// and with W ∝ E:  E ∂a/∂E = W ∂a/∂W = a (1 − W (W − Ω²) / D);  ∂a/∂d₀ = W / √D (= a/d₀).
+struct DrivenWhirl {
+  double spin = 0.0, c = 0.0, d0 = 0.0, e = 0.0;
+  double radius = 0.0, d_radius = 0.0;  // a at t_end and ∂a/∂p from the IDAS sensitivity
+  long steps = 0;
+  /// ω₁² of the discretised rod from its own steady radius (inverting a(W) above), so the
+  /// checks are on the derivatives, not on the 10-element frequency.
+  [[nodiscard]] double W() const {
+    const double o2 = spin * spin;
+    // a² D = d0² W²  ⇔  (a² − d0²) W² − 2 a² Ω² W + a² (Ω⁴ + c² Ω²) = 0, larger root (W > Ω²).
+    const double qa = radius * radius - d0 * d0, qb = -2.0 * radius * radius * o2,
+                 qc = radius * radius * (o2 * o2 + c * c * o2);
+    return (-qb + std::sqrt(qb * qb - 4.0 * qa * qc)) / (2.0 * qa);
+  }
+  [[nodiscard]] double D() const {
+    const double o2 = spin * spin, w = W();
+    return (w - o2) * (w - o2) + c * c * o2;
+  }
+};
+
+DrivenWhirl SolveDrivenWhirl(const std::string& key) {
   const double omega1_ref = 127.549;  // rad/s, the case's analytic π²/L² √(EI/ρA)
-  const double spin = 0.6 * omega1_ref, c = 20.0, d0 = 1e-3, t_end = 1.0;
-  const std::string text = CoarseWhirl({{"spin_drive[0].spin_rate", Full(spin)},
-                                        {"initial.spin_rate", Full(spin)},
-                                        {"part.rod.damping.nodal_linear", Full(c)},
+  DrivenWhirl out;
+  out.spin = 0.6 * omega1_ref;
+  out.c = 20.0;
+  out.d0 = 1e-3;
+  const double t_end = 1.0;
+  const std::string text = CoarseWhirl({{"spin_drive[0].spin_rate", Full(out.spin)},
+                                        {"initial.spin_rate", Full(out.spin)},
+                                        {"part.rod.damping.nodal_linear", Full(out.c)},
                                         {"run.t_end", Full(t_end)}});
   const CaseInput input = ReadCaseInputString(text, "whirl", SolverNames());
   const ShotModel model(input.spec);
-  const double e = NumberAtKey(text, "whirl", "part.rod.material.E");
-  const auto sens = MakeCaseSensitivity(model, text, "whirl", SolverNames(), {"part.rod.material.E"}, 0.0);
+  out.e = NumberAtKey(text, "whirl", "part.rod.material.E");
+  EXPECT_EQ(NumberAtKey(text, "whirl", "part.rod.bow.amplitude_y"), out.d0);
+  const auto sens = MakeCaseSensitivity(model, text, "whirl", SolverNames(), {key}, 0.0);
   const int mid = model.GlobalNode(0, 5);
   const size_t iy = static_cast<size_t>(kNodeStateSize * mid + node_offset::kPosition + 1);
 
@@ -433,7 +467,6 @@ TEST(WhirlSensitivity, SteadyRadiusSensitivityToEMatchesAnalytic) {
   model.InitialState(0.0, y0, yp0);
   std::vector<double> times;
   for (int k = 1; k <= 100; ++k) times.push_back(t_end * k / 100.0);
-  double radius = 0.0, d_radius_de = 0.0;
   std::vector<double> s_last;
   IdaSolver solver(IdaLinearSolverKind::kKlu, input.spec.solver);
   solver.RequestSensitivities({sens.get(), [&](double, std::span<const std::span<const double>> s,
@@ -443,31 +476,103 @@ TEST(WhirlSensitivity, SteadyRadiusSensitivityToEMatchesAnalytic) {
   const SolverSummary summary = solver.Solve(model, 0.0, y0, yp0, times, [&](double, std::span<const double> y,
                                                                             std::span<const double>) {
     const double yy = y[iy], zz = y[iy + 1];
-    radius = std::hypot(yy, zz);
-    d_radius_de = (yy * s_last[iy] + zz * s_last[iy + 1]) / radius;
+    out.radius = std::hypot(yy, zz);
+    out.d_radius = (yy * s_last[iy] + zz * s_last[iy + 1]) / out.radius;
     return true;
   });
-  ASSERT_TRUE(summary.Succeeded()) << summary.message;
+  EXPECT_TRUE(summary.Succeeded()) << summary.message;
+  out.steps = summary.steps;
+  // That frequency must still be the analytic one within 2 % (lumped-mass 10-element rod).
+  EXPECT_NEAR(std::sqrt(out.W()), omega1_ref, 0.02 * omega1_ref);
+  return out;
+}
 
-  // ω₁ of the discretised rod from its own steady radius (inverting a(W) above), so the
-  // check is on the derivative, not on the 10-element frequency; that frequency must still
-  // be the analytic one within 2 % (lumped-mass 10-element rod).
-  const double o2 = spin * spin;
-  // a² D = d0² W²  ⇔  (a² − d0²) W² − 2 a² Ω² W + a² (Ω⁴ + c² Ω²) = 0, larger root (W > Ω²).
-  const double qa = radius * radius - d0 * d0, qb = -2.0 * radius * radius * o2,
-               qc = radius * radius * (o2 * o2 + c * c * o2);
-  const double w = (-qb + std::sqrt(qb * qb - 4.0 * qa * qc)) / (2.0 * qa);
-  EXPECT_NEAR(std::sqrt(w), omega1_ref, 0.02 * omega1_ref);
-  const double dd = (w - o2) * (w - o2) + c * c * o2;
-  const double analytic = radius * (1.0 - w * (w - o2) / dd) / e;
-  RecordProperty("radius_m", std::to_string(radius));
-  RecordProperty("da_dE_ids", std::to_string(d_radius_de));
+TEST(WhirlSensitivity, SteadyRadiusSensitivityToEMatchesAnalytic) {
+  const DrivenWhirl run = SolveDrivenWhirl("part.rod.material.E");
+  const double w = run.W(), o2 = run.spin * run.spin;
+  const double analytic = run.radius * (1.0 - w * (w - o2) / run.D()) / run.e;
+  RecordProperty("radius_m", std::to_string(run.radius));
+  RecordProperty("da_dE_ids", std::to_string(run.d_radius));
   RecordProperty("da_dE_analytic", std::to_string(analytic));
   std::printf("whirl: a = %.6e m, omega1 = %.4f rad/s, da/dE IDAS %.6e, analytic %.6e (ratio %.5f), %ld steps\n",
-              radius, std::sqrt(w), d_radius_de, analytic, d_radius_de / analytic, summary.steps);
+              run.radius, std::sqrt(w), run.d_radius, analytic, run.d_radius / analytic, run.steps);
   // The issue's 1 %: the transient has decayed as e^{−c t/2} = e^{−10} by t_end and IDAS
   // holds the sensitivities to the state's tolerances (rtol 1e-6).
-  EXPECT_NEAR(d_radius_de, analytic, 0.01 * std::abs(analytic));
+  EXPECT_NEAR(run.d_radius, analytic, 0.01 * std::abs(analytic));
+}
+
+// The same steady whirl differentiated by the bow amplitude d₀ (bow_tangent.h: the stress-free
+// geometry, the elements' reference data and the initial state, s(0) ≠ 0).
+TEST(WhirlSensitivity, SteadyRadiusSensitivityToBowMatchesAnalytic) {
+  const DrivenWhirl run = SolveDrivenWhirl("part.rod.bow.amplitude_y");
+  const double analytic = run.W() / std::sqrt(run.D());  // ∂a/∂d₀ = W/√D, = a/d₀ with W from a
+  RecordProperty("da_dd0_ids", std::to_string(run.d_radius));
+  RecordProperty("da_dd0_analytic", std::to_string(analytic));
+  std::printf("whirl: a = %.6e m, da/dd0 IDAS %.6e, analytic %.6e (ratio %.5f), %ld steps\n", run.radius,
+              run.d_radius, analytic, run.d_radius / analytic, run.steps);
+  // The issue's 1 %: as for E, the transient has decayed by e^{−10} at t_end, and the model is
+  // linear in d₀ up to its geometric nonlinearity, O((π d₀/L)²) ≈ 1e-5 relative.
+  EXPECT_NEAR(run.d_radius, analytic, 0.01 * std::abs(analytic));
+}
+
+// ∂K_l/∂l0 of bow_tangent.cpp against a central difference of the element built at l ± h
+// (MakeElementStiffness, whose Φ ∝ 1/l², then MakeBeamElement) for a tube and a solid
+// section, short (shear-flexible, Φ ≈ 1) and long: truncation (h/l)² = 1e-12 relative,
+// rounding eps / 1e-6 ≈ 2e-10 relative; allowed 1e-7 of the largest entry.
+TEST(SensitivityBowTangent, LengthDerivativeOfLocalStiffnessMatchesDifferences) {
+  const double e = 205e9, g = e / (2.0 * 1.29);
+  for (const TubeSection section : {TubeSection{0.030, 0.016}, TubeSection{0.020, 0.0}}) {
+    for (const double l : {0.004, 0.05}) {
+      auto k_at = [&](double length) {
+        return MakeBeamElement(MakeElementStiffness(section, e, g, length), 0.0, Vec3<double>(0, 0, 0),
+                               Vec3<double>(length, 0, 0), Quat<double>(1, 0, 0, 0), Quat<double>(1, 0, 0, 0))
+            .k_local;
+      };
+      const double h = 1e-6 * l;
+      const ElementStiffness s0 = MakeElementStiffness(section, e, g, l);
+      const LocalStiffness exact = LocalStiffnessLengthDerivative(s0);
+      const LocalStiffness fd = (k_at(l + h) - k_at(l - h)) / (2.0 * h);
+      EXPECT_GT(s0.phi, 0.0);
+      EXPECT_LT((exact - fd).cwiseAbs().maxCoeff(), 1e-7 * fd.cwiseAbs().maxCoeff())
+          << "d_o " << section.outer_diameter_m << " l " << l << " phi " << s0.phi << "\nexact\n" << exact << "\nfd\n" << fd;
+    }
+  }
+}
+
+// The bow's initial sensitivity s(0) = ∂y0/∂p, s'(0) = ∂y'0/∂p against central differences
+// of InitialState of the models built at d₀ ± h (an initial angular velocity besides the spin,
+// so the ω0 × (p − cg) velocities and the body rates of the tilted node axes all move). y0 is
+// not affine in d₀ (the axes q0 follow the bowed tangent), so the difference has a truncation
+// error ≈ (π h/L)² ≈ 1e-9 relative at h = 10 µm; rounding: eps |y0| / h ≈ 2e-11 for s, and for
+// s' the stress-free elastic forces' rounding over the nodes' small rotary inertia, eps EI/l /
+// (ρ I l) / h ≈ 1e-6 of the largest s'. Allowed 1e-7 (s) and 1e-5 (s') of the largest entry;
+// a missing term (the spin × δp velocities, the δR body rates) is off by O(1) of it.
+TEST(SensitivityBowTangent, InitialSensitivityMatchesDifferencesOfTheInitialState) {
+  const std::string key = "part.rod.bow.amplitude_y";
+  const std::string text = CoarseWhirl({{"part.rod.damping.stiffness_proportional", "1e-5"},
+                                        {"initial.angular_velocity", "[0.0, 3.0, -2.0]"}});
+  const ShotModel base = ModelOf(text);
+  const auto sens = MakeCaseSensitivity(base, text, "whirl", SolverNames(), {key}, 0.0);
+  const size_t n = static_cast<size_t>(base.Size());
+  std::vector<double> s0(n), sp0(n), yp(n), ypp(n), ym(n), ypm(n);
+  sens->InitialSensitivity(0, 0.0, s0, sp0);
+  const double p = NumberAtKey(text, "whirl", key), h = 1e-5 * 1.0;
+  ModelOf(text, {{key, Full(p + h)}}).InitialState(0.0, yp, ypp);
+  ModelOf(text, {{key, Full(p - h)}}).InitialState(0.0, ym, ypm);
+  double scale_s = 0.0, worst_s = 0.0, scale_sp = 0.0, worst_sp = 0.0;
+  for (size_t j = 0; j < n; ++j) {
+    const double fd = (yp[j] - ym[j]) / (2.0 * h), fdp = (ypp[j] - ypm[j]) / (2.0 * h);
+    scale_s = std::max(scale_s, std::abs(fd));
+    scale_sp = std::max(scale_sp, std::abs(fdp));
+    worst_s = std::max(worst_s, std::abs(s0[j] - fd));
+    worst_sp = std::max(worst_sp, std::abs(sp0[j] - fdp));
+  }
+  std::printf("bow s(0): |s| %.4e worst %.3e (%.2e), |s'| %.4e worst %.3e (%.2e)\n", scale_s, worst_s,
+              worst_s / scale_s, scale_sp, worst_sp, worst_sp / scale_sp);
+  ASSERT_GT(scale_s, 0.0);
+  ASSERT_GT(scale_sp, 0.0);
+  EXPECT_LT(worst_s, 1e-7 * scale_s);
+  EXPECT_LT(worst_sp, 1e-5 * scale_sp);
 }
 
 }  // namespace
