@@ -106,11 +106,15 @@ TEST(SensitivityCommand, ABowAmplitudeIsDifferentiated) {
   const ProgramResult r = RunProgram("sensitivity " + file.string() + " --param part.rod.bow.amplitude_y -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json summary = ReadJson(out / "summary.json");
-  const double dy = summary["sensitivity"]["derivatives"]["part.rod.bow.amplitude_y"]["rod.node[3].y_m"].get<double>();
-  // Mid-span of a 1 mm bow: y ≈ d0 (whirl below the critical speed adds to it), so dy/dd0 ≈ 1
-  // up to the orbit's growth over 10 ms; it is positive and of order one, not zero.
-  EXPECT_GT(dy, 0.5) << summary["sensitivity"].dump(2);
-  EXPECT_LT(dy, 2.0) << summary["sensitivity"].dump(2);
+  const nlohmann::json& d = summary["sensitivity"]["derivatives"]["part.rod.bow.amplitude_y"];
+  const double dy = d["rod.node[3].y_m"].get<double>(), dz = d["rod.node[3].z_m"].get<double>();
+  // Mid-span of the bowed rod spinning at Ω = 100 rad/s, a fifth of its first bending frequency
+  // (≈ 510 rad/s): the bow turns with the spin at radius d0 / (1 − 0.2²) ≈ 1.04 d0, plus a
+  // transient of about 0.04 d0 from the start on the stress-free line, so the derivative
+  // of that radius is 1.04 ± 0.05: checked within [0.9, 1.2] (without s(0) the sensitivity would
+  // start at 0 and swing about 1.04 with an amplitude of 1.04, anywhere in [0, 2.1] at 10 ms).
+  EXPECT_GT(std::hypot(dy, dz), 0.9) << d.dump(2);
+  EXPECT_LT(std::hypot(dy, dz), 1.2) << d.dump(2);
 }
 
 TEST(SensitivityCommand, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
