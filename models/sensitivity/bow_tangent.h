@@ -1,8 +1,9 @@
 #pragma once
 // A part's bow as a sensitivity key (`part.NAME.bow.amplitude_y`, `amplitude_z`; a table's
 // `y[k]`, `z[k]` take the same path, untested). The bow is the stress-free reference
-// geometry. It sets each node's reference place p0 (linear in the key: BowOffset is), its reference axes q0 (x_L on the
-// normalised chord of its neighbours: not linear) and each element's reference length l0,
+// geometry. It sets each node's reference place p0 (linear in the key: BowOffset is), its
+// reference axes q0 (x_L on the normalised chord of its neighbours: not linear) and each
+// element's reference length l0,
 // stiffness K_l(l0) (EA/l0, GJ/l0, Φ ∝ 1/l0²) and c_a, c_b: through them the residual, which
 // is not affine in the key, and the initial state (the nodes start on the bowed line, each
 // moving at spin × offset, their axes on the bowed tangent).
