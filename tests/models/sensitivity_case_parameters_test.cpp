@@ -575,5 +575,54 @@ TEST(SensitivityBowTangent, InitialSensitivityMatchesDifferencesOfTheInitialStat
   EXPECT_LT(worst_sp, 1e-5 * scale_sp);
 }
 
+// The bow of a fired round's projectile (0.1 mm, the rifled 30 mm round unseated): the bands,
+// the engraved rifling's coupling, the pressure are placed by station and local offset, so
+// ∂F/∂p is the elements' and pins' alone; checked, in bore with the bands in contact, against
+// a central difference of the residual in the amplitude (truncation (h/p_s)², p_s ≥ the
+// elements' length 18 mm, ≤ 1e-10 at h = 10 nm; allowed 1e-6 of the scale plus the rounding
+// of both quotients). A seated start with the engraved band seated is refused (its seating
+// shift follows the band's bowed reference place).
+TEST(SensitivityBowTangent, FiredRoundParameterDerivativeMatchesCentralDifferenceOfResidual) {
+  const std::string key = "part.projectile.bow.amplitude_y";
+  const std::vector<CaseOverride> bow = {{"part.projectile.elements", "6"},
+                                         {"part.projectile.bow.shape", "\"half-sine\""},
+                                         {"part.projectile.bow.amplitude_y", "1e-4"}};
+  const std::string seated = CaseText("rifled_30mm.toml", bow);
+  try {
+    (void)MakeCaseSensitivity(ModelOf(seated), seated, "rifled", SolverNames(), {key}, 0.0);
+    ADD_FAILURE() << "the bow of a seated round was accepted";
+  } catch (const NotAffineError& e) {
+    EXPECT_EQ(e.key(), key);
+    EXPECT_NE(std::string(e.what()).find("seated"), std::string::npos) << e.what();
+  }
+  std::vector<CaseOverride> unseated = bow;
+  unseated.push_back({"initial.seated", "false"});
+  const std::string text = CaseText("rifled_30mm.toml", unseated);
+  const ShotModel base = ModelOf(text);
+  const auto sens = MakeCaseSensitivity(base, text, "rifled", SolverNames(), {key}, 0.0);
+  std::vector<double> y, yp;
+  DisturbedState(base, y, yp);
+  const double t = 0.5e-3;
+  std::vector<double> exact(y.size()), rp(y.size()), rm(y.size());
+  ASSERT_EQ(sens->ParameterDerivative(0, t, y, yp, exact), EvalStatus::kOk);
+  const double p = NumberAtKey(text, "rifled", key), h = 1e-8;
+  ASSERT_EQ(ModelOf(text, {{key, Full(p + h)}}).Residual(t, y, yp, rp), EvalStatus::kOk);
+  ASSERT_EQ(ModelOf(text, {{key, Full(p - h)}}).Residual(t, y, yp, rm), EvalStatus::kOk);
+  double scale = 0.0, worst = 0.0, size = 0.0;
+  for (size_t j = 0; j < y.size(); ++j) {
+    const double fd = (rp[j] - rm[j]) / (2.0 * h);
+    scale = std::max(scale, std::abs(fd));
+    size = std::max(size, std::abs(rp[j]));
+    worst = std::max(worst, std::abs(exact[j] - fd));
+  }
+  ASSERT_GT(scale, 0.0);
+  const double step = sens->Parameter(0).step;
+  const double rounding = 16.0 * std::numeric_limits<double>::epsilon() * size * (1.0 / h + 1.0 / std::abs(step));
+  std::printf("rifled bow |dF/dp| %.4e, worst difference %.3e (%.2e of it), rounding bound %.2e\n", scale, worst,
+              worst / scale, rounding / scale);
+  EXPECT_LT(worst, 1e-6 * scale + rounding);
+  EXPECT_LT(rounding, 1e-3 * scale) << "the check would be too weak";
+}
+
 }  // namespace
 }  // namespace shotdyn
