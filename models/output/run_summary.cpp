@@ -50,6 +50,11 @@ json InputsJson(const CaseSpec& spec, const ShotModel& model) {
                  {"atol_orientation", o.atol_orientation},
                  {"atol_angular_velocity_rad_s", o.atol_angular_velocity_rad_s},
                  {"max_order", o.max_order},
+                 {"max_step_s", o.max_step_s},
+                 {"fixed_step_s", o.fixed_step_s},  // genalpha's accuracy setting
+                 {"newton_tolerance", o.newton_tolerance},
+                 {"atol_multiplier", o.atol_multiplier},
+                 {"jacobian_max_turn_rad", o.jacobian_max_turn_rad},
                  {"linear_solver", ToString(o.newton_linear_solver)},
                  {"max_steps", o.max_steps},
                  {"max_wall_time_s", o.max_wall_time_s}}},

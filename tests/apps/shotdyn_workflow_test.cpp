@@ -48,6 +48,22 @@ TEST(RunSet, OverridesReachTheModelAndTheCaseCopy) {
   EXPECT_EQ(doc2["inputs"]["parts"], doc["inputs"]["parts"]);
 }
 
+TEST(RunSet, SummaryRecordsTheStepAndNewtonSettingsTheResultDependsOn) {
+  // A launch value is a result with its tolerance: summary.json records each setting that
+  // changes the answer, here given as overrides so each must come through as set.
+  const fs::path out = AbsentDir("set-solver");
+  const ProgramResult r = RunProgram("run " + kRifled + kCoarse + " -q -o " + out.string() +
+                                     " --set run.t_end=2e-4 --set solver.max_step=1e-5 --set solver.newton_tolerance=0.05"
+                                     " --set solver.atol_multiplier=1e-3 --set solver.jacobian_max_turn=0.1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto o = ReadJson(out / "summary.json")["inputs"]["solver_options"];
+  EXPECT_EQ(o["max_step_s"].get<double>(), 1e-5);
+  EXPECT_EQ(o["fixed_step_s"].get<double>(), 0.0);  // not set: IDA chooses its steps
+  EXPECT_EQ(o["newton_tolerance"].get<double>(), 0.05);
+  EXPECT_EQ(o["atol_multiplier"].get<double>(), 1e-3);
+  EXPECT_EQ(o["jacobian_max_turn_rad"].get<double>(), 0.1);
+}
+
 TEST(Progress, SilentWhenStderrIsNotATerminal) {
   // popen gives the program a pipe: no progress line, however long the run.
   const fs::path out = AbsentDir("progress");
