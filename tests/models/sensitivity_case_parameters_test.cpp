@@ -82,6 +82,29 @@ void DisturbedState(const ShotModel& m, std::vector<double>& y, std::vector<doub
   }
 }
 
+/// The sensitivity's ∂F/∂p (its parameter 0, `key` at value p) at (t, y, y') against the
+/// central difference of the residuals of the case with the key at p ± h.
+struct ResidualDifference {
+  double scale = 0.0;  ///< largest |difference quotient|
+  double worst = 0.0;  ///< largest |exact − difference quotient|
+  double size = 0.0;   ///< largest |F(p + h)|, for the rounding bound
+};
+
+void CompareWithResidualDifference(const AffineSensitivity& sens, const std::string& text, const std::string& key,
+                                   double p, double h, double t, const std::vector<double>& y,
+                                   const std::vector<double>& yp, ResidualDifference& d) {
+  std::vector<double> exact(y.size()), rp(y.size()), rm(y.size());
+  ASSERT_EQ(sens.ParameterDerivative(0, t, y, yp, exact), EvalStatus::kOk);
+  ASSERT_EQ(ModelOf(text, {{key, Full(p + h)}}).Residual(t, y, yp, rp), EvalStatus::kOk);
+  ASSERT_EQ(ModelOf(text, {{key, Full(p - h)}}).Residual(t, y, yp, rm), EvalStatus::kOk);
+  for (size_t j = 0; j < y.size(); ++j) {
+    const double fd = (rp[j] - rm[j]) / (2.0 * h);
+    d.scale = std::max(d.scale, std::abs(fd));
+    d.size = std::max(d.size, std::abs(rp[j]));
+    d.worst = std::max(d.worst, std::abs(exact[j] - fd));
+  }
+}
+
 class ParameterDerivative : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ParameterDerivative, MatchesCentralDifferenceOfResidual) {
@@ -92,18 +115,10 @@ TEST_P(ParameterDerivative, MatchesCentralDifferenceOfResidual) {
   const auto sens = MakeCaseSensitivity(base, text, "whirl", SolverNames(), {key}, 0.0);
   std::vector<double> y, yp;
   DisturbedState(base, y, yp);
-  std::vector<double> exact(y.size()), rp(y.size()), rm(y.size());
-  ASSERT_EQ(sens->ParameterDerivative(0, 0.3, y, yp, exact), EvalStatus::kOk);
   const double p = NumberAtKey(text, "whirl", key), h = 1e-4 * p;
-  ASSERT_EQ(ModelOf(text, {{key, Full(p + h)}}).Residual(0.3, y, yp, rp), EvalStatus::kOk);
-  ASSERT_EQ(ModelOf(text, {{key, Full(p - h)}}).Residual(0.3, y, yp, rm), EvalStatus::kOk);
-  double scale = 0.0, worst = 0.0, size = 0.0;
-  for (size_t j = 0; j < y.size(); ++j) {
-    const double fd = (rp[j] - rm[j]) / (2.0 * h);
-    scale = std::max(scale, std::abs(fd));
-    size = std::max(size, std::abs(rp[j]));
-    worst = std::max(worst, std::abs(exact[j] - fd));
-  }
+  ResidualDifference d;
+  ASSERT_NO_FATAL_FAILURE(CompareWithResidualDifference(*sens, text, key, p, h, 0.3, y, yp, d));
+  const double scale = d.scale, worst = d.worst, size = d.size;
   ASSERT_GT(scale, 0.0) << key << " does not enter the residual at the disturbed state";
   // The central difference of an affine function has no truncation error; what is left is
   // rounding of both quotients, |F| eps / h (difference) and |F| eps / (p/4) (the exact
@@ -138,18 +153,10 @@ TEST_P(FiredParameterDerivative, MatchesCentralDifferenceOfResidual) {
   DisturbedState(base, y, yp);
   // Before the pressure peaks (0.9 and 1.5 ms): the shot-start pressure acts only until then.
   const double t = 0.5e-3;
-  std::vector<double> exact(y.size()), rp(y.size()), rm(y.size());
-  ASSERT_EQ(sens->ParameterDerivative(0, t, y, yp, exact), EvalStatus::kOk);
   const double p = NumberAtKey(text, fk.round, key), h = 1e-4 * p;
-  ASSERT_EQ(ModelOf(text, {{key, Full(p + h)}}).Residual(t, y, yp, rp), EvalStatus::kOk);
-  ASSERT_EQ(ModelOf(text, {{key, Full(p - h)}}).Residual(t, y, yp, rm), EvalStatus::kOk);
-  double scale = 0.0, worst = 0.0, size = 0.0;
-  for (size_t j = 0; j < y.size(); ++j) {
-    const double fd = (rp[j] - rm[j]) / (2.0 * h);
-    scale = std::max(scale, std::abs(fd));
-    size = std::max(size, std::abs(rp[j]));
-    worst = std::max(worst, std::abs(exact[j] - fd));
-  }
+  ResidualDifference d;
+  ASSERT_NO_FATAL_FAILURE(CompareWithResidualDifference(*sens, text, key, p, h, t, y, yp, d));
+  const double scale = d.scale, worst = d.worst, size = d.size;
   ASSERT_GT(scale, 0.0) << key << " does not enter the residual at the disturbed state";
   // As for the rod's keys above: rounding of both quotients only (the residual is affine in
   // the key, so the central difference has no truncation error); a wrong derivative is off
@@ -332,18 +339,10 @@ TEST_P(SensitivityTangentParameterDerivative, MatchesCentralDifferenceOfResidual
   const auto sens = MakeCaseSensitivity(base, text, which, SolverNames(), {key}, 0.0);
   std::vector<double> y, yp;
   DisturbedState(base, y, yp);
-  std::vector<double> exact(y.size()), rp(y.size()), rm(y.size());
-  ASSERT_EQ(sens->ParameterDerivative(0, t, y, yp, exact), EvalStatus::kOk);
   const double p = NumberAtKey(text, which, key), h = tk.h;
-  ASSERT_EQ(ModelOf(text, {{key, Full(p + h)}}).Residual(t, y, yp, rp), EvalStatus::kOk);
-  ASSERT_EQ(ModelOf(text, {{key, Full(p - h)}}).Residual(t, y, yp, rm), EvalStatus::kOk);
-  double scale = 0.0, worst = 0.0, size = 0.0;
-  for (size_t j = 0; j < y.size(); ++j) {
-    const double fd = (rp[j] - rm[j]) / (2.0 * h);
-    scale = std::max(scale, std::abs(fd));
-    size = std::max(size, std::abs(rp[j]));
-    worst = std::max(worst, std::abs(exact[j] - fd));
-  }
+  ResidualDifference d;
+  ASSERT_NO_FATAL_FAILURE(CompareWithResidualDifference(*sens, text, key, p, h, t, y, yp, d));
+  const double scale = d.scale, worst = d.worst, size = d.size;
   ASSERT_GT(scale, 0.0) << key << " does not enter the residual at the disturbed state";
   const double step = sens->Parameter(0).step;
   const double rounding = 16.0 * std::numeric_limits<double>::epsilon() * size * (1.0 / h + 1.0 / std::abs(step));
@@ -603,18 +602,10 @@ TEST(SensitivityBowTangent, FiredRoundParameterDerivativeMatchesCentralDifferenc
   std::vector<double> y, yp;
   DisturbedState(base, y, yp);
   const double t = 0.5e-3;
-  std::vector<double> exact(y.size()), rp(y.size()), rm(y.size());
-  ASSERT_EQ(sens->ParameterDerivative(0, t, y, yp, exact), EvalStatus::kOk);
   const double p = NumberAtKey(text, "rifled", key), h = 1e-8;
-  ASSERT_EQ(ModelOf(text, {{key, Full(p + h)}}).Residual(t, y, yp, rp), EvalStatus::kOk);
-  ASSERT_EQ(ModelOf(text, {{key, Full(p - h)}}).Residual(t, y, yp, rm), EvalStatus::kOk);
-  double scale = 0.0, worst = 0.0, size = 0.0;
-  for (size_t j = 0; j < y.size(); ++j) {
-    const double fd = (rp[j] - rm[j]) / (2.0 * h);
-    scale = std::max(scale, std::abs(fd));
-    size = std::max(size, std::abs(rp[j]));
-    worst = std::max(worst, std::abs(exact[j] - fd));
-  }
+  ResidualDifference d;
+  ASSERT_NO_FATAL_FAILURE(CompareWithResidualDifference(*sens, text, key, p, h, t, y, yp, d));
+  const double scale = d.scale, worst = d.worst, size = d.size;
   ASSERT_GT(scale, 0.0);
   const double step = sens->Parameter(0).step;
   const double rounding = 16.0 * std::numeric_limits<double>::epsilon() * size * (1.0 / h + 1.0 / std::abs(step));
