@@ -24,6 +24,14 @@ std::vector<CscPattern::Index> NodeRows(int node, int block, int count) {
   return rows;
 }
 
+void Contribution::AddJacobian(const EvalPoint& at, double cj, std::span<const CscPattern::Index> scatter,
+                               std::span<double> values) const {
+  std::array<double, kMaxLocalEntries> local;
+  const size_t n = scatter.size();
+  Jacobian(at, cj, std::span(local.data(), n));
+  for (size_t k = 0; k < n; ++k) values[static_cast<size_t>(scatter[k])] += local[k];
+}
+
 void Contribution::AddResidual(const EvalPoint& at, std::span<const CscPattern::Index> rows, std::span<double> r) const {
   std::array<double, kMaxLocalRows> local;
   const size_t n = rows.size();
@@ -134,10 +142,11 @@ EvalStatus Assembler::Jacobian(double t, std::span<const double> y, std::span<co
     const size_t fp = ActiveFootprint(i, s);
     const size_t begin = entry_begin_[fp], n = entry_begin_[fp + 1] - begin;
     if (n == 0) continue;
-    if (seg)
-      seg->SegmentJacobian(s, at, cj, std::span(local.data(), n));
-    else
-      contributions_[i]->Jacobian(at, cj, std::span(local.data(), n));
+    if (seg == nullptr) {
+      contributions_[i]->AddJacobian(at, cj, std::span<const Index>(scatter_).subspan(begin, n), values);
+      continue;
+    }
+    seg->SegmentJacobian(s, at, cj, std::span(local.data(), n));
     for (size_t k = 0; k < n; ++k) values[static_cast<size_t>(scatter_[begin + k])] += local[k];
   }
   for (double v : values)

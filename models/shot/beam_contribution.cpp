@@ -47,7 +47,8 @@ void BeamContribution::AddResidual(const EvalPoint& at, std::span<const CscPatte
   for (int i = 0; i < 12; ++i) r[static_cast<size_t>(rows[static_cast<size_t>(i)])] -= loads(i);  // = r + (−loads)
 }
 
-void BeamContribution::Jacobian(const EvalPoint& at, double /*cj*/, std::span<double> jac) const {
+template <class Emit>
+void BeamContribution::EmitJacobian(const EvalPoint& at, Emit&& emit) const {
   const ElementState ys = GatherElementState(at.y, a_, b_);
   const ElementRates rates = damped_ ? GatherElementRates(at.y, a_, b_) : ElementRates::Zero();
   ElementLoads loads;
@@ -56,10 +57,19 @@ void BeamContribution::Jacobian(const EvalPoint& at, double /*cj*/, std::span<do
   ElementLoadsAndJacobian(data_, ys, rates, loads, jy, jr);
   size_t k = 0;
   for (int i = 0; i < 12; ++i)
-    for (int j = 0; j < kElementStateSize; ++j) jac[k++] = -jy(i, j);
+    for (int j = 0; j < kElementStateSize; ++j) emit(k++, -jy(i, j));
   if (damped_)
     for (int i = 0; i < 12; ++i)
-      for (int j = 0; j < 12; ++j) jac[k++] = -jr(i, j);
+      for (int j = 0; j < 12; ++j) emit(k++, -jr(i, j));
+}
+
+void BeamContribution::Jacobian(const EvalPoint& at, double /*cj*/, std::span<double> jac) const {
+  EmitJacobian(at, [&](size_t k, double v) { jac[k] = v; });
+}
+
+void BeamContribution::AddJacobian(const EvalPoint& at, double /*cj*/, std::span<const CscPattern::Index> scatter,
+                                   std::span<double> values) const {
+  EmitJacobian(at, [&](size_t k, double v) { values[static_cast<size_t>(scatter[k])] += v; });
 }
 
 void BeamContribution::AddStoredEnergy(std::span<const double> y, double& u_j) const {

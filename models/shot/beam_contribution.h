@@ -21,6 +21,9 @@ class BeamContribution final : public Contribution {
   /// Subtracts the element's nodal loads straight from r's rows (no local copy).
   void AddResidual(const EvalPoint& at, std::span<const CscPattern::Index> rows, std::span<double> r) const override;
   void Jacobian(const EvalPoint& at, double cj, std::span<double> jac) const override;
+  /// Adds its 12 × 14 (+ 12 × 12) values straight into the global values (no local copy).
+  void AddJacobian(const EvalPoint& at, double cj, std::span<const CscPattern::Index> scatter,
+                   std::span<double> values) const override;
   void AddStoredEnergy(std::span<const double> y, double& u_j) const override;
 
   /// What it was built from (models/sensitivity/tangent_models.cpp rebuilds an element with
@@ -34,6 +37,9 @@ class BeamContribution final : public Contribution {
  private:
   /// The element's nodal loads at this state, in ElementLoads order (= its declared rows).
   [[nodiscard]] ElementLoads Loads(const EvalPoint& at) const;
+  /// Calls emit(k, value) for each of its declared Jacobian entries k in order.
+  template <class Emit>
+  void EmitJacobian(const EvalPoint& at, Emit&& emit) const;
   std::string name_;
   BeamElementData data_;
   int a_, b_;

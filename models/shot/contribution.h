@@ -97,6 +97,14 @@ class Contribution {
   /// when none are declared).
   virtual void Jacobian(const EvalPoint& at, double cj, std::span<double> jac) const = 0;
 
+  /// Adds the local Jacobian into the global values: values[scatter[k]] += local[k], k in
+  /// declared order, where `scatter` is its slice of the assembler's scatter map (not called
+  /// when it declares no entries). The default evaluates Jacobian into a stack array and adds
+  /// it; a kind with many entries overrides it and adds each value as it is formed, bitwise
+  /// the same sums.
+  virtual void AddJacobian(const EvalPoint& at, double cj, std::span<const CscPattern::Index> scatter,
+                           std::span<double> values) const;
+
   /// Adds the energy stored in it (an element's strain, a penalty spring's) [J] to u_j, term by
   /// term, so the model's total sums in one fixed order; most kinds store none.
   virtual void AddStoredEnergy(std::span<const double> /*y*/, double& /*u_j*/) const {}

@@ -57,7 +57,8 @@ void NodeInertia::Residual(const EvalPoint& at, std::span<double> r) const {
   for (int k = 0; k < 4; ++k) r[static_cast<size_t>(off::kOrientation + k)] = rq(k);
 }
 
-void NodeInertia::Jacobian(const EvalPoint& at, double cj, std::span<double> jac) const {
+template <class Emit>
+void NodeInertia::EmitJacobian(const EvalPoint& at, double cj, Emit&& emit) const {
   const int n = d_.node;
   const Vec3<double> w = NodeVec3(at.y, n, off::kAngularVelocity);
   const Quat<double> q = NodeQuat(at.y, n);
@@ -65,24 +66,33 @@ void NodeInertia::Jacobian(const EvalPoint& at, double cj, std::span<double> jac
   const Vec3<double>& inertia = d_.inertia_L_kg_m2;
   size_t k_out = 0;
   for (int k = 0; k < 3; ++k) {
-    jac[k_out++] = cj;
-    jac[k_out++] = -1.0;
-    jac[k_out++] = cj * m + d_.c_lin_per_s * m;
+    emit(k_out++, cj);
+    emit(k_out++, -1.0);
+    emit(k_out++, cj * m + d_.c_lin_per_s * m);
   }
   // ∂/∂q of −α (1 − |q|²) q = −α [(1 − |q|²) I − 2 q qᵀ].
   const Eigen::Matrix4d dq = cj * Eigen::Matrix4d::Identity() - 0.5 * QuatRightPureMatrix<double>(w) -
                              kQuatNormGain * ((1.0 - q.squaredNorm()) * Eigen::Matrix4d::Identity() - 2.0 * q * q.transpose());
   const Eigen::Matrix<double, 4, 3> dqw = -0.5 * QuatRateMatrix<double>(q);
   for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) jac[k_out++] = dq(i, j);
+    for (int j = 0; j < 4; ++j) emit(k_out++, dq(i, j));
   for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 3; ++j) jac[k_out++] = dqw(i, j);
+    for (int j = 0; j < 3; ++j) emit(k_out++, dqw(i, j));
   // ∂(ω × Iω)/∂ω = [ω]× I − [Iω]×.
   const Mat3<double> i_mat = inertia.asDiagonal();
   const Mat3<double> dww = (cj + d_.c_ang_per_s) * i_mat +
                            d_.gyro_factor * (Skew<double>(w) * i_mat - Skew<double>(Vec3<double>(inertia.cwiseProduct(w))));
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) jac[k_out++] = dww(i, j);
+    for (int j = 0; j < 3; ++j) emit(k_out++, dww(i, j));
+}
+
+void NodeInertia::Jacobian(const EvalPoint& at, double cj, std::span<double> jac) const {
+  EmitJacobian(at, cj, [&](size_t k, double v) { jac[k] = v; });
+}
+
+void NodeInertia::AddJacobian(const EvalPoint& at, double cj, std::span<const CscPattern::Index> scatter,
+                              std::span<double> values) const {
+  EmitJacobian(at, cj, [&](size_t k, double v) { values[static_cast<size_t>(scatter[k])] += v; });
 }
 
 }  // namespace shotdyn

@@ -26,8 +26,14 @@ class NodeInertia final : public Contribution {
   void Declare(Footprint& footprint) const override;
   void Residual(const EvalPoint& at, std::span<double> r) const override;
   void Jacobian(const EvalPoint& at, double cj, std::span<double> jac) const override;
+  /// Adds its values straight into the global values (no local copy).
+  void AddJacobian(const EvalPoint& at, double cj, std::span<const CscPattern::Index> scatter,
+                   std::span<double> values) const override;
 
  private:
+  /// Calls emit(k, value) for each of its declared Jacobian entries k in order.
+  template <class Emit>
+  void EmitJacobian(const EvalPoint& at, double cj, Emit&& emit) const;
   NodeInertiaData d_;
 };
 

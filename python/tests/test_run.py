@@ -98,7 +98,9 @@ class GilAndInterrupt(unittest.TestCase):
         self.assertLess(max(gaps), 0.5 * solver_wall, f"longest stall {max(gaps):.3f} s of {solver_wall:.3f} s")
 
     def test_ctrl_c_stops_the_run_and_keeps_the_outputs(self):
-        case = shotdyn.Case.from_file(WHIRL_FREE)  # 50 elements, 1 s simulated: many seconds
+        # 50 elements; 1 s simulated ran in 0.8 s by 2026-12-21, as fast as the timer below, so
+        # 20 s simulated (about 16 s of run) keeps the stop in the middle of the run.
+        case = shotdyn.Case.from_file(WHIRL_FREE).with_overrides({"run.t_end": 20.0})
         timer = threading.Timer(0.8, lambda: os.kill(os.getpid(), signal.SIGINT))
         with tempfile.TemporaryDirectory() as d:
             start = time.perf_counter()
