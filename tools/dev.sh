@@ -91,10 +91,13 @@ case "$cmd" in
     #   pressure, recorder, outputs) run here on the coarse meshes of the other program tests;
     # - the finite-difference check of launch sensitivities (three rifled-round runs, one with
     #   IDAS sensitivities at ~160x a plain run's cost: ~50 s in release); the sensitivity code
-    #   runs here in the whirl and command tests.
+    #   runs here in the whirl and command tests;
+    # - the projectile's ν state sensitivity against two runs (6 s in release, 345 s here); the
+    #   same test runs here for the band tilt and clearance, and the ν tangent model in the
+    #   residual-derivative tests.
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" \
-        -E '^(ShotdynProgram\.DefaultRunFiresTheRoundAndPrintsLaunchParameters|LaunchSensitivity\.RifledRoundMatchesCentralDifferencesOfTwoRuns)$' "$@"
+        -E '^(ShotdynProgram\.DefaultRunFiresTheRoundAndPrintsLaunchParameters|LaunchSensitivity\.RifledRoundMatchesCentralDifferencesOfTwoRuns|NuTiltClearance/TangentStateSensitivity\.MatchesCentralDifferencesOfTwoRunsBeforeContact/part_projectile_material_nu)$' "$@"
     ;;
   fuzz)
     # The sanitizer step's clang build (coverage hooks + ASan + UBSan); builds the fuzz targets.
