@@ -97,7 +97,7 @@ case "$cmd" in
     #   residual-derivative tests.
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" \
-        -E '^(ShotdynProgram\.DefaultRunFiresTheRoundAndPrintsLaunchParameters|LaunchSensitivity\.RifledRoundMatchesCentralDifferencesOfTwoRuns|NuTiltClearance/TangentStateSensitivity\.MatchesCentralDifferencesOfTwoRunsBeforeContact/part_projectile_material_nu)$' "$@"
+        -E '^(ShotdynProgram\.DefaultRunFiresTheRoundAndPrintsLaunchParameters|LaunchSensitivity\.RifledRoundMatchesCentralDifferencesOfTwoRuns|NuTiltClearance/TangentStateSensitivity\.MatchesCentralDifferencesOfTwoRunsBeforeContact/part_projectile_material_nu( .*)?)$' "$@"
     ;;
   fuzz)
     # The sanitizer step's clang build (coverage hooks + ASan + UBSan); builds the fuzz targets.
