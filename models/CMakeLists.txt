@@ -52,6 +52,8 @@ add_library(shotdyn_models
   sensitivity/sensitivity_outputs.cpp
   sensitivity/tangent_models.cpp
   sensitivity/band_clearance_derivative.cpp
+  sensitivity/band_offset_derivative.cpp
+  sensitivity/started_tangent_system.cpp
   sensitivity/bow_tangent.cpp
 )
 add_library(shotdyn::models ALIAS shotdyn_models)

@@ -34,14 +34,20 @@ class BandContact final : public AutoDiffLoad<BandContact, 2> {
 
   template <class S>
   void Compute(double t, const std::array<NodeKinematics<S>, 2>& x, std::array<NodeWrench<S>, 2>& out) const;
+  /// Compute with the band centre's offset off the axis given apart from the params' (its
+  /// derivative: models/sensitivity/band_offset_derivative.h); S = double or ParameterDual.
+  template <class S>
+  void ComputeAt(double t, const std::array<NodeKinematics<S>, 2>& x, const Vec3<S>& offset_L,
+                 std::array<NodeWrench<S>, 2>& out) const;
 
  private:
   template <class S>
   struct Detail {
     S normal, penetration, torque, friction_force, friction_power;
   };
-  template <class S>
-  Detail<S> Evaluate(double t, const std::array<NodeKinematics<S>, 2>& x, std::array<NodeWrench<S>, 2>& out) const;
+  template <class S, class O>
+  Detail<S> Evaluate(double t, const std::array<NodeKinematics<S>, 2>& x, const Vec3<O>& offset_L,
+                     std::array<NodeWrench<S>, 2>& out) const;
 
   BandContactParams p_;
   std::shared_ptr<const Bore> bore_;

@@ -78,9 +78,11 @@ void AddBands(const CaseSpec& spec, const ShotMesh& model, CaseLoads& out) {
     for (const BandSpec& b : spec.bands)
       if (b.name == spec.rifling.band) band = &b;
     const double c = model.PolarInertia_kg_m2() / spec.rifling.coupling_time_s;
-    out.loads.push_back(std::make_unique<RiflingCoupling>(
+    auto rifling = std::make_unique<RiflingCoupling>(
         band->name, model.PointAt(band->part, band->station_m, band->offset_y_m, band->offset_z_m), twist, c,
-        spec.bore.muzzle_x_m, band->width_m));
+        spec.bore.muzzle_x_m, band->width_m);
+    out.rifling = rifling.get();
+    out.loads.push_back(std::move(rifling));
   }
 }
 

@@ -15,6 +15,7 @@ namespace shotdyn {
 class BandContact;
 class ConstantNodalForce;
 class PartInterfaceLink;
+class RiflingCoupling;
 class ShotMesh;
 
 /// The loads in build order, and typed views of the kinds the model queries (the seating
@@ -25,6 +26,7 @@ struct CaseLoads {
   std::vector<const BandContact*> bands;
   std::vector<const ConstantNodalForce*> constant_forces;
   std::vector<const PartInterfaceLink*> interface_links;
+  const RiflingCoupling* rifling = nullptr;  ///< engraved rifling against the rigid bore, else null
 };
 
 /// With a [barrel] the bands are left out (BuildShotModel puts them on the barrel).

@@ -33,10 +33,13 @@ struct MaterialPoint {
   Vec3<double> offset_L = Vec3<double>::Zero();  ///< from the axis point, in the point's frame [m]
 };
 
-/// The point's place and motion from the states of its two nodes.
-template <class S>
-BodyPoint<S> MaterialPointKinematics(const MaterialPoint& mp, const NodeKinematics<S>& a, const NodeKinematics<S>& b) {
-  if (!mp.on_element) return PointOnNode<S>(a, mp.offset_L);
+/// The point's place and motion from the states of its two nodes, with the offset given
+/// apart from mp's (O = S: a sensitivity differentiating in the offset,
+/// models/sensitivity/band_offset_derivative.h).
+template <class S, class O>
+BodyPoint<S> MaterialPointKinematicsAt(const MaterialPoint& mp, const Vec3<O>& offset_L, const NodeKinematics<S>& a,
+                                       const NodeKinematics<S>& b) {
+  if (!mp.on_element) return PointOnNode<S, O>(a, offset_L);
   using std::sqrt;
   const Quat<S> qa = QuatNormalized<S>(a.q_GL), qb = QuatNormalized<S>(b.q_GL);
   const HermiteWeights h = ElementCurveWeights(mp.xi);
@@ -49,19 +52,27 @@ BodyPoint<S> MaterialPointKinematics(const MaterialPoint& mp, const NodeKinemati
   BodyPoint<S> pt;
   pt.R_GL = QuatToMatrix<S>(ElementCurveFrame<S>(mp.xi, qa, qb));
   pt.w_G = wa * S(1.0 - mp.xi) + wb * S(mp.xi);
-  const Vec3<S> arm_G = pt.R_GL * mp.offset_L.cast<S>();
+  const Vec3<S> arm_G = pt.R_GL * offset_L.template cast<S>();
   pt.r_G = a.p_GN_G + c * S(h.h01) + g * lc + arm_G;
   pt.v_G = a.v_GN_G + c_dot * S(h.h01) + g * (c.dot(c_dot) / lc) +
            (wa.cross(ta) * S(h.h10) + wb.cross(tb) * S(h.h11)) * lc + pt.w_G.cross(arm_G);
   return pt;
 }
 
-/// Adds a force f_G at the point and a couple m_G (both in G) to the wrenches of its nodes.
+/// The point's place and motion from the states of its two nodes.
 template <class S>
-void AddAtMaterialPoint(std::array<NodeWrench<S>, 2>& out, const MaterialPoint& mp, const NodeKinematics<S>& a,
-                        const NodeKinematics<S>& b, const BodyPoint<S>& pt, const Vec3<S>& f_G, const Vec3<S>& m_G) {
+BodyPoint<S> MaterialPointKinematics(const MaterialPoint& mp, const NodeKinematics<S>& a, const NodeKinematics<S>& b) {
+  return MaterialPointKinematicsAt<S, double>(mp, mp.offset_L, a, b);
+}
+
+/// Adds a force f_G at the point and a couple m_G (both in G) to the wrenches of its nodes,
+/// with the offset given apart from mp's (as MaterialPointKinematicsAt).
+template <class S, class O>
+void AddAtMaterialPointAt(std::array<NodeWrench<S>, 2>& out, const MaterialPoint& mp, const Vec3<O>& offset_L,
+                          const NodeKinematics<S>& a, const NodeKinematics<S>& b, const BodyPoint<S>& pt,
+                          const Vec3<S>& f_G, const Vec3<S>& m_G) {
   if (!mp.on_element) {
-    AddAtPoint<S>(out[0], pt, mp.offset_L, f_G, m_G);
+    AddAtPoint<S, O>(out[0], pt, offset_L, f_G, m_G);
     return;
   }
   using std::sqrt;
@@ -72,7 +83,7 @@ void AddAtMaterialPoint(std::array<NodeWrench<S>, 2>& out, const MaterialPoint& 
   const Mat3<S> ra = QuatToMatrix<S>(qa), rb = QuatToMatrix<S>(qb);
   const Vec3<S> ta = ra.col(0), tb = rb.col(0);
   const Vec3<S> g = ta * S(h.h10) + tb * S(h.h11);
-  const Vec3<S> arm_G = pt.R_GL * mp.offset_L.cast<S>();
+  const Vec3<S> arm_G = pt.R_GL * offset_L.template cast<S>();
   const Vec3<S> f_b = f_G * S(h.h01) + c * (g.dot(f_G) / lc);
   const Vec3<S> couple = arm_G.cross(f_G) + m_G;
   const Vec3<S> m_a = ta.cross(f_G) * (lc * S(h.h10)) + couple * S(1.0 - mp.xi);
@@ -81,6 +92,13 @@ void AddAtMaterialPoint(std::array<NodeWrench<S>, 2>& out, const MaterialPoint& 
   out[1].f_G += f_b;
   out[0].m_L += ra.transpose() * m_a;
   out[1].m_L += rb.transpose() * m_b;
+}
+
+/// Adds a force f_G at the point and a couple m_G (both in G) to the wrenches of its nodes.
+template <class S>
+void AddAtMaterialPoint(std::array<NodeWrench<S>, 2>& out, const MaterialPoint& mp, const NodeKinematics<S>& a,
+                        const NodeKinematics<S>& b, const BodyPoint<S>& pt, const Vec3<S>& f_G, const Vec3<S>& m_G) {
+  AddAtMaterialPointAt<S, double>(out, mp, mp.offset_L, a, b, pt, f_G, m_G);
 }
 
 }  // namespace shotdyn

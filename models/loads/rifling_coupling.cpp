@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "models/loads/body_point.h"
+#include "models/loads/parameter_dual.h"
 #include "models/loads/smooth.h"
 
 namespace shotdyn {
@@ -18,14 +19,27 @@ S RiflingCoupling::Torque(const BodyPoint<S>& pt, const S& k) const {
   return -c_ * (pt.w_G(0) - k * pt.v_G(0)) * on;  // T = −(J/τ) s, slip s = ω_x − k(x) v_x
 }
 
-template <class S>
-void RiflingCoupling::Compute(double /*t*/, const std::array<NodeKinematics<S>, 2>& x,
-                              std::array<NodeWrench<S>, 2>& out) const {
-  const BodyPoint<S> pt = MaterialPointKinematics<S>(point_, x[0], x[1]);
+template <class S, class O>
+void RiflingCoupling::ComputeWith(const std::array<NodeKinematics<S>, 2>& x, const Vec3<O>& offset_L,
+                                  std::array<NodeWrench<S>, 2>& out) const {
+  const BodyPoint<S> pt = MaterialPointKinematicsAt<S, O>(point_, offset_L, x[0], x[1]);
   const S k = twist_.Rate<S>(pt.r_G(0));
   const S torque = Torque<S>(pt, k);
   out = {};
-  AddAtMaterialPoint<S>(out, point_, x[0], x[1], pt, Vec3<S>(-torque * k, S(0), S(0)), Vec3<S>(torque, S(0), S(0)));
+  AddAtMaterialPointAt<S, O>(out, point_, offset_L, x[0], x[1], pt, Vec3<S>(-torque * k, S(0), S(0)),
+                             Vec3<S>(torque, S(0), S(0)));
+}
+
+template <class S>
+void RiflingCoupling::Compute(double /*t*/, const std::array<NodeKinematics<S>, 2>& x,
+                              std::array<NodeWrench<S>, 2>& out) const {
+  ComputeWith<S, double>(x, point_.offset_L, out);
+}
+
+template <class S>
+void RiflingCoupling::ComputeAt(double /*t*/, const std::array<NodeKinematics<S>, 2>& x, const Vec3<S>& offset_L,
+                                std::array<NodeWrench<S>, 2>& out) const {
+  ComputeWith<S, S>(x, offset_L, out);
 }
 
 template void RiflingCoupling::Compute<double>(double, const std::array<NodeKinematics<double>, 2>&,
@@ -33,6 +47,9 @@ template void RiflingCoupling::Compute<double>(double, const std::array<NodeKine
 template void RiflingCoupling::Compute<RiflingCoupling::Ad>(double,
                                                             const std::array<NodeKinematics<RiflingCoupling::Ad>, 2>&,
                                                             std::array<NodeWrench<RiflingCoupling::Ad>, 2>&) const;
+template void RiflingCoupling::ComputeAt<ParameterDual>(double, const std::array<NodeKinematics<ParameterDual>, 2>&,
+                                                        const Vec3<ParameterDual>&,
+                                                        std::array<NodeWrench<ParameterDual>, 2>&) const;
 
 void RiflingCoupling::Channels(double /*t*/, std::span<const NodeKinematics<double>> x, std::span<double> out) const {
   const std::array<NodeKinematics<double>, 2> xs{x[0], x[1]};

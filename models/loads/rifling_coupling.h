@@ -27,8 +27,17 @@ class RiflingCoupling final : public AutoDiffLoad<RiflingCoupling, 2> {
 
   template <class S>
   void Compute(double t, const std::array<NodeKinematics<S>, 2>& x, std::array<NodeWrench<S>, 2>& out) const;
+  /// Compute with the band point's offset off the axis given apart from its own (its
+  /// derivative: models/sensitivity/band_offset_derivative.h); S = double or ParameterDual.
+  template <class S>
+  void ComputeAt(double t, const std::array<NodeKinematics<S>, 2>& x, const Vec3<S>& offset_L,
+                 std::array<NodeWrench<S>, 2>& out) const;
+  [[nodiscard]] const std::string& Band() const { return band_; }
 
  private:
+  template <class S, class O>
+  void ComputeWith(const std::array<NodeKinematics<S>, 2>& x, const Vec3<O>& offset_L,
+                   std::array<NodeWrench<S>, 2>& out) const;
   /// The grooves' torque about x_G on the band, faded out past the muzzle.
   template <class S>
   S Torque(const BodyPoint<S>& pt, const S& k) const;

@@ -7,6 +7,7 @@
 
 #include <unsupported/Eigen/AutoDiff>
 
+#include "models/sensitivity/started_tangent_system.h"
 #include "models/shot/pin.h"
 #include "models/shot/shot_mesh.h"
 #include "models/shot/shot_model_builder.h"
@@ -221,26 +222,11 @@ void BowDerivative::AddParameterDerivative(double scale, std::span<const double>
 void BowDerivative::InitialSensitivity(double t0, std::span<double> s0, std::span<double> sp0) const {
   const auto n = static_cast<size_t>(base_.Size());
   std::copy(s0_.begin(), s0_.end(), s0.begin());
-  std::fill(sp0.begin(), sp0.end(), 0.0);
-  std::vector<double> d(n);
-  // Without a constant ∂F/∂y' there is no closed form: s'0 stays a guess for the solver's
-  // initial-condition step.
-  if (!base_.RateDiagonal(d)) return;
-  std::vector<double> y0(n), yp0(n), jac(static_cast<size_t>(base_.JacobianPattern().NonZeros())), rhs(n, 0.0);
+  std::vector<double> y0(n), yp0(n);
   base_.InitialState(t0, y0, yp0);
-  AddParameterDerivative(1.0, y0, rhs);
-  // ∂F/∂y s0 with the exact Jacobian at cj = 0 (∂F/∂y does not depend on y' where ∂F/∂y' is D).
-  if (base_.Jacobian(t0, y0, yp0, 0.0, jac) != EvalStatus::kOk)
-    throw std::invalid_argument("the Jacobian fails at the initial state");
-  const CscPattern& pattern = base_.JacobianPattern();
-  const auto cols = pattern.ColumnPointers();
-  const auto rows = pattern.RowIndices();
-  for (size_t c = 0; c + 1 < cols.size(); ++c)
-    for (auto k = cols[c]; k < cols[c + 1]; ++k)
-      rhs[static_cast<size_t>(rows[static_cast<size_t>(k)])] += jac[static_cast<size_t>(k)] * s0_[c];
-  // The differential rows, as ShotModel::InitialState sets y'0 (the multipliers' stay 0).
-  const size_t differential = static_cast<size_t>(kNodeStateSize * base_.Mesh().StateNodeCount());
-  for (size_t i = 0; i < differential; ++i) sp0[i] = -rhs[i] / d[i];
+  InitialRateSensitivity(
+      base_, t0, y0, yp0, s0_, [this](std::span<const double> y, std::span<double> r) { AddParameterDerivative(1.0, y, r); },
+      sp0);
 }
 
 BowTangentSystem::BowTangentSystem(std::shared_ptr<const BowDerivative> derivative, double step)

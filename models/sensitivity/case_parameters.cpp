@@ -19,11 +19,12 @@ CaseSpec SpecAt(std::string_view case_text, const std::string& source_name, cons
 }
 
 /// The step of a tangent key at a zero base value (the tilt of an untilted band): a typical
-/// size of the key (1 mrad of tilt, 10 µm of clearance, 0.1 of a Poisson ratio). The secant is exact whatever it is.
+/// size of the key (1 mrad of tilt, 10 µm of clearance or offset, 0.1 of a Poisson ratio). The secant is exact whatever it is.
 double ZeroValueStep(TangentTarget::Kind kind) {
   switch (kind) {
     case TangentTarget::Kind::kBandTilt: return 1e-3;       // rad
     case TangentTarget::Kind::kBandClearance: return 1e-5;  // m
+    case TangentTarget::Kind::kBandOffset: return 1e-5;     // m
     default: return 0.1;                                    // a Poisson ratio
   }
 }
@@ -91,8 +92,8 @@ std::unique_ptr<AffineSensitivity> MakeCaseSensitivity(const ShotModel& base, st
     } else {
       // The base model with θ moved along its exact tangent, Δ and 2Δ (tangent_models.h).
       try {
-        p.shifted = TangentModel(base_spec, target, p.step);
-        p.shifted_twice = TangentModel(base_spec, target, 2.0 * p.step);
+        p.shifted = TangentModel(base, base_spec, target, p.step, t0);
+        p.shifted_twice = TangentModel(base, base_spec, target, 2.0 * p.step, t0);
       } catch (const std::invalid_argument& e) {
         throw NotAffineError(key, "sensitivity parameter " + key + ": " + e.what());
       }
@@ -110,9 +111,9 @@ std::unique_ptr<AffineSensitivity> MakeCaseSensitivity(const ShotModel& base, st
                                       ". Differentiated exactly: the keys the residual is affine in (E at a given nu, "
                                       "rho, dampings, band stiffness, damping, friction, tilt_stiffness, seat_force, "
                                       "interface stiffnesses, pressure peak and shot_start), a part's nu, a band's "
-                                      "tilt[0] / tilt[1] and clearance, a flexible part's bow amplitude_y / amplitude_z "
-                                      "(exact tangents and AD); not an axis offset, the pressure's time_to_peak or "
-                                      "the rifling twist");
+                                      "tilt[0] / tilt[1], clearance and offset[0] / offset[1], a flexible part's bow "
+                                      "amplitude_y / amplitude_z (exact tangents and AD); not the pressure's "
+                                      "time_to_peak or the rifling twist");
   }
 }
 

@@ -6,7 +6,10 @@
 #include <stdexcept>
 
 #include "models/contact/band_contact.h"
+#include "models/loads/rifling_coupling.h"
 #include "models/sensitivity/band_clearance_derivative.h"
+#include "models/sensitivity/band_offset_derivative.h"
+#include "models/sensitivity/started_tangent_system.h"
 #include "models/shot/beam_contribution.h"
 #include "models/shot/load_contribution.h"
 #include "models/shot/shot_model.h"
@@ -106,6 +109,45 @@ void AddClearanceDerivative(const CaseSpec& spec, const TangentTarget& target, d
                               "differentiated)");
 }
 
+const BandSpec& BandNamed(const CaseSpec& spec, const std::string& name) {
+  for (const BandSpec& b : spec.bands)
+    if (b.name == name) return b;
+  throw std::invalid_argument("no band named '" + name + "'");
+}
+
+void AddOffsetDerivative(const CaseSpec& spec, const TangentTarget& target, double step, ShotModelContents& c) {
+  (void)BandNamed(spec, target.name);
+  for (const BandContact* view : c.views.bands) {
+    if (view->Params().name != target.name) continue;
+    std::optional<RiflingCoupling> rifling;
+    if (c.views.rifling != nullptr && c.views.rifling->Band() == target.name) rifling = *c.views.rifling;
+    c.contributions.push_back(std::make_unique<LoadContribution>(
+        std::make_unique<BandOffsetDerivative>(*view, std::move(rifling), target.component, step)));
+    return;
+  }
+  throw std::invalid_argument("band '" + target.name +
+                              "' is not a band against the rigid bore (with a [barrel] its offset is not "
+                              "differentiated)");
+}
+
+/// The offset also moves the initial state where the band is seated (ShotModel::SeatingShift
+/// averages the seated bands' centres): s0 = (y0(p + Δ) − y0(p)) / Δ, the secant of the
+/// shot's initial state, which is affine in the offset (the shift is linear in the centres,
+/// the velocities in the shift); AffineSensitivity checks that affinity at 2Δ.
+std::vector<double> OffsetInitialSensitivity(const ShotModel& base, const CaseSpec& spec, const TangentTarget& target,
+                                             double step, double t0) {
+  CaseSpec moved = spec;
+  for (BandSpec& b : moved.bands)
+    if (b.name == target.name) (target.component == 0 ? b.offset_y_m : b.offset_z_m) += step;
+  const ShotModel at_step(moved);
+  const auto n = static_cast<size_t>(base.Size());
+  std::vector<double> y0(n), yp0(n), y1(n), yp1(n), s0(n);
+  base.InitialState(t0, y0, yp0);
+  at_step.InitialState(t0, y1, yp1);
+  for (size_t j = 0; j < n; ++j) s0[j] = (y1[j] - y0[j]) / step;
+  return s0;
+}
+
 }  // namespace
 
 TangentTarget FindTangentTarget(const std::string& key, const CaseSpec& base, const CaseSpec& moved) {
@@ -125,6 +167,14 @@ TangentTarget FindTangentTarget(const std::string& key, const CaseSpec& base, co
         target.kind = TangentTarget::Kind::kBandClearance;
         target.name = base.bands[i].name;
       }
+  } else if (last == "offset" && (index == 0 || index == 1)) {
+    for (size_t i = 0; i < base.bands.size() && i < moved.bands.size(); ++i)
+      if ((index == 0 ? base.bands[i].offset_y_m != moved.bands[i].offset_y_m
+                      : base.bands[i].offset_z_m != moved.bands[i].offset_z_m)) {
+        target.kind = TangentTarget::Kind::kBandOffset;
+        target.name = base.bands[i].name;
+        target.component = index;
+      }
   } else if (last == "tilt" && (index == 0 || index == 1)) {
     for (size_t i = 0; i < base.bands.size() && i < moved.bands.size(); ++i)
       if ((index == 0 ? base.bands[i].tilt_y_rad != moved.bands[i].tilt_y_rad
@@ -137,12 +187,19 @@ TangentTarget FindTangentTarget(const std::string& key, const CaseSpec& base, co
   return target;
 }
 
-std::unique_ptr<const DaeSystem> TangentModel(const CaseSpec& spec, const TangentTarget& target, double step) {
+std::unique_ptr<const DaeSystem> TangentModel(const ShotModel& base, const CaseSpec& spec, const TangentTarget& target,
+                                              double step, double t0) {
   ShotModelContents contents = BuildShotModel(spec);
   switch (target.kind) {
     case TangentTarget::Kind::kPoissonRatio: ShiftElements(spec, target.name, step, contents); break;
     case TangentTarget::Kind::kBandTilt: ShiftBandAxis(spec, target, step, contents); break;
     case TangentTarget::Kind::kBandClearance: AddClearanceDerivative(spec, target, step, contents); break;
+    case TangentTarget::Kind::kBandOffset: {
+      AddOffsetDerivative(spec, target, step, contents);
+      return std::make_unique<const StartedTangentSystem>(base, std::make_unique<const ShotModel>(std::move(contents)),
+                                                          OffsetInitialSensitivity(base, spec, target, step, t0), step,
+                                                          t0);
+    }
     case TangentTarget::Kind::kNone: throw std::logic_error("TangentModel: no tangent target");
   }
   return std::make_unique<const ShotModel>(std::move(contents));

@@ -121,6 +121,7 @@ void AddLoads(const CaseSpec& spec, std::vector<std::unique_ptr<Load>> extra_loa
   c.views.band_contributions.assign(c.views.bands.size(), nullptr);
   c.views.constant_forces = std::move(built.constant_forces);
   c.views.interface_links = std::move(built.interface_links);
+  c.views.rifling = built.rifling;
   for (auto& load : extra_loads) built.loads.push_back(std::move(load));
   // The constant forces appear among the loads in the order of their list (BuildLoads).
   size_t next_constant = 0;

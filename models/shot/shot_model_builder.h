@@ -32,6 +32,7 @@ class ConstantNodalForce;
 class PartInterfaceLink;
 class Pin;
 class RiflingBarrelCoupling;
+class RiflingCoupling;
 class SlidingBearing;
 class SpinDrive;
 
@@ -56,6 +57,8 @@ struct ContributionViews {
   std::vector<const Load*> barrel_loads;
   std::vector<const SlidingBearing*> bearings;         ///< with a [barrel]: its cradle bearings, in case order
   const Load* breech_pressure = nullptr;               ///< with a [barrel] and breech pressure (not among `loads`)
+  /// Engraved rifling against the rigid bore (among `loads`), else null.
+  const RiflingCoupling* rifling = nullptr;
   /// With a [barrel] and engraved rifling: the rifling against the barrel.
   std::vector<const RiflingBarrelCoupling*> barrel_rifling;
 };

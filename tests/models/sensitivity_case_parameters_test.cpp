@@ -284,13 +284,12 @@ TEST(SensitivityParameters, KeysTheResidualIsNotAffineInAreRefusedByName) {
       EXPECT_NE(std::string(e.what()).find("penalty stiffness"), std::string::npos) << e.what();
     }
   }
-  // The fired rounds' keys that enter nonlinearly and have no exact derivative here: an
-  // axis offset of a band (in its geometry and the seating), the pressure's time to peak (in
-  // the curve's shape), the rifling's twist (k = 2π/(twist · calibre) in the coupling).
+  // The fired rounds' keys that enter nonlinearly and have no exact derivative here: the
+  // pressure's time to peak (in the curve's shape), the rifling's twist (k = 2π/(twist ·
+  // calibre) in the coupling).
   const std::string rifled = CoarseRifled();
   const ShotModel rifled_model = ModelOf(rifled);
-  for (const char* key : {"band.driving.offset[0]", "band.bourrelet.offset[0]", "pressure.time_to_peak",
-                          "bore.rifling.twist"}) {
+  for (const char* key : {"pressure.time_to_peak", "bore.rifling.twist"}) {
     try {
       (void)MakeCaseSensitivity(rifled_model, rifled, "rifled", SolverNames(), {key}, 0.0);
       ADD_FAILURE() << key << " was accepted";
@@ -365,6 +364,15 @@ INSTANTIATE_TEST_SUITE_P(
                       TangentKey{"rifled", "band.driving.clearance", 1e-10},     // −0.1 mm, engraved
                       TangentKey{"apfsds", "band.front.clearance", 1e-10},       // 0.2 mm
                       TangentKey{"apfsds", "band.driving.clearance", 1e-10},     // interference
+                      // Offsets: the band centre moves with them, so the law bends on the
+                      // same ε = 1 µm as for a clearance, and on the rifling's and the
+                      // lever's scales (≥ the calibre); h as for the clearances. The driving
+                      // bands are seated (the initial state moves too, checked below), the
+                      // rifled round's is the engraved rifling's band (its coupling moves).
+                      TangentKey{"rifled", "band.driving.offset[0]", 1e-10},     // 20 µm
+                      TangentKey{"rifled", "band.bourrelet.offset[1]", 1e-10},   // 0: the zero-value step
+                      TangentKey{"apfsds", "band.driving.offset[1]", 1e-10},     // 30 µm
+                      TangentKey{"apfsds", "band.front.offset[0]", 1e-10},       // 50 µm
                       // The bow (1 mm): F bends on the scale of the elements' length (0.1 m)
                       // and of the chord angles' π d0/L, so (h/p_s)² ≤ 1e-10 at h = 0.1 µm.
                       TangentKey{"whirl", "part.rod.bow.amplitude_y", 1e-7}),
@@ -572,6 +580,54 @@ TEST(SensitivityBowTangent, InitialSensitivityMatchesDifferencesOfTheInitialStat
   ASSERT_GT(scale_sp, 0.0);
   EXPECT_LT(worst_s, 1e-7 * scale_s);
   EXPECT_LT(worst_sp, 1e-5 * scale_sp);
+}
+
+// A seated band's offset moves the initial state: the seating shift centres the seated bands
+// in the bore, so every node starts shifted by −(its share of) the band centre's move, with
+// spin × shift and ω0 × shift velocities (an initial spin and angular velocity are set so
+// both show). s(0) = ∂y0/∂p and s'(0) = ∂y'0/∂p against central differences of InitialState
+// of the models built at o ± h. y0 is affine in o, so s(0) has only rounding, eps |y0| / h ≈
+// 2e-16 · 1e3 m/s / 1e-9 ≈ 2e-4 absolute against |s| ≈ Ω ≈ 1e3 m/s per m (allowed 1e-6 of the
+// largest entry). y'0 = −F(y0, 0) / D is not affine: the contact law bends on ε = 1 µm,
+// truncation (h/ε)² = 1e-6 relative at h = 1 nm; its rounding is eps |y'0| / h. Allowed 1e-4
+// of the largest s'; a missing term (the seating's s0 in D s'0 = −(∂F/∂y s0 + ∂F/∂p), the
+// rifling's share of ∂F/∂p) is off by O(1) of it. Both a seated band (driving, engraved)
+// and an unseated one (its s(0) is 0) are checked.
+TEST(SensitivityBandOffset, InitialSensitivityMatchesDifferencesOfTheInitialState) {
+  for (const char* key : {"band.driving.offset[0]", "band.driving.offset[1]", "band.bourrelet.offset[0]"}) {
+    const std::string text = CaseText("rifled_30mm.toml", {{"part.projectile.elements", "6"},
+                                                            {"initial.spin_rate", "1000.0"},
+                                                            {"initial.angular_velocity", "[0.0, 3.0, -2.0]"}});
+    const ShotModel base = ModelOf(text);
+    const auto sens = MakeCaseSensitivity(base, text, "rifled", SolverNames(), {key}, 0.0);
+    const size_t n = static_cast<size_t>(base.Size());
+    std::vector<double> s0(n), sp0(n), yp(n), ypp(n), ym(n), ypm(n);
+    sens->InitialSensitivity(0, 0.0, s0, sp0);
+    const double p = NumberAtKey(text, "rifled", key), h = 1e-9;
+    ModelOf(text, {{key, Full(p + h)}}).InitialState(0.0, yp, ypp);
+    ModelOf(text, {{key, Full(p - h)}}).InitialState(0.0, ym, ypm);
+    double scale_s = 0.0, worst_s = 0.0, scale_sp = 0.0, worst_sp = 0.0;
+    for (size_t j = 0; j < n; ++j) {
+      const double fd = (yp[j] - ym[j]) / (2.0 * h), fdp = (ypp[j] - ypm[j]) / (2.0 * h);
+      scale_s = std::max(scale_s, std::abs(fd));
+      scale_sp = std::max(scale_sp, std::abs(fdp));
+      worst_s = std::max(worst_s, std::abs(s0[j] - fd));
+      worst_sp = std::max(worst_sp, std::abs(sp0[j] - fdp));
+    }
+    std::printf("%s s(0): |s| %.4e worst %.3e, |s'| %.4e worst %.3e (%.2e)\n", key, scale_s, worst_s, scale_sp,
+                worst_sp, worst_sp / scale_sp);
+    if (std::string(key).find("driving") != std::string::npos) {
+      ASSERT_GT(scale_s, 0.0) << key << ": a seated band's offset does not move the initial state";
+      ASSERT_GT(scale_sp, 0.0) << key;
+      EXPECT_LT(worst_s, 1e-6 * scale_s) << key;
+      EXPECT_LT(worst_sp, 1e-4 * scale_sp) << key;
+    } else {
+      // The bourrelet (0.1 mm clearance) neither seats nor touches at t0: both are 0, as
+      // the differences are.
+      EXPECT_EQ(scale_s + scale_sp, 0.0) << key << ": an unseated, untouching band's offset moved the start";
+      EXPECT_EQ(worst_s + worst_sp, 0.0) << key;
+    }
+  }
 }
 
 // The bow of a fired round's projectile (0.1 mm, the rifled 30 mm round unseated): the bands,
