@@ -94,10 +94,12 @@ case "$cmd" in
     #   runs here in the whirl and command tests;
     # - the projectile's ν state sensitivity against two runs (6 s in release, 345 s here); the
     #   same test runs here for the band tilt and clearance, and the ν tangent model in the
-    #   residual-derivative tests.
+    #   residual-derivative tests;
+    # - the same for the driving band's offsets (7 s each in release: with the exact Jacobian
+    #   product, one Jacobian a step); their ∂F/∂p, s(0) and s'(0) tests run here.
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" \
-        -E '^(ShotdynProgram\.DefaultRunFiresTheRoundAndPrintsLaunchParameters|LaunchSensitivity\.RifledRoundMatchesCentralDifferencesOfTwoRuns|NuTiltClearance/TangentStateSensitivity\.MatchesCentralDifferencesOfTwoRunsBeforeContact/part_projectile_material_nu( .*)?)$' "$@"
+        -E '^(ShotdynProgram\.DefaultRunFiresTheRoundAndPrintsLaunchParameters|LaunchSensitivity\.RifledRoundMatchesCentralDifferencesOfTwoRuns|NuTiltClearance/TangentStateSensitivity\.MatchesCentralDifferencesOfTwoRunsBeforeContact/(part_projectile_material_nu|band_driving_offset_[01]_)( .*)?)$' "$@"
     ;;
   fuzz)
     # The sanitizer step's clang build (coverage hooks + ASan + UBSan); builds the fuzz targets.

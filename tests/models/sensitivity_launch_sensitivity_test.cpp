@@ -177,10 +177,11 @@ namespace {
 /// IDAS sensitivities of `key` for the case text; calls `observe(t, y, s)` at every output.
 template <class Observe>
 void RunWithSensitivity(const std::string& text, const std::string& key, const std::vector<double>& times,
-                        Observe observe, double* value = nullptr) {
+                        Observe observe, double* value = nullptr,
+                        JacobianActionMethod method = JacobianActionMethod::kCentralDifference) {
   const CaseInput input = ReadCaseInputString(text, "rifled", SolverNames());
   const ShotModel model(input.spec);
-  const auto sens = MakeCaseSensitivity(model, text, "rifled", SolverNames(), {key}, 0.0);
+  const auto sens = MakeCaseSensitivity(model, text, "rifled", SolverNames(), {key}, 0.0, method);
   if (value != nullptr) *value = sens->Parameter(0).value;
   const SolverSummary summary = SolveWithSensitivity(
       model, input.spec, *sens, times,
@@ -212,6 +213,7 @@ struct StateKey {
   const char* key;
   double h;          // the difference step
   bool tight_atol;   // absolute tolerances / 1000 (see below)
+  JacobianActionMethod method = JacobianActionMethod::kCentralDifference;
 };
 
 class TangentStateSensitivity : public ::testing::TestWithParam<StateKey> {};
@@ -245,7 +247,7 @@ TEST_P(TangentStateSensitivity, MatchesCentralDifferencesOfTwoRunsBeforeContact)
         s_end.assign(s[0].begin(), s[0].end());
         return true;
       },
-      &p);
+      &p, sk.method);
   ASSERT_FALSE(s_end.empty());
   auto fd = [&](double h) {
     std::vector<CaseOverride> plus = tight, minus = tight;
@@ -282,7 +284,19 @@ INSTANTIATE_TEST_SUITE_P(NuTiltClearance, TangentStateSensitivity,
                                            StateKey{"band.driving.tilt[1]", 1e-5, false},
                                            StateKey{"band.driving.tilt[0]", 1e-5, false},
                                            // the engraved band (interference, always in contact)
-                                           StateKey{"band.driving.clearance", 1e-6, false}),
+                                           StateKey{"band.driving.clearance", 1e-6, false},
+                                           // The engraved band's offset (20 µm, and 0 across):
+                                           // seated, so the start moves with it too. The
+                                           // seating centres the band, where the law's |e| is
+                                           // regularised at 1e-3 ε = 1 nm, the scale the central
+                                           // difference's step moves it by: the state's
+                                           // sensitivity at 1 ms is then 26 % (offset[0]) and 100 %
+                                           // (offset[1], velocities) off with it, and within
+                                           // 0.002 % with the exact Jacobian product, which is
+                                           // checked. (At shot exit the two agree within 0.3 %:
+                                           // docs/solvers.md.)
+                                           StateKey{"band.driving.offset[0]", 2e-7, false, JacobianActionMethod::kJacobian},
+                                           StateKey{"band.driving.offset[1]", 2e-7, false, JacobianActionMethod::kJacobian}),
                          [](const ::testing::TestParamInfo<StateKey>& param_info) {
                            std::string name = param_info.param.key;
                            for (char& c : name)
