@@ -20,9 +20,10 @@ CaseInput ReadCaseInputFile(const std::string& path, const std::vector<std::stri
 }
 
 CaseInput ReadCaseInputString(std::string_view toml_text, const std::string& source_name,
-                              const std::vector<std::string>& solver_names, const std::vector<CaseOverride>& overrides) {
+                              const std::vector<std::string>& solver_names, const std::vector<CaseOverride>& overrides,
+                              const std::string& case_dir) {
   CaseInput input;
-  input.spec = ReadCaseString(toml_text, source_name, solver_names, overrides);
+  input.spec = ReadCaseString(toml_text, source_name, solver_names, overrides, case_dir);
   input.text = overrides.empty() ? std::string(toml_text) : ApplyOverridesToText(toml_text, input.spec.source, overrides);
   return input;
 }

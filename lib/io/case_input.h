@@ -24,6 +24,7 @@ struct CaseInput {
 /// ReadCaseString, and the text. Throws InputError.
 [[nodiscard]] CaseInput ReadCaseInputString(std::string_view toml_text, const std::string& source_name,
                                             const std::vector<std::string>& solver_names,
-                                            const std::vector<CaseOverride>& overrides = {});
+                                            const std::vector<CaseOverride>& overrides = {},
+                                            const std::string& case_dir = "");
 
 }  // namespace shotdyn

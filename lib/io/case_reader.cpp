@@ -77,8 +77,9 @@ CaseSpec ReadCaseText(std::string_view toml_text, const std::string& source_name
 }  // namespace
 
 CaseSpec ReadCaseString(std::string_view toml_text, const std::string& source_name,
-                        const std::vector<std::string>& solver_names, const std::vector<CaseOverride>& overrides) {
-  return ReadCaseText(toml_text, source_name, fs::path(), solver_names, overrides);
+                        const std::vector<std::string>& solver_names, const std::vector<CaseOverride>& overrides,
+                        const std::string& case_dir) {
+  return ReadCaseText(toml_text, source_name, fs::path(case_dir), solver_names, overrides);
 }
 
 CaseSpec ReadCaseFile(const std::string& path, const std::vector<std::string>& solver_names,

@@ -48,9 +48,12 @@ namespace shotdyn {
                                     const std::vector<CaseOverride>& overrides = {});
 
 /// As ReadCaseFile, for TOML text already in memory; `source_name` is used in
-/// messages and stored in CaseSpec::source.
+/// messages and stored in CaseSpec::source. Relative CSV paths are resolved against
+/// `case_dir` (the text's own folder when it was read from a file; "" = the current
+/// directory).
 [[nodiscard]] CaseSpec ReadCaseString(std::string_view toml_text, const std::string& source_name,
                                       const std::vector<std::string>& solver_names,
-                                      const std::vector<CaseOverride>& overrides = {});
+                                      const std::vector<CaseOverride>& overrides = {},
+                                      const std::string& case_dir = "");
 
 }  // namespace shotdyn

@@ -1,6 +1,7 @@
 #include "models/sensitivity/case_parameters.h"
 
 #include <cstdio>
+#include <filesystem>
 
 #include "lib/io/case_input.h"
 #include "lib/io/input_error.h"
@@ -13,9 +14,17 @@ namespace {
 
 std::string FullPrecision(double v) { return FormatSignificant(v, 17); }
 
+/// The folder relative CSV tables of the case resolve against: the case file's, when
+/// `source_name` is its path (a name such as "<built-in default>" gives the current one).
+std::string CaseDir(const std::string& source_name) {
+  return std::filesystem::path(source_name).parent_path().string();
+}
+
 CaseSpec SpecAt(std::string_view case_text, const std::string& source_name, const std::vector<std::string>& solver_names,
                 const std::string& key, double value) {
-  return ReadCaseInputString(case_text, source_name, solver_names, {CaseOverride{key, FullPrecision(value)}}).spec;
+  return ReadCaseInputString(case_text, source_name, solver_names, {CaseOverride{key, FullPrecision(value)}},
+                             CaseDir(source_name))
+      .spec;
 }
 
 /// The step of a tangent key at a zero base value (the tilt of an untilted band): a typical
@@ -41,7 +50,7 @@ std::unique_ptr<AffineSensitivity> MakeCaseSensitivity(const ShotModel& base, st
                                                        const std::vector<std::string>& keys, double t0,
                                                        JacobianActionMethod method) {
   std::vector<AffineParameter> parameters;
-  const CaseSpec base_spec = ReadCaseInputString(case_text, source_name, solver_names).spec;
+  const CaseSpec base_spec = ReadCaseInputString(case_text, source_name, solver_names, {}, CaseDir(source_name)).spec;
   for (const std::string& key : keys) {
     double value = 0.0;
     try {

@@ -17,6 +17,8 @@
 
 namespace shotdyn {
 
+/// `source_name`: the case file's path (its relative CSV tables are resolved against its
+/// folder) or a name for messages (then against the current directory).
 /// Throws InputError (file `source_name`, the key) for a key the case does not have, a
 /// value that is not a number or is zero, a shifted value the case does not accept (a count
 /// such as `elements` is then not an integer); NotAffineError for a key

@@ -93,6 +93,24 @@ TEST(BarrelReader, OmittedKeysGetTheirDefaults) {
   EXPECT_TRUE(b.droop);
 }
 
+// Text read from a case file elsewhere (what `shotdyn sensitivity` re-reads for its shifted
+// models): a relative CSV path resolves against the case_dir given, not the current
+// directory, and without it the missing file is an error at the key.
+TEST(BarrelReader, RelativeTablePathsResolveAgainstTheCaseDirGiven) {
+  const std::string csv = WriteTemp("relative.csv", "x, outer_diameter, inner_diameter\n0, 0.2, 0.12\n5, 0.2, 0.12\n");
+  const std::filesystem::path path(csv);
+  const std::string text = CaseWithBarrel(path.filename().string(), "");
+  const CaseSpec spec = ReadCaseString(text, "barrel.toml", kSolvers, {}, path.parent_path().string());
+  EXPECT_EQ(spec.barrel.section_x_m.size(), 2u);
+  EXPECT_EQ(spec.barrel.sections_file, csv);  // the resolved path is stored
+  try {
+    (void)ReadCaseString(text, "barrel.toml", kSolvers);
+    ADD_FAILURE() << "the relative CSV was found in the current directory";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "barrel.sections");
+  }
+}
+
 TEST(BarrelReader, NoBarrelLeavesTheSpecEmpty) {
   const CaseSpec spec = ReadCaseFile(std::string(SHOTDYN_SOURCE_DIR) + "/cases/apfsds_120mm.toml", kSolvers);
   EXPECT_FALSE(spec.barrel.present);
