@@ -7,6 +7,7 @@ add_library(shotdyn_solvers
   ida/ida_failure_cause.cpp
   ida/ida_error_log.cpp
   ida/cj_shifted_jacobian.cpp
+  ida/held_jacobian_turn.cpp
   ida/kinematic_schur.cpp
   ida/reduced_klu.cpp
   ida/refreshing_newton.cpp

@@ -1,7 +1,6 @@
 #include "solvers/ida/cj_shifted_jacobian.h"
 
 #include <algorithm>
-#include <cmath>
 
 namespace shotdyn {
 
@@ -16,20 +15,15 @@ CjShiftedJacobian::CjShiftedJacobian(const DaeSystem& system, const CscPattern& 
     diagonal_entry_.push_back(k);
     diagonal_.push_back(d[i]);
   }
-  for (size_t i = 0; i < d.size(); ++i)
-    if (system.Kinds()[i] == ComponentKind::kAngularVelocity) angular_velocity_.push_back(i);
   held_.resize(static_cast<size_t>(pattern.NonZeros()));
   max_shifts_ = max_shifts;
 }
 
-bool CjShiftedJacobian::TryShift(long steps, double t, std::span<const double> y, double cj,
-                                 std::span<double> values) {
+bool CjShiftedJacobian::TryShift(long steps, double turn_rad, double cj, std::span<double> values) {
   const bool same_step = steps == steps_at_last_request_;
   steps_at_last_request_ = steps;
-  if (!Enabled() || !holding_ || same_step || shifts_in_a_row_ >= max_shifts_) return false;
-  double spin_rad_s = 0.0;
-  for (const size_t i : angular_velocity_) spin_rad_s = std::max(spin_rad_s, std::abs(y[i]));
-  if (spin_rad_s * std::abs(t - held_t_) > kMaxTurn_rad) return false;
+  if (!Enabled() || !holding_ || same_step || shifts_in_a_row_ >= max_shifts_ || turn_rad > kMaxTurn_rad)
+    return false;
   std::copy(held_.begin(), held_.end(), values.begin());
   const double delta_cj = cj - held_cj_;
   for (size_t j = 0; j < diagonal_entry_.size(); ++j)
@@ -39,12 +33,11 @@ bool CjShiftedJacobian::TryShift(long steps, double t, std::span<const double> y
   return true;
 }
 
-void CjShiftedJacobian::Hold(long steps, double t, double cj, std::span<const double> values) {
+void CjShiftedJacobian::Hold(long steps, double cj, std::span<const double> values) {
   steps_at_last_request_ = steps;
   if (!Enabled()) return;
   std::copy(values.begin(), values.end(), held_.begin());
   held_cj_ = cj;
-  held_t_ = t;
   holding_ = true;
   shifts_in_a_row_ = 0;
 }

@@ -12,9 +12,8 @@
 // The model is evaluated afresh when there is nothing held, when IDA asks again with no
 // step accepted since its last request (a Newton failure or a rejected step at this step:
 // the held matrix may be what failed), after `max_shifts` shifts in a row, or once the
-// state has turned too far since the held evaluation: the matrix is assembled in gun axes,
-// so a node spinning at ω turns its blocks by ω (t − t₀). The bound is
-// |ω|max (t − t₀) ≤ kMaxTurn_rad, with |ω|max the largest angular-velocity component of y.
+// state has turned by more than kMaxTurn_rad since the held evaluation (the matrix is
+// assembled in gun axes; the caller measures the turn with HeldJacobianTurn).
 
 #include <span>
 #include <vector>
@@ -36,11 +35,11 @@ class CjShiftedJacobian {
   static constexpr double kMaxTurn_rad = 0.01;
 
   /// The Newton matrix for `cj` into `values` (pattern order) from the held one, if allowed
-  /// now; `steps` is IDA's count of accepted steps, `y` the state at time `t`. False:
-  /// evaluate the model, then Hold().
-  bool TryShift(long steps, double t, std::span<const double> y, double cj, std::span<double> values);
-  /// Keeps a fresh evaluation at `cj` and time `t` (pattern order) as the held matrix.
-  void Hold(long steps, double t, double cj, std::span<const double> values);
+  /// now; `steps` is IDA's count of accepted steps, `turn_rad` the state's turn since the
+  /// held evaluation (HeldJacobianTurn::TurnAtRateOf). False: evaluate the model, then Hold().
+  bool TryShift(long steps, double turn_rad, double cj, std::span<double> values);
+  /// Keeps a fresh evaluation at `cj` (pattern order) as the held matrix.
+  void Hold(long steps, double cj, std::span<const double> values);
 
   [[nodiscard]] bool Enabled() const { return max_shifts_ > 0; }
   /// Requests answered by a shift (no model evaluation).
@@ -50,10 +49,8 @@ class CjShiftedJacobian {
   int max_shifts_ = 0;
   std::vector<CscPattern::Index> diagonal_entry_;  // value position of (i, i) where D_ii ≠ 0
   std::vector<double> diagonal_;                   // that D_ii
-  std::vector<size_t> angular_velocity_;           // components of kind kAngularVelocity
   std::vector<double> held_;                       // J(cj₀), pattern order
   double held_cj_ = 0.0;
-  double held_t_ = 0.0;
   bool holding_ = false;
   long steps_at_last_request_ = -1;
   int shifts_in_a_row_ = 0;

@@ -24,6 +24,7 @@
 #include "solvers/ida/ida_sensitivity_run.h"
 #include "solvers/common/timed_linear_solver.h"
 #include "solvers/ida/cj_shifted_jacobian.h"
+#include "solvers/ida/held_jacobian_turn.h"
 #include "solvers/ida/ida_error_log.h"
 #include "solvers/ida/ida_failure_cause.h"
 #include "solvers/ida/reduced_klu.h"
@@ -58,16 +59,13 @@ struct CallbackData {
   std::vector<double> jacobian_values;  // dense variant: pattern values before scattering
   void* ida = nullptr;                   // IDA's memory, for its step count in the Jacobian callback
   CjShiftedJacobian* shifted = nullptr;  // held Newton matrix shifted to a new cj (may be disabled)
+  HeldJacobianTurn* turn = nullptr;      // the turn since the last model Jacobian, for both bounds
   sundials::CallbackDiagnostics diagnostics;  // assigned only when something went wrong
   double residual_s = 0.0;         // time in the residual callback
   double jacobian_s = 0.0;         // time in the Jacobian callback (evaluation and copy into IDA's matrix)
   // The turn bound on IDA's held Newton matrix (refreshing_newton.h): 0 = off.
   double max_turn_rad = 0.0;
-  std::vector<size_t> angular_velocity;  // components of kind kAngularVelocity
-  bool jacobian_held = false;            // a model Jacobian has been evaluated
-  double jacobian_t = 0.0;               // its time
-  double jacobian_spin_rad_s = 0.0;      // its largest |angular-velocity component|
-  bool force_model_jacobian = false;     // the turn bound fired: evaluate, do not shift
+  bool force_model_jacobian = false;  // the turn bound fired: evaluate, do not shift
   // Stopping on request (SolverOptions::interrupt, max_wall_time_s): `limits` is polled at
   // every residual evaluation, i.e. several times per internal step and during IDACalcIC.
   // A stop makes the residual fail unrecoverably, so IDA returns at once with the
@@ -140,13 +138,13 @@ int ResidualCallback(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* u
 }
 
 /// refreshing_newton::StaleTest: the held Newton matrix has turned by more than the bound
-/// since its model evaluation (largest |ω| then × time since).
+/// since its model evaluation (held_jacobian_turn.h).
 bool HeldJacobianTurned(void* user_data, void* ida_mem) {
   auto& data = *static_cast<CallbackData*>(user_data);
-  if (data.max_turn_rad <= 0.0 || !data.jacobian_held) return false;
+  if (data.max_turn_rad <= 0.0) return false;
   sunrealtype t = 0.0;
   if (IDAGetCurrentTime(ida_mem, &t) < 0) return false;
-  if (data.jacobian_spin_rad_s * std::abs(t - data.jacobian_t) <= data.max_turn_rad) return false;
+  if (data.turn->TurnAtHeldRate(t) <= data.max_turn_rad) return false;
   data.force_model_jacobian = true;
   return true;
 }
@@ -171,20 +169,15 @@ int JacobianCallback(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_V
     long steps = 0;
     IDAGetNumSteps(data.ida, &steps);
     const bool forced = std::exchange(data.force_model_jacobian, false);
-    if (forced || !data.shifted->TryShift(steps, t, ConstView(y, data.n), cj, values)) {
+    if (forced || !data.shifted->TryShift(steps, data.turn->TurnAtRateOf(t, ConstView(y, data.n)), cj, values)) {
       const EvalStatus status = data.system->Jacobian(t, ConstView(y, data.n), ConstView(yp, data.n), cj, values);
       if (status != EvalStatus::kOk) return sundials::ToSundials(status);
       if (const auto bad = FirstNonFinite(values); bad >= 0) {
         RecordNonFinite(data, "Jacobian", t, JacobianEntryLabel(*data.system, pattern, bad));
         return 1;
       }
-      data.shifted->Hold(steps, t, cj, values);
-      const std::span<const double> state = ConstView(y, data.n);
-      data.jacobian_spin_rad_s = 0.0;
-      for (const size_t i : data.angular_velocity)
-        data.jacobian_spin_rad_s = std::max(data.jacobian_spin_rad_s, std::abs(state[i]));
-      data.jacobian_t = t;
-      data.jacobian_held = true;
+      data.shifted->Hold(steps, cj, values);
+      data.turn->Hold(t, ConstView(y, data.n));
     }
     if (data.kind == IdaLinearSolverKind::kDense) {
       // Column-major dense storage, already zeroed by IDA; the pattern has no duplicates.
@@ -290,6 +283,8 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   // doubled Newton's convergence failures (69 → 138 at 200 elements, rtol 1e-5) for no gain.
   CjShiftedJacobian shifted(system, pattern, system.HasAlgebraic() ? 0 : kMaxCjShifts);
   data.shifted = &shifted;
+  HeldJacobianTurn turn(system);
+  data.turn = &turn;
 
   const auto finish = [&](TerminationReason reason, const std::string& what) {
     if (ida) CollectStatistics(ida.Get(), summary);
@@ -355,8 +350,6 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     data.max_turn_rad = options_.jacobian_max_turn_rad;
     if (data.max_turn_rad > 0.0) {
       // Our Newton (SUNDIALS' own, forwarding) in place of the one IDAInit made, to add the turn bound.
-      for (size_t i = 0; i < size; ++i)
-        if (system.Kinds()[i] == ComponentKind::kAngularVelocity) data.angular_velocity.push_back(i);
       newton = refreshing_newton::Make(y.Get(), HeldJacobianTurned, &data, context.Get());
       Check(IDASetNonlinearSolver(ida.Get(), newton.Get()), "IDASetNonlinearSolver");
     }

@@ -55,10 +55,10 @@ TEST(CjShiftedJacobianTest, ShiftedMatrixEqualsTheModelsJacobianAtTheNewCj) {
   ASSERT_TRUE(shifted.Enabled());
   const double cj0 = 3.0e5;  // 2/h at h ≈ 7 µs; then a step twice as long and one 40 % shorter
   const std::vector<double> held = f.Jacobian(cj0);
-  shifted.Hold(10, 1e-3, cj0, held);
+  shifted.Hold(10, cj0, held);
   for (const auto& [steps, cj] : {std::pair{11L, 1.5e5}, std::pair{12L, 4.2e5}}) {
     std::vector<double> got(held.size(), -1.0);
-    ASSERT_TRUE(shifted.TryShift(steps, 1e-3, f.y, cj, got));
+    ASSERT_TRUE(shifted.TryShift(steps, 0.0, cj, got));
     const std::vector<double> want = f.Jacobian(cj);
     // Entry by entry, as the rotational rows (I cj ~ 1e-2) sit 1e11 below the axial stiffness:
     // the shift is one addition to the held entry, so rounding of the held and evaluated
@@ -75,22 +75,19 @@ TEST(CjShiftedJacobianTest, EvaluatesAfreshWhenAskedTwiceAtOneStepAfterTheShiftL
   const Fixture f(FiredRound());
   CjShiftedJacobian shifted(f.model, f.model.JacobianPattern(), 2);
   std::vector<double> values = f.Jacobian(1e5);
-  // The perturbed state's largest angular-velocity component, for the turn bound.
-  double spin_rad_s = 0.0;
-  for (size_t i = 0; i < f.y.size(); ++i)
-    if (f.model.Kinds()[i] == ComponentKind::kAngularVelocity) spin_rad_s = std::max(spin_rad_s, std::abs(f.y[i]));
-  ASSERT_GT(spin_rad_s, 0.1);
-  const double t_turn = CjShiftedJacobian::kMaxTurn_rad / spin_rad_s;  // time to turn by the bound
-  EXPECT_FALSE(shifted.TryShift(0, 0.0, f.y, 1e5, values)) << "nothing held yet";
-  shifted.Hold(0, 0.0, 1e5, values);
-  EXPECT_FALSE(shifted.TryShift(0, 0.0, f.y, 2e5, values)) << "asked again with no step accepted: the held matrix may have failed";
-  shifted.Hold(0, 0.0, 2e5, values);
-  EXPECT_TRUE(shifted.TryShift(5, 0.5 * t_turn, f.y, 1e5, values));
-  EXPECT_TRUE(shifted.TryShift(9, 0.9 * t_turn, f.y, 2e5, values));
-  EXPECT_FALSE(shifted.TryShift(14, 0.9 * t_turn, f.y, 1e5, values)) << "two shifts in a row is the limit";
-  shifted.Hold(14, 0.0, 2e5, values);
-  EXPECT_FALSE(shifted.TryShift(15, 1.1 * t_turn, f.y, 1e5, values)) << "turned past the bound since the held evaluation";
-  EXPECT_EQ(shifted.Shifts(), 2);
+  // The turn since the held evaluation (HeldJacobianTurn, tested on its own) against the bound.
+  const double bound_rad = CjShiftedJacobian::kMaxTurn_rad;
+  EXPECT_FALSE(shifted.TryShift(0, 0.0, 1e5, values)) << "nothing held yet";
+  shifted.Hold(0, 1e5, values);
+  EXPECT_FALSE(shifted.TryShift(0, 0.0, 2e5, values)) << "asked again with no step accepted: the held matrix may have failed";
+  shifted.Hold(0, 2e5, values);
+  EXPECT_TRUE(shifted.TryShift(5, 0.5 * bound_rad, 1e5, values));
+  EXPECT_TRUE(shifted.TryShift(9, bound_rad, 2e5, values)) << "at the bound is still within it";
+  EXPECT_FALSE(shifted.TryShift(14, 0.0, 1e5, values)) << "two shifts in a row is the limit";
+  shifted.Hold(14, 2e5, values);
+  EXPECT_FALSE(shifted.TryShift(15, 1.1 * bound_rad, 1e5, values)) << "turned past the bound since the held evaluation";
+  EXPECT_TRUE(shifted.TryShift(16, 0.9 * bound_rad, 1e5, values)) << "a refusal is no shift: the count in a row holds";
+  EXPECT_EQ(shifted.Shifts(), 3);
 }
 
 TEST(CjShiftedJacobianTest, DisabledWithoutARateDiagonalOrWithZeroShifts) {
