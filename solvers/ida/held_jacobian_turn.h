@@ -11,9 +11,10 @@
 // - IDA's Newton rebuilds a matrix turned by more than SolverOptions::jacobian_max_turn_rad
 //   (refreshing_newton.h), at the rate held at t_J (TurnAtHeldRate): its test runs before the
 //   step's iteration, with no state of that step to hand.
-// The two rates differ as the state's rates move between t_J and t; on the fired round the
-// shift bound does fire (on the nodes' bending rates), so each keeps the rate it was
-// measured with.
+// The two rates differ as the state's rates move between t_J and t, and each bound keeps the
+// rate it was measured with. The shift bound does fire on the default round: without it, or
+// at the held rate, the run keeps its 5838 steps and 7 Jacobians but its history differs from
+// t = 5.28 ms on (launch rates by ≈ 5e-7 relative, bounce velocity z by 5e-6).
 
 #include <span>
 #include <vector>
