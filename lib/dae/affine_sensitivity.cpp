@@ -302,14 +302,19 @@ EvalStatus AffineSensitivity::JacobianAction(double t, std::span<const double> y
 }
 
 EvalStatus AffineSensitivity::EvaluateParameterDerivatives(double t, std::span<const double> y,
-                                                           std::span<const double> yp) const {
+                                                           std::span<const double> yp,
+                                                           std::span<const double> residual) const {
   // IDAS' staggered corrector calls the sensitivity residual once per iteration at the same
   // converged (t, y, y'): ∂F/∂p is the same there, so it is kept (an exact reuse).
   if (derivatives_valid_ && t == derivatives_t_ && Equal(y, derivatives_y_) && Equal(yp, derivatives_yp_))
     return EvalStatus::kOk;
   derivatives_valid_ = false;
-  ++residual_evaluations_;
-  if (const EvalStatus st = base_.Residual(t, y, yp, r_base_); st != EvalStatus::kOk) return st;
+  if (residual.size() == r_base_.size()) {
+    std::copy(residual.begin(), residual.end(), r_base_.begin());
+  } else {
+    ++residual_evaluations_;
+    if (const EvalStatus st = base_.Residual(t, y, yp, r_base_); st != EvalStatus::kOk) return st;
+  }
   for (size_t i = 0; i < parameters_.size(); ++i) {
     const AffineParameter& p = parameters_[i];
     ++residual_evaluations_;
@@ -324,10 +329,11 @@ EvalStatus AffineSensitivity::EvaluateParameterDerivatives(double t, std::span<c
 }
 
 EvalStatus AffineSensitivity::SensitivityResidual(double t, std::span<const double> y, std::span<const double> yp,
+                                                  std::span<const double> residual,
                                                   std::span<const std::span<const double>> s,
                                                   std::span<const std::span<const double>> sp,
                                                   std::span<const std::span<double>> out) const {
-  if (const EvalStatus st = EvaluateParameterDerivatives(t, y, yp); st != EvalStatus::kOk) return st;
+  if (const EvalStatus st = EvaluateParameterDerivatives(t, y, yp, residual); st != EvalStatus::kOk) return st;
   for (size_t i = 0; i < parameters_.size(); ++i) {
     if (const EvalStatus st = JacobianAction(t, y, yp, s[i], sp[i], out[i]); st != EvalStatus::kOk) return st;
     for (size_t j = 0; j < out[i].size(); ++j) out[i][j] += dfdp_[i][j];

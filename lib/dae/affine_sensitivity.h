@@ -91,6 +91,7 @@ class AffineSensitivity final : public SensitivitySystem {
   [[nodiscard]] const AffineParameter& Parameter(int i) const { return parameters_[static_cast<size_t>(i)]; }
   void InitialSensitivity(int i, double t0, std::span<double> s0, std::span<double> sp0) const override;
   [[nodiscard]] EvalStatus SensitivityResidual(double t, std::span<const double> y, std::span<const double> yp,
+                                               std::span<const double> residual,
                                                std::span<const std::span<const double>> s,
                                                std::span<const std::span<const double>> sp,
                                                std::span<const std::span<double>> out) const override;
@@ -114,9 +115,11 @@ class AffineSensitivity final : public SensitivitySystem {
   void CheckAffine(const AffineParameter& p, double t0, const std::vector<double>& check_times) const;
   [[nodiscard]] EvalStatus EvaluateJacobians(double t, std::span<const double> y, std::span<const double> yp) const;
   void Multiply(std::span<const double> s, std::span<const double> sp, std::span<double> out) const;
-  /// r_base_ and every dfdp_[i] at (t, y, y'), kept while IDAS' staggered corrector stays there.
+  /// r_base_ and every dfdp_[i] at (t, y, y'), kept while IDAS' staggered corrector stays there;
+  /// r_base_ is `residual` where given (F at (t, y, y')), else evaluated.
   [[nodiscard]] EvalStatus EvaluateParameterDerivatives(double t, std::span<const double> y,
-                                                        std::span<const double> yp) const;
+                                                        std::span<const double> yp,
+                                                        std::span<const double> residual = {}) const;
   [[nodiscard]] EvalStatus DirectionalDifference(double t, std::span<const double> y, std::span<const double> yp,
                                                  std::span<const double> s, std::span<const double> sp,
                                                  std::span<double> out) const;

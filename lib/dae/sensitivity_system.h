@@ -26,9 +26,13 @@ class SensitivitySystem {
   /// makes s'_i (and the algebraic s_i) consistent.
   virtual void InitialSensitivity(int i, double t0, std::span<double> s0, std::span<double> sp0) const = 0;
   /// out[i] = (∂F/∂y) s[i] + (∂F/∂y') sp[i] + ∂F/∂p_i at (t, y, y') for every parameter.
+  /// `residual`: F(t, y, y') where the caller has it (IDAS passes it: it evaluates F at the
+  /// corrected state before the sensitivities' corrector, bitwise the model's residual
+  /// there), so an implementation need not evaluate it again; empty otherwise.
   /// Not thread-safe (implementations keep scratch storage).
   [[nodiscard]] virtual EvalStatus SensitivityResidual(double t, std::span<const double> y,
                                                        std::span<const double> yp,
+                                                       std::span<const double> residual,
                                                        std::span<const std::span<const double>> s,
                                                        std::span<const std::span<const double>> sp,
                                                        std::span<const std::span<double>> out) const = 0;

@@ -58,7 +58,8 @@ Run::~Run() {
   if (yps_ != nullptr) N_VDestroyVectorArray(yps_, count_);
 }
 
-int Run::Residual(sunrealtype t, N_Vector y, N_Vector yp, N_Vector* ys, N_Vector* yps, N_Vector* rs) const {
+int Run::Residual(sunrealtype t, N_Vector y, N_Vector yp, N_Vector residual, N_Vector* ys, N_Vector* yps,
+                  N_Vector* rs) const {
   std::vector<std::span<const double>> s, sp;
   std::vector<std::span<double>> out;
   s.reserve(static_cast<size_t>(count_));
@@ -69,7 +70,10 @@ int Run::Residual(sunrealtype t, N_Vector y, N_Vector yp, N_Vector* ys, N_Vector
     sp.emplace_back(View(yps[i], n_));
     out.emplace_back(View(rs[i], n_));
   }
-  return ToFlag(request_.system->SensitivityResidual(t, View(y, n_), View(yp, n_), s, sp, out));
+  // IDAS' resval: F at (t, y, y'), evaluated by IDAS before it calls this (measured bitwise
+  // equal to the model's residual there in every call of a rifled-round run, staggered and
+  // simultaneous), so AffineSensitivity's ∂F/∂p secant does not evaluate it again.
+  return ToFlag(request_.system->SensitivityResidual(t, View(y, n_), View(yp, n_), View(residual, n_), s, sp, out));
 }
 
 int Run::Observe(void* ida, double t, bool initial) {

@@ -27,7 +27,9 @@ class Run {
   Run& operator=(const Run&) = delete;
 
   /// The sensitivity residual for IDAS (0 ok, > 0 recoverable, < 0 fatal).
-  int Residual(sunrealtype t, N_Vector y, N_Vector yp, N_Vector* ys, N_Vector* yps, N_Vector* rs) const;
+  /// `residual`: IDAS' resval, F at (t, y, y').
+  int Residual(sunrealtype t, N_Vector y, N_Vector yp, N_Vector residual, N_Vector* ys, N_Vector* yps,
+               N_Vector* rs) const;
   /// Hands s_i(t) to the request's observer: after IDASolve (IDAGetSens), or at t0
   /// (`initial`: the consistent values of IDACalcIC when it ran, the given ones otherwise).
   /// Returns IDAS's flag (< 0: failure).

@@ -75,9 +75,9 @@ struct CallbackData {
   const ida_sensitivity::Run* sensitivity = nullptr;  // forward sensitivities, when requested
 };
 
-int SensitivityResidualCallback(int, sunrealtype t, N_Vector y, N_Vector yp, N_Vector, N_Vector* ys, N_Vector* yps,
-                                N_Vector* rs, void* user, N_Vector, N_Vector, N_Vector) {
-  return static_cast<CallbackData*>(user)->sensitivity->Residual(t, y, yp, ys, yps, rs);
+int SensitivityResidualCallback(int, sunrealtype t, N_Vector y, N_Vector yp, N_Vector residual, N_Vector* ys,
+                                N_Vector* yps, N_Vector* rs, void* user, N_Vector, N_Vector, N_Vector) {
+  return static_cast<CallbackData*>(user)->sensitivity->Residual(t, y, yp, residual, ys, yps, rs);
 }
 
 /// True once the run's limits say stop; the first reason stays in `data.stop`.
