@@ -19,16 +19,22 @@ using part_interface::Value;
 template <class S>
 void PartInterfaceLink::Compute(double /*t*/, const std::array<NodeKinematics<S>, 3>& x,
                                 std::array<NodeWrench<S>, 3>& out) const {
+  ComputeAt<S>(x, part_interface::ReferenceOf<S>(data_), out);
+}
+
+template <class S>
+void PartInterfaceLink::ComputeAt(const std::array<NodeKinematics<S>, 3>& x, const part_interface::LinkReference<S>& ref,
+                                  std::array<NodeWrench<S>, 3>& out) const {
   // δ by the forward sweep of the adjoint's tape; g = Bᵀ s by its backward sweep below, never
   // the 18 columns of B (which, nested inside the Jacobian's AD, cost ~19× a value evaluation).
   const part_interface::Reduced<S> z = part_interface::ReducedState<S>(x);
-  const adjoint::LinkDeformationTape<S> tape(data_, z);
+  const adjoint::LinkDeformationTape<S> tape(data_, ref, z);
   const part_interface::Deformations<S>& del = tape.Deformation();
 
   // Deformation rates δ̇ = B ż: one directional derivative along ż.
   const double tau = data_.damping_time_s;
   part_interface::Deformations<S> rate = part_interface::Deformations<S>::Zero();
-  if (tau > 0.0) rate = part_interface::DeformationRate<S>(data_, z, part_interface::ReducedRate<S>(x));
+  if (tau > 0.0) rate = part_interface::DeformationRate<S>(data_, ref, z, part_interface::ReducedRate<S>(x));
 
   // s = ∂U/∂δ + τ (∂²U/∂δ²) δ̇: Kelvin–Voigt, F = F_s + τ dF_s/dt.
   const double l = data_.length_m;
@@ -67,6 +73,33 @@ template void PartInterfaceLink::Compute<double>(double, const std::array<NodeKi
                                                  std::array<NodeWrench<double>, 3>&) const;
 template void PartInterfaceLink::Compute<PartInterfaceLink::Ad>(double, const std::array<NodeKinematics<Ad>, 3>&,
                                                                 std::array<NodeWrench<Ad>, 3>&) const;
+
+void PartInterfaceLink::ReferenceDerivative(std::span<const NodeKinematics<double>> x, const Vec3<double>& dd0_L,
+                                            const Quat<double>& dc_i, std::array<NodeWrench<double>, 3>& out) const {
+  // One forward-mode direction: the state held (derivative 0), the reference data moving.
+  using P = ReferenceDual;
+  auto in_p = [](double v, double dv) { return P(v, Eigen::VectorXd::Constant(1, dv)); };
+  std::array<NodeKinematics<P>, 3> xp;
+  for (size_t n = 0; n < 3; ++n) {
+    for (int k = 0; k < 3; ++k) {
+      xp[n].p_GN_G(k) = in_p(x[n].p_GN_G(k), 0.0);
+      xp[n].v_GN_G(k) = in_p(x[n].v_GN_G(k), 0.0);
+      xp[n].w_GN_L(k) = in_p(x[n].w_GN_L(k), 0.0);
+    }
+    for (int k = 0; k < 4; ++k) xp[n].q_GL(k) = in_p(x[n].q_GL(k), 0.0);
+  }
+  part_interface::LinkReference<P> ref;
+  for (int k = 0; k < 3; ++k) ref.d0_L(k) = in_p(data_.d0_L(k), dd0_L(k));
+  for (int k = 0; k < 4; ++k) ref.c_i(k) = in_p(data_.c_i(k), dc_i(k));
+  std::array<NodeWrench<P>, 3> w;
+  ComputeAt<P>(xp, ref, w);
+  auto d = [](const P& v) { return v.derivatives().size() == 0 ? 0.0 : v.derivatives()(0); };
+  for (size_t n = 0; n < 3; ++n)
+    for (int k = 0; k < 3; ++k) {
+      out[n].f_G(k) = d(w[n].f_G(k));
+      out[n].m_L(k) = d(w[n].m_L(k));
+    }
+}
 
 Eigen::Vector4d PartInterfaceLink::Deformation(std::span<const NodeKinematics<double>> x) const {
   return part_interface::LinkDeformation<double>(data_, x[0].p_GN_G - x[1].p_GN_G, x[2].p_GN_G - x[1].p_GN_G, x[0].q_GL,

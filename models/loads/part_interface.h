@@ -29,6 +29,10 @@
 namespace shotdyn {
 
 class ShotMesh;
+namespace part_interface {
+template <class S>
+struct LinkReference;
+}  // namespace part_interface
 
 /// Constants of one link, fixed at build time.
 struct InterfaceLinkData {
@@ -65,7 +69,19 @@ class PartInterfaceLink final : public AutoDiffLoad<PartInterfaceLink, 3> {
   template <class S>
   void Compute(double t, const std::array<NodeKinematics<S>, 3>& x, std::array<NodeWrench<S>, 3>& out) const;
 
+  /// The wrenches' derivative at the state x along a change (dd0_L, dc_i) of the reference
+  /// data d0_L, c_i (forward-mode AD through Compute; a sensitivity to the reference geometry,
+  /// models/sensitivity/bow_tangent.h).
+  void ReferenceDerivative(std::span<const NodeKinematics<double>> x, const Vec3<double>& dd0_L, const Quat<double>& dc_i,
+                           std::array<NodeWrench<double>, 3>& out) const;
+
  private:
+  using ReferenceDual = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+  /// Compute with the reference data d0_L, c_i in S.
+  template <class S>
+  void ComputeAt(const std::array<NodeKinematics<S>, 3>& x, const part_interface::LinkReference<S>& ref,
+                 std::array<NodeWrench<S>, 3>& out) const;
+
   InterfaceLinkData data_;
 };
 

@@ -43,7 +43,11 @@ class LinkDeformationTape {
   using Reduced = part_interface::Reduced<S>;
   using Deformations = part_interface::Deformations<S>;
 
-  LinkDeformationTape(const InterfaceLinkData& data, const Reduced& z) : data_(data) {
+  LinkDeformationTape(const InterfaceLinkData& data, const Reduced& z)
+      : LinkDeformationTape(data, part_interface::ReferenceOf<S>(data), z) {}
+  /// With the reference data d0_L, c_i given in S (part_interface::LinkReference).
+  LinkDeformationTape(const InterfaceLinkData& data, const part_interface::LinkReference<S>& ref, const Reduced& z)
+      : data_(data), c_i_(ref.c_i) {
     using std::atan2;
     using std::sqrt;
     // As part_interface::LinkDeformation, step by step.
@@ -69,9 +73,9 @@ class LinkDeformationTape {
     // Δ = R(q_O)ᵀ (d_ia − r) − d0.
     r_o_ = QuatToMatrix<S>(qo_);
     w_ = Vec3<S>(z.template segment<3>(0)) - r;
-    delta_.template head<3>() = r_o_.transpose() * w_ - data_.d0_L.template cast<S>();
+    delta_.template head<3>() = r_o_.transpose() * w_ - ref.d0_L;
     // ρ = ±q_O* ⊗ (q_i ⊗ c_i), φ = 2 atan2(ρ_x, ρ_w).
-    e_i_ = QuatMultiply<S>(qi_, data_.c_i.template cast<S>());
+    e_i_ = QuatMultiply<S>(qi_, c_i_);
     rho_ = QuatMultiply<S>(QuatConjugate<S>(qo_), e_i_);
     flip_rho_ = part_interface::Value(rho_(0)) < 0.0;
     if (flip_rho_) rho_ = -rho_;
@@ -90,7 +94,7 @@ class LinkDeformationTape {
     // ρ = q_O* ⊗ e_i:  q̄_O* = R(e_i)ᵀ ρ̄,  ē_i = L(q_O*)ᵀ ρ̄; e_i = q_i ⊗ c_i (c_i constant).
     Quat<S> qo_bar = QuatConjugate<S>(Quat<S>(RightMatrix<S>(e_i_).transpose() * rho_bar));  // conj is self-adjoint
     const Quat<S> ei_bar = LeftMatrix<S>(QuatConjugate<S>(qo_)).transpose() * rho_bar;
-    const Quat<S> qi_bar = RightMatrix<S>(data_.c_i.template cast<S>()).transpose() * ei_bar;
+    const Quat<S> qi_bar = RightMatrix<S>(c_i_).transpose() * ei_bar;
 
     // Δ = R(q_O)ᵀ w:  w̄ = R(q_O) Δ̄,  q̄_O += ∂(wᵀ R(q_O) Δ̄)/∂q_O.
     const Vec3<S> delta_bar = s.template head<3>();
@@ -117,6 +121,7 @@ class LinkDeformationTape {
 
  private:
   const InterfaceLinkData& data_;
+  Quat<S> c_i_;
   Vec3<S> c_, tangents_, w_;
   Quat<S> qi_, qa_, qb_, qo_, e_i_, rho_;
   S inv_i_, inv_a_, inv_b_, inv_o_, lc_;

@@ -69,18 +69,30 @@ Quat<T> OuterFrame(double xi, const Quat<T>& qa_unit, const Quat<T>& qb_unit) {
   return ElementCurveFrame<T>(xi, qa_unit, qb_unit);
 }
 
+/// The link's reference data d0_L and c_i in the scalar S: in a run, the constants of
+/// InterfaceLinkData cast (ReferenceOf); for a sensitivity to the reference geometry (a bow,
+/// models/sensitivity/bow_tangent.h), carrying their derivative in the parameter.
+template <class S>
+struct LinkReference {
+  Vec3<S> d0_L;
+  Quat<S> c_i;
+};
+template <class S>
+LinkReference<S> ReferenceOf(const InterfaceLinkData& data) {
+  return {data.d0_L.template cast<S>(), data.c_i.template cast<S>()};
+}
+
 /// [Δ_x, Δ_y, Δ_z, φ] of the link (part_interface.h, and docs/theory.md "Part interfaces").
 template <class T>
-Deformations<T> LinkDeformation(const InterfaceLinkData& data, const Vec3<T>& d_ia, const Vec3<T>& c,
-                                const Quat<T>& q_i, const Quat<T>& q_a, const Quat<T>& q_b) {
+Deformations<T> LinkDeformation(const InterfaceLinkData& data, const LinkReference<T>& ref, const Vec3<T>& d_ia,
+                                const Vec3<T>& c, const Quat<T>& q_i, const Quat<T>& q_a, const Quat<T>& q_b) {
   const Quat<T> qa = QuatNormalized<T>(q_a), qb = QuatNormalized<T>(q_b);
   const Quat<T> q_o = OuterFrame<T>(data.xi, qa, qb);
   Deformations<T> out;
-  out.template head<3>() =
-      QuatToMatrix<T>(q_o).transpose() * (d_ia - OuterPoint<T>(data.xi, c, qa, qb)) - data.d0_L.cast<T>();
+  out.template head<3>() = QuatToMatrix<T>(q_o).transpose() * (d_ia - OuterPoint<T>(data.xi, c, qa, qb)) - ref.d0_L;
   // Relative rotation of the inner node from its reference, in the outer's current axes:
   // identity at the reference and under any common rigid rotation.
-  Quat<T> rho = QuatMultiply<T>(QuatConjugate<T>(q_o), QuatMultiply<T>(QuatNormalized<T>(q_i), data.c_i.cast<T>()));
+  Quat<T> rho = QuatMultiply<T>(QuatConjugate<T>(q_o), QuatMultiply<T>(QuatNormalized<T>(q_i), ref.c_i));
   if (Value(rho(0)) < 0.0) rho = -rho;
   using std::atan2;
   out(3) = T(2.0) * atan2(rho(1), rho(0));  // swing–twist: the twist about x_O
@@ -88,22 +100,40 @@ Deformations<T> LinkDeformation(const InterfaceLinkData& data, const Vec3<T>& d_
 }
 
 template <class T>
-Deformations<T> LinkDeformation(const InterfaceLinkData& data, const Reduced<T>& z) {
-  return LinkDeformation<T>(data, Vec3<T>(z.template segment<3>(0)), Vec3<T>(z.template segment<3>(3)),
+Deformations<T> LinkDeformation(const InterfaceLinkData& data, const Vec3<T>& d_ia, const Vec3<T>& c,
+                                const Quat<T>& q_i, const Quat<T>& q_a, const Quat<T>& q_b) {
+  return LinkDeformation<T>(data, ReferenceOf<T>(data), d_ia, c, q_i, q_a, q_b);
+}
+
+template <class T>
+Deformations<T> LinkDeformation(const InterfaceLinkData& data, const LinkReference<T>& ref, const Reduced<T>& z) {
+  return LinkDeformation<T>(data, ref, Vec3<T>(z.template segment<3>(0)), Vec3<T>(z.template segment<3>(3)),
                             Quat<T>(z.template segment<4>(6)), Quat<T>(z.template segment<4>(10)),
                             Quat<T>(z.template segment<4>(14)));
 }
 
+template <class T>
+Deformations<T> LinkDeformation(const InterfaceLinkData& data, const Reduced<T>& z) {
+  return LinkDeformation<T>(data, ReferenceOf<T>(data), z);
+}
+
 /// δ̇ = B ż as one directional derivative of δ(z) along ż (a dual number, not the 18 columns of B).
 template <class S>
-Deformations<S> DeformationRate(const InterfaceLinkData& data, const Reduced<S>& z, const Reduced<S>& zdot) {
+Deformations<S> DeformationRate(const InterfaceLinkData& data, const LinkReference<S>& ref, const Reduced<S>& z,
+                                const Reduced<S>& zdot) {
   using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<S, 1, 1>>;
   Reduced<Dual> z_dual;
   for (int j = 0; j < kReducedSize; ++j) z_dual(j) = Dual(z(j), Eigen::Matrix<S, 1, 1>(zdot(j)));
-  const Deformations<Dual> d = LinkDeformation<Dual>(data, z_dual);
+  const LinkReference<Dual> ref_dual{ref.d0_L.template cast<Dual>(), ref.c_i.template cast<Dual>()};
+  const Deformations<Dual> d = LinkDeformation<Dual>(data, ref_dual, z_dual);
   Deformations<S> rate;
   for (int k = 0; k < 4; ++k) rate(k) = d(k).derivatives()(0);
   return rate;
+}
+
+template <class S>
+Deformations<S> DeformationRate(const InterfaceLinkData& data, const Reduced<S>& z, const Reduced<S>& zdot) {
+  return DeformationRate<S>(data, ReferenceOf<S>(data), z, zdot);
 }
 
 }  // namespace shotdyn::part_interface

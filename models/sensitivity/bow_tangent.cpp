@@ -7,6 +7,11 @@
 
 #include <unsupported/Eigen/AutoDiff>
 
+#include "models/contact/band_contact.h"
+#include "models/contact/bore.h"
+#include "models/loads/material_point.h"
+#include "models/loads/part_interface.h"
+#include "models/loads/part_interface_deformation.h"
 #include "models/shot/pin.h"
 #include "models/shot/shot_mesh.h"
 #include "models/shot/shot_model_builder.h"
@@ -84,14 +89,6 @@ BowDerivative::BowDerivative(const ShotModel& base, const CaseSpec& base_spec, c
   const PartMesh& pm = base.Parts()[static_cast<size_t>(part)];
   if (pm.rigid)
     throw std::invalid_argument("part '" + name + "' is rigid: its CG and inertias move with the bow nonlinearly");
-  for (const InterfaceSpec& i : base_spec.interfaces)
-    if (i.outer == name || i.inner == name)
-      throw std::invalid_argument("part '" + name + "' has an [[interface]], whose reference offsets follow the bow");
-  if (base_spec.initial.seated && base.GetBore())
-    for (const BandSpec& b : base_spec.bands)
-      if ((b.part == name || (b.part.empty() && base_spec.parts.front().name == name)) && b.clearance_m <= 0.0)
-        throw std::invalid_argument("band '" + b.name + "' is seated (clearance <= 0) on part '" + name +
-                                    "' and the shot starts seated (initial.seated): the seating shift follows the bow");
 
   // δp0: the secant of the node places, which must be affine in the key (a half-sine's or a
   // table's offsets are; a table's stations are not) and move nothing but y, z.
@@ -174,11 +171,84 @@ BowDerivative::BowDerivative(const ShotModel& base, const CaseSpec& base_spec, c
     }
   }
 
+  // Every node's reference place and axes in P (derivative 0 off the part).
+  auto p0_of = [&](int g) {
+    const int local = g - g0;
+    if (local >= 0 && local < n_nodes) return p0[static_cast<size_t>(local)];
+    const Vec3<double>& v = base.Node(g).p0_GN_G;
+    return Vec3<P>(InP(v(0), 0.0), InP(v(1), 0.0), InP(v(2), 0.0));
+  };
+  auto q0_of = [&](int g) {
+    const int local = g - g0;
+    if (local >= 0 && local < n_nodes) return q0[static_cast<size_t>(local)];
+    const Quat<double>& v = base.Node(g).q0_GL;
+    return Quat<P>(InP(v(0), 0.0), InP(v(1), 0.0), InP(v(2), 0.0), InP(v(3), 0.0));
+  };
+  auto touches_part = [&](int g) { return g - g0 >= 0 && g - g0 < n_nodes; };
+
+  // The part interfaces' links that touch the part: their reference offset d0_L =
+  // R(q0_O)ᵀ (p0_i − p0_a − r0_O) and frame c_i = q0_i* ⊗ q0_O (BuildPartInterface, with q0_O,
+  // r0_O the outer element's curve at ξ) of the bowed p0, q0, by forward AD. ξ, the tributary
+  // length and the nodes follow the stations alone (checked against the model at p + Δ).
+  const auto links0 = base.InterfaceLinks();
+  const auto& links1 = c1.views.interface_links;
+  if (links0.size() != links1.size()) throw std::logic_error("bow derivative: the interface links differ");
+  for (size_t i = 0; i < links0.size(); ++i) {
+    const InterfaceLinkData &d0 = links0[i]->Data(), &d1 = links1[i]->Data();
+    if (d0.nodes != d1.nodes || d0.xi != d1.xi || d0.length_m != d1.length_m)
+      throw std::invalid_argument("it moves an interface link's nodes, place or length (" + d0.name + ")");
+    if (!touches_part(d0.nodes[0]) && !touches_part(d0.nodes[1]) && !touches_part(d0.nodes[2])) continue;
+    const Quat<P> qa = QuatNormalized<P>(q0_of(d0.nodes[1])), qb = QuatNormalized<P>(q0_of(d0.nodes[2]));
+    const Quat<P> q0_o = part_interface::OuterFrame<P>(d0.xi, qa, qb);
+    const Vec3<P> pa = p0_of(d0.nodes[1]);
+    const Vec3<P> r0_o = part_interface::OuterPoint<P>(d0.xi, Vec3<P>(p0_of(d0.nodes[2]) - pa), qa, qb);
+    const Vec3<P> d0_l = QuatToMatrix<P>(q0_o).transpose() * (p0_of(d0.nodes[0]) - pa - r0_o);
+    const Quat<P> c_i = QuatMultiply<P>(QuatConjugate<P>(q0_of(d0.nodes[0])), q0_o);
+    Link link;
+    link.link = links0[i];
+    for (int k = 0; k < 3; ++k) {
+      RequireSame(Value(d0_l(k)), d0.d0_L(k), "interface offset");
+      link.dd0_L(k) = Derivative(d0_l(k));
+    }
+    for (int k = 0; k < 4; ++k) {
+      RequireSame(Value(c_i(k)), d0.c_i(k), "interface frame");
+      link.dc_i(k) = Derivative(c_i(k));
+    }
+    links_.push_back(link);
+  }
+
+  // A seated start: every node moves by the seating shift, minus the mean of the seated
+  // bands' (clearance ≤ 0) reference centres' offsets from the bore centreline
+  // (ShotModel::SeatingShift); the centres' derivative by forward AD through their material
+  // point on the bowed reference (zero on another part), the centreline's at t0 in
+  // SeatingShiftDerivative.
+  if (base_spec.initial.seated && base.GetBore())
+    for (const BandContact* band : base.Bands()) {
+      if (band->Params().clearance_m > 0.0) continue;
+      const MaterialPoint& mp = band->Params().point;
+      auto at_rest = [&](int g) {
+        const Vec3<P> zero(InP(0.0, 0.0), InP(0.0, 0.0), InP(0.0, 0.0));
+        return NodeKinematics<P>{p0_of(g), zero, q0_of(g), zero};
+      };
+      const Vec3<P> c = MaterialPointKinematics<P>(mp, at_rest(mp.nodes[0]), at_rest(mp.nodes[1])).r_G;
+      const Vec3<double> c_mesh =
+          MaterialPointKinematics<double>(mp, base.ReferenceKinematics(mp.nodes[0]), base.ReferenceKinematics(mp.nodes[1])).r_G;
+      SeatedBand seated;
+      for (int k = 0; k < 3; ++k) {
+        RequireSame(Value(c(k)), c_mesh(k), "band centre");
+        seated.dc_G(k) = Derivative(c(k));
+      }
+      seated.x_m = c_mesh(0);
+      seated_.push_back(seated);
+    }
+
   // s0 = ∂y0/∂p (ShotModel::InitialState: p = p0, v = v0 + Ω e_x × (0, p_y, p_z) + ω0 × (p − cg),
   // q = q0, ω_L = R(q0)ᵀ (Ω e_x + ω0)); the masses do not move, so δcg = Σ m δp0 / M.
   const InitialSpec& init = base_spec.initial;
   const Vec3<double> spin(init.spin_rate_rad_s, 0, 0);
   const Vec3<double> w0(init.angular_velocity_x_rad_s, init.angular_velocity_y_rad_s, init.angular_velocity_z_rad_s);
+  spin_ = spin;
+  w0_ = w0;
   double mass = 0.0;
   Vec3<double> dcg = Vec3<double>::Zero();
   for (int g = 0; g < base.NodeCount(); ++g) mass += base.Node(g).mass_kg;
@@ -216,11 +286,48 @@ void BowDerivative::AddParameterDerivative(double scale, std::span<const double>
         for (int k = 0; k < 3; ++k) r[static_cast<size_t>(StateRow(n, block, k))] -= scale * dl(i++);
   }
   for (const ConstantRow& c : pin_rows_) r[c.row] += scale * c.value;
+  // The links' loads on the rows [v, ω] of their nodes, with residual −loads (LoadContribution).
+  std::array<NodeKinematics<double>, 3> x;
+  std::array<NodeWrench<double>, 3> dw;
+  for (const Link& l : links_) {
+    const auto nodes = l.link->Data().nodes;
+    for (size_t k = 0; k < 3; ++k) x[k] = GatherNode(y, nodes[k]);
+    l.link->ReferenceDerivative(x, l.dd0_L, l.dc_i, dw);
+    for (size_t k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) {
+        r[static_cast<size_t>(StateRow(nodes[k], off::kVelocity, c))] -= scale * dw[k].f_G(c);
+        r[static_cast<size_t>(StateRow(nodes[k], off::kAngularVelocity, c))] -= scale * dw[k].m_L(c);
+      }
+  }
+}
+
+Vec3<double> BowDerivative::SeatingShiftDerivative(double t0) const {
+  if (seated_.empty()) return Vec3<double>::Zero();
+  // shift = −mean(c_yz − centre(c_x)): δ(centre) = slope δc_x (one-sided at a profile's row).
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const SeatedBand& b : seated_) sum += b.dc_G.tail<2>() - base_.GetBore()->Centreline(t0, b.x_m).slope * b.dc_G(0);
+  const double count = static_cast<double>(seated_.size());
+  return {0.0, -sum(0) / count, -sum(1) / count};
+}
+
+void BowDerivative::AddSeatingShift(double t0, std::span<double> s0) const {
+  const Vec3<double> ds = SeatingShiftDerivative(t0);
+  if (ds.isZero(0.0)) return;
+  // Every node's p = p0 + shift, v = v0 + Ω e_x × (0, p_y, p_z) + ω0 × (p − cg), cg without the shift.
+  const Vec3<double> dv = spin_.cross(Vec3<double>(0, ds(1), ds(2))) + w0_.cross(ds);
+  for (int g = 0; g < base_.NodeCount(); ++g) {
+    double* sn = s0.data() + kNodeStateSize * g;
+    for (int k = 0; k < 3; ++k) {
+      sn[off::kPosition + k] += ds(k);
+      sn[off::kVelocity + k] += dv(k);
+    }
+  }
 }
 
 void BowDerivative::InitialSensitivity(double t0, std::span<double> s0, std::span<double> sp0) const {
   const auto n = static_cast<size_t>(base_.Size());
   std::copy(s0_.begin(), s0_.end(), s0.begin());
+  AddSeatingShift(t0, s0);
   std::fill(sp0.begin(), sp0.end(), 0.0);
   std::vector<double> d(n);
   // Without a constant ∂F/∂y' there is no closed form: s'0 stays a guess for the solver's
@@ -237,7 +344,7 @@ void BowDerivative::InitialSensitivity(double t0, std::span<double> s0, std::spa
   const auto rows = pattern.RowIndices();
   for (size_t c = 0; c + 1 < cols.size(); ++c)
     for (auto k = cols[c]; k < cols[c + 1]; ++k)
-      rhs[static_cast<size_t>(rows[static_cast<size_t>(k)])] += jac[static_cast<size_t>(k)] * s0_[c];
+      rhs[static_cast<size_t>(rows[static_cast<size_t>(k)])] += jac[static_cast<size_t>(k)] * s0[c];
   // The differential rows, as ShotModel::InitialState sets y'0 (the multipliers' stay 0).
   const size_t differential = static_cast<size_t>(kNodeStateSize * base_.Mesh().StateNodeCount());
   for (size_t i = 0; i < differential; ++i) sp0[i] = -rhs[i] / d[i];

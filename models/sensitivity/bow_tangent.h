@@ -36,6 +36,7 @@
 #include "lib/dae/dae_system.h"
 #include "lib/io/case_spec.h"
 #include "models/beam/beam_element.h"
+#include "models/loads/part_interface.h"
 #include "models/shot/shot_model.h"
 
 namespace shotdyn {
@@ -74,10 +75,27 @@ class BowDerivative {
     size_t row = 0;
     double value = 0.0;
   };
+  struct Link {  // an interface link on the part and the derivative of its reference data
+    const PartInterfaceLink* link = nullptr;
+    Vec3<double> dd0_L = Vec3<double>::Zero();
+    Quat<double> dc_i = Quat<double>::Zero();
+  };
+  struct SeatedBand {  // a seated band's reference centre: its x and derivative
+    double x_m = 0.0;
+    Vec3<double> dc_G = Vec3<double>::Zero();
+  };
+  /// ∂(seating shift)/∂p at t0 (zero without a seated start).
+  [[nodiscard]] Vec3<double> SeatingShiftDerivative(double t0) const;
+  /// s0 += the seating shift's part: every node's position and its spin × offset, ω0 × offset velocity.
+  void AddSeatingShift(double t0, std::span<double> s0) const;
+
   const ShotModel& base_;
   std::vector<Element> elements_;
   std::vector<ConstantRow> pin_rows_;
-  std::vector<double> s0_;
+  std::vector<Link> links_;
+  std::vector<SeatedBand> seated_;  // every seated band at a seated start (off the part: dc = 0)
+  Vec3<double> spin_ = Vec3<double>::Zero(), w0_ = Vec3<double>::Zero();
+  std::vector<double> s0_;  // without the seating shift's part (it needs t0)
 };
 
 /// F + step ∂F/∂p, started at the base's initial state plus step (s0, s'0): the shifted

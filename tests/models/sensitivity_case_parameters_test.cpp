@@ -538,6 +538,34 @@ TEST(SensitivityBowTangent, LengthDerivativeOfLocalStiffnessMatchesDifferences) 
   }
 }
 
+/// The bow's s(0), s'(0) (parameter 0 of `sens`, `key` at p) against the central
+/// differences of InitialState of the models built at p ± h: largest |difference| and
+/// largest |exact − difference| for s and s'.
+struct InitialDifference {
+  double scale_s = 0.0, worst_s = 0.0, scale_sp = 0.0, worst_sp = 0.0;
+};
+
+InitialDifference CompareWithInitialStateDifference(const AffineSensitivity& sens, const ShotModel& base,
+                                                    const std::string& text, const std::string& key, double p,
+                                                    double h) {
+  const size_t n = static_cast<size_t>(base.Size());
+  std::vector<double> s0(n), sp0(n), yp(n), ypp(n), ym(n), ypm(n);
+  sens.InitialSensitivity(0, 0.0, s0, sp0);
+  ModelOf(text, {{key, Full(p + h)}}).InitialState(0.0, yp, ypp);
+  ModelOf(text, {{key, Full(p - h)}}).InitialState(0.0, ym, ypm);
+  InitialDifference d;
+  for (size_t j = 0; j < n; ++j) {
+    const double fd = (yp[j] - ym[j]) / (2.0 * h), fdp = (ypp[j] - ypm[j]) / (2.0 * h);
+    d.scale_s = std::max(d.scale_s, std::abs(fd));
+    d.scale_sp = std::max(d.scale_sp, std::abs(fdp));
+    d.worst_s = std::max(d.worst_s, std::abs(s0[j] - fd));
+    d.worst_sp = std::max(d.worst_sp, std::abs(sp0[j] - fdp));
+  }
+  std::printf("%s s(0): |s| %.4e worst %.3e (%.2e), |s'| %.4e worst %.3e (%.2e)\n", key.c_str(), d.scale_s, d.worst_s,
+              d.worst_s / d.scale_s, d.scale_sp, d.worst_sp, d.worst_sp / d.scale_sp);
+  return d;
+}
+
 // The bow's initial sensitivity s(0) = ∂y0/∂p, s'(0) = ∂y'0/∂p against central differences
 // of InitialState of the models built at d₀ ± h (an initial angular velocity besides the spin,
 // so the ω0 × (p − cg) velocities and the body rates of the tilted node axes all move). y0 is
@@ -552,51 +580,98 @@ TEST(SensitivityBowTangent, InitialSensitivityMatchesDifferencesOfTheInitialStat
                                         {"initial.angular_velocity", "[0.0, 3.0, -2.0]"}});
   const ShotModel base = ModelOf(text);
   const auto sens = MakeCaseSensitivity(base, text, "whirl", SolverNames(), {key}, 0.0);
-  const size_t n = static_cast<size_t>(base.Size());
-  std::vector<double> s0(n), sp0(n), yp(n), ypp(n), ym(n), ypm(n);
-  sens->InitialSensitivity(0, 0.0, s0, sp0);
   const double p = NumberAtKey(text, "whirl", key), h = 1e-5 * 1.0;
-  ModelOf(text, {{key, Full(p + h)}}).InitialState(0.0, yp, ypp);
-  ModelOf(text, {{key, Full(p - h)}}).InitialState(0.0, ym, ypm);
-  double scale_s = 0.0, worst_s = 0.0, scale_sp = 0.0, worst_sp = 0.0;
-  for (size_t j = 0; j < n; ++j) {
-    const double fd = (yp[j] - ym[j]) / (2.0 * h), fdp = (ypp[j] - ypm[j]) / (2.0 * h);
-    scale_s = std::max(scale_s, std::abs(fd));
-    scale_sp = std::max(scale_sp, std::abs(fdp));
-    worst_s = std::max(worst_s, std::abs(s0[j] - fd));
-    worst_sp = std::max(worst_sp, std::abs(sp0[j] - fdp));
-  }
-  std::printf("bow s(0): |s| %.4e worst %.3e (%.2e), |s'| %.4e worst %.3e (%.2e)\n", scale_s, worst_s,
-              worst_s / scale_s, scale_sp, worst_sp, worst_sp / scale_sp);
-  ASSERT_GT(scale_s, 0.0);
-  ASSERT_GT(scale_sp, 0.0);
-  EXPECT_LT(worst_s, 1e-7 * scale_s);
-  EXPECT_LT(worst_sp, 1e-5 * scale_sp);
+  const InitialDifference d = CompareWithInitialStateDifference(*sens, base, text, key, p, h);
+  ASSERT_GT(d.scale_s, 0.0);
+  ASSERT_GT(d.scale_sp, 0.0);
+  EXPECT_LT(d.worst_s, 1e-7 * d.scale_s);
+  EXPECT_LT(d.worst_sp, 1e-5 * d.scale_sp);
 }
 
-// The bow of a fired round's projectile (0.1 mm, the rifled 30 mm round unseated): the bands,
-// the engraved rifling's coupling, the pressure are placed by station and local offset, so
-// ∂F/∂p is the elements' and pins' alone; checked, in bore with the bands in contact, against
-// a central difference of the residual in the amplitude (truncation (h/p_s)², p_s ≥ the
-// elements' length 18 mm, ≤ 1e-10 at h = 10 nm; allowed 1e-6 of the scale plus the rounding
-// of both quotients). A seated start with the engraved band seated is refused (its seating
-// shift follows the band's bowed reference place).
+// The bow of a fired round at a seated start (initial.seated, the default), where the
+// seating shift (ShotModel::SeatingShift: the mean offset of the seated bands' reference
+// centres from the bore axis, taken off every node) follows the bowed reference, and on the
+// default round, where the bowed penetrator's interface links to the sabot have reference
+// offsets d0_L and frames c_i that follow it: s(0), s'(0) against central differences of the
+// initial state, with an initial angular velocity (the ω0 × shift velocities; s' from the
+// gyroscopic moments of the tilted axes).
+//   rifled (6 elements, 0.1 mm half-sine bow of the 0.12 m projectile, its engraved band
+//     seated): δshift_y = −δc_y of the band at 0.015 m, ≈ −0.38, every node's s moves by it.
+//   apfsds (8 + 4 elements, the default 0.1 mm bow of the 0.7 m rod; its seated band is on
+//     the sabot, so no shift): s'(0) = −(∂F/∂y s0 + ∂F/∂p)/D, where the interface's ∂F/∂p
+//     (k_a l ≈ 4e9 N/m times δd0) must cancel its ∂F/∂y s0 to leave the gyroscopic s'.
+// Truncation: y0 bends in d₀ on the scale of the chord angles, (π h/L)² ≤ 1e-8 (rifled, L =
+// 0.12 m, h = 5 µm), ≤ 2e-10 (apfsds, L = 0.7 m, h = 10 µm); rounding of s: eps |y0| / h ≤
+// 1e-10; s allowed 1e-7. s' carries the rounding of the stress-free forces over the masses,
+// divided by h: for the apfsds' links eps · k_a l · |y0| / (m h) ≈ 2.2e-16 · 4e9 · 0.5 /
+// (0.6 · 1e-5) ≈ 0.07, 4e-7 of its largest s' (1.7e5) at worst; allowed 1e-5 (measured
+// 7e-9 and 2e-9, see the printout). Without the shift's term the rifled s is off by 1e-2 of
+// its scale (the shift's 0.77 on every node's position) and s' by 0.5; without the links'
+// term the apfsds s' is off by 8e5 of it (tried by hand).
+struct SeatedBow {
+  const char* round;
+  double h;
+};
+
+class SeatedOrInterfaceBow : public ::testing::TestWithParam<SeatedBow> {};
+
+TEST_P(SeatedOrInterfaceBow, InitialSensitivityMatchesDifferencesOfTheInitialState) {
+  const SeatedBow sb = GetParam();
+  const std::string which = sb.round;
+  const std::vector<CaseOverride> spin = {{"initial.angular_velocity", "[0.0, 3.0, -2.0]"}};
+  std::string text, key;
+  if (which == "rifled") {
+    key = "part.projectile.bow.amplitude_y";
+    text = CaseText("rifled_30mm.toml", {{"part.projectile.elements", "6"},
+                                         {"part.projectile.bow.shape", "\"half-sine\""},
+                                         {key, "1e-4"}, spin[0]});
+  } else {
+    key = "part.penetrator.bow.amplitude_y";
+    text = CaseText("apfsds_120mm.toml", {{"part.penetrator.elements", "8"}, {"part.sabot.elements", "4"}, spin[0]});
+  }
+  const ShotModel base = ModelOf(text);
+  const auto sens = MakeCaseSensitivity(base, text, which, SolverNames(), {key}, 0.0);
+  const double p = NumberAtKey(text, which, key);
+  const InitialDifference d = CompareWithInitialStateDifference(*sens, base, text, key, p, sb.h);
+  ASSERT_GT(d.scale_s, 0.0);
+  ASSERT_GT(d.scale_sp, 0.0);
+  EXPECT_LT(d.worst_s, 1e-7 * d.scale_s);
+  EXPECT_LT(d.worst_sp, 1e-5 * d.scale_sp);
+}
+
+INSTANTIATE_TEST_SUITE_P(Rounds, SeatedOrInterfaceBow,
+                         ::testing::Values(SeatedBow{"rifled", 5e-6}, SeatedBow{"apfsds", 1e-5}),
+                         [](const ::testing::TestParamInfo<SeatedBow>& param_info) { return std::string(param_info.param.round); });
+
+/// ∂F/∂p of parameter 0 of `sens` at (t, y, y') and the central difference of the residuals of
+/// `text` with `key` at p ± h.
+void ParameterDerivativeAndDifference(const AffineSensitivity& sens, const std::string& text, const std::string& key,
+                                      double p, double h, double t, const std::vector<double>& y,
+                                      const std::vector<double>& yp, std::vector<double>& exact,
+                                      std::vector<double>& fd, double& size) {
+  std::vector<double> rp(y.size()), rm(y.size());
+  exact.assign(y.size(), 0.0);
+  fd.assign(y.size(), 0.0);
+  ASSERT_EQ(sens.ParameterDerivative(0, t, y, yp, exact), EvalStatus::kOk);
+  ASSERT_EQ(ModelOf(text, {{key, Full(p + h)}}).Residual(t, y, yp, rp), EvalStatus::kOk);
+  ASSERT_EQ(ModelOf(text, {{key, Full(p - h)}}).Residual(t, y, yp, rm), EvalStatus::kOk);
+  for (size_t j = 0; j < y.size(); ++j) {
+    fd[j] = (rp[j] - rm[j]) / (2.0 * h);
+    size = std::max(size, std::abs(rp[j]));
+  }
+}
+
+// The bow of a fired round's projectile (0.1 mm, the rifled 30 mm round, its engraved band
+// seated): the bands, the engraved rifling's coupling, the pressure are placed by station
+// and local offset, so ∂F/∂p is the elements' and pins' alone (the seating moves y0, not F);
+// checked, in bore with the bands in contact, against a central difference of the residual
+// in the amplitude (truncation (h/p_s)², p_s ≥ the elements' length 18 mm, ≤ 1e-10 at h = 10
+// nm; allowed 1e-6 of the scale plus the rounding of both quotients).
 TEST(SensitivityBowTangent, FiredRoundParameterDerivativeMatchesCentralDifferenceOfResidual) {
   const std::string key = "part.projectile.bow.amplitude_y";
-  const std::vector<CaseOverride> bow = {{"part.projectile.elements", "6"},
-                                         {"part.projectile.bow.shape", "\"half-sine\""},
-                                         {"part.projectile.bow.amplitude_y", "1e-4"}};
-  const std::string seated = CaseText("rifled_30mm.toml", bow);
-  try {
-    (void)MakeCaseSensitivity(ModelOf(seated), seated, "rifled", SolverNames(), {key}, 0.0);
-    ADD_FAILURE() << "the bow of a seated round was accepted";
-  } catch (const NotAffineError& e) {
-    EXPECT_EQ(e.key(), key);
-    EXPECT_NE(std::string(e.what()).find("seated"), std::string::npos) << e.what();
-  }
-  std::vector<CaseOverride> unseated = bow;
-  unseated.push_back({"initial.seated", "false"});
-  const std::string text = CaseText("rifled_30mm.toml", unseated);
+  const std::string text = CaseText("rifled_30mm.toml", {{"part.projectile.elements", "6"},
+                                                         {"part.projectile.bow.shape", "\"half-sine\""},
+                                                         {"part.projectile.bow.amplitude_y", "1e-4"}});
   const ShotModel base = ModelOf(text);
   const auto sens = MakeCaseSensitivity(base, text, "rifled", SolverNames(), {key}, 0.0);
   std::vector<double> y, yp;
@@ -613,6 +688,54 @@ TEST(SensitivityBowTangent, FiredRoundParameterDerivativeMatchesCentralDifferenc
               worst / scale, rounding / scale);
   EXPECT_LT(worst, 1e-6 * scale + rounding);
   EXPECT_LT(rounding, 1e-3 * scale) << "the check would be too weak";
+}
+
+// The default round's bow (cases/apfsds_120mm.toml, coarse: 8 + 4 elements; the penetrator's
+// 0.1 mm half-sine): besides the elements, the penetrator's interface links to the sabot,
+// whose reference offsets d0_L and frames c_i follow the bowed reference (bow_tangent.h). ∂F/∂p
+// in bore (t = 0.5 ms, the disturbed state) against a central difference of the residual in
+// the amplitude, all of it and the interface's part alone: the interface's loads are linear
+// in its stiffnesses (radial, axial, torsional; the dashpots are τ k), so the part is the
+// difference between the case with them doubled and the case itself, exact and differenced
+// alike. Truncation (h/p_s)², p_s ≥ the elements' length 83 mm and the chord angles' scale
+// 1 rad, ≤ 1e-12 at h = 0.1 µm; allowed 1e-6 of each scale plus the rounding of both quotients.
+// A wrong or missing link term is off by O(1) of the interface part's scale (without it: 1.00
+// of it, tried by hand; the part is 2.2e9 of the whole 2.2e9).
+TEST(SensitivityBowTangent, DefaultRoundParameterDerivativeMatchesCentralDifferenceOfResidual) {
+  const std::string key = "part.penetrator.bow.amplitude_y";
+  const std::vector<CaseOverride> coarse = {{"part.penetrator.elements", "8"}, {"part.sabot.elements", "4"}};
+  std::vector<CaseOverride> doubled = coarse;
+  doubled.push_back({"interface[0].radial_stiffness", "4.0e10"});
+  doubled.push_back({"interface[0].axial_stiffness", "1.0e11"});
+  doubled.push_back({"interface[0].torsional_stiffness", "2.0e6"});
+  const std::string text = CaseText("apfsds_120mm.toml", coarse), stiff = CaseText("apfsds_120mm.toml", doubled);
+  const ShotModel base = ModelOf(text), base_stiff = ModelOf(stiff);
+  const auto sens = MakeCaseSensitivity(base, text, "apfsds", SolverNames(), {key}, 0.0);
+  const auto sens_stiff = MakeCaseSensitivity(base_stiff, stiff, "apfsds", SolverNames(), {key}, 0.0);
+  std::vector<double> y, yp;
+  DisturbedState(base, y, yp);
+  const double t = 0.5e-3;
+  const double p = NumberAtKey(text, "apfsds", key), h = 1e-7;
+  std::vector<double> exact, fd, exact2, fd2;
+  double size = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ParameterDerivativeAndDifference(*sens, text, key, p, h, t, y, yp, exact, fd, size));
+  ASSERT_NO_FATAL_FAILURE(ParameterDerivativeAndDifference(*sens_stiff, stiff, key, p, h, t, y, yp, exact2, fd2, size));
+  double scale = 0.0, worst = 0.0, scale_i = 0.0, worst_i = 0.0;
+  for (size_t j = 0; j < y.size(); ++j) {
+    scale = std::max(scale, std::abs(fd[j]));
+    worst = std::max(worst, std::abs(exact[j] - fd[j]));
+    scale_i = std::max(scale_i, std::abs(fd2[j] - fd[j]));
+    worst_i = std::max(worst_i, std::abs((exact2[j] - exact[j]) - (fd2[j] - fd[j])));
+  }
+  const double step = sens->Parameter(0).step;
+  const double rounding = 16.0 * std::numeric_limits<double>::epsilon() * size * (1.0 / h + 1.0 / std::abs(step));
+  std::printf("apfsds bow |dF/dp| %.4e, worst difference %.3e (%.2e of it); interface part %.4e, worst %.3e (%.2e); "
+              "rounding bound %.2e of the part\n",
+              scale, worst, worst / scale, scale_i, worst_i, worst_i / scale_i, rounding / scale_i);
+  ASSERT_GT(scale_i, 0.0);
+  EXPECT_LT(worst, 1e-6 * scale + rounding);
+  EXPECT_LT(worst_i, 1e-6 * scale_i + 2.0 * rounding);
+  EXPECT_LT(2.0 * rounding, 1e-3 * scale_i) << "the check would be too weak";
 }
 
 }  // namespace
