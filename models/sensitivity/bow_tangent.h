@@ -13,21 +13,28 @@
 //   δq0_n, δl0, δc_a, δc_b: forward-mode AD in p of the formulas of BuildPartMesh and
 //     MakeBeamElement (their values are checked against the mesh's), δK_l = ∂K_l/∂l0 δl0;
 //   ∂F/∂p = −Σ_e ∂(loads_e)/∂p (ElementLoadsReferenceDerivative, models/beam/beam_element.h)
-//     + the pins' terms (their residual is affine in the target, a node's p0);
-//   s(0) = ∂y0/∂p: positions δp0, velocities Ω e_x × (0, δp0_y, δp0_z) + ω0 × (δp0 − δcg),
-//     orientations δq0, body rates δ(R(q0))ᵀ (Ω e_x + ω0); and from D y'0 = −F(t0, y0, 0)
+//     + the pins' terms (their residual is affine in the target, a node's p0)
+//     − Σ_links ∂(loads)/∂(d0_L, c_i) (δd0_L, δc_i) of the part interfaces' links that touch
+//     the part: δd0_L, δc_i by forward AD through BuildPartInterface's formulas (d0_L =
+//     R(q0_O)ᵀ (p0_i − p0_a − r0_O), c_i = q0_i* ⊗ q0_O of the bowed p0, q0), the loads' by
+//     forward AD through the link's Compute in its reference data
+//     (PartInterfaceLink::ReferenceDerivative);
+//   s(0) = ∂y0/∂p: positions δp0 + δs, velocities Ω e_x × (0, (δp0 + δs)_y, (δp0 + δs)_z)
+//     + ω0 × (δp0 + δs − δcg), orientations δq0, body rates δ(R(q0))ᵀ (Ω e_x + ω0), with δs
+//     the seating shift's derivative at a seated start (ShotModel::SeatingShift: minus the
+//     mean of the seated bands' reference centres' offsets from the bore centreline; the
+//     centres by forward AD through their material points, the centreline's by its slope at
+//     t0, one-sided at a profile's row); and from D y'0 = −F(t0, y0, 0)
 //     (ShotModel::InitialState), D s'(0) = −(∂F/∂y s(0) + ∂F/∂p) on the differential rows.
 // The "shifted system" AffineSensitivity takes (lib/dae/affine_sensitivity.h) is then
 // BowTangentSystem: F + Δ ∂F/∂p, started at (y0 + Δ s0, y'0 + Δ s'0). It is affine in Δ by
 // construction, so its secant is ∂F/∂p and s(0) exactly.
 //
 // Refused (std::invalid_argument; the caller names the key): a rigid part or a fused rigid
-// shot (the body's CG and inertias move with the bow, nonlinearly), a part interface on the
-// part (its reference offsets d0, c_i follow the bow), a [barrel], a seated start with a
-// seated band (clearance ≤ 0) on the part (the seating shift uses the bands' reference
-// places), a penalty pin whose default stiffness follows the bowed elements' length. Every
-// other load is placed by station and local offset (ShotMesh::Attach, PointAt), which the
-// bow does not move.
+// shot (the body's CG and inertias move with the bow, nonlinearly), a [barrel], a penalty
+// pin whose default stiffness follows the bowed elements' length. Every other load is
+// placed by station and local offset (ShotMesh::Attach, PointAt), which the bow does not
+// move.
 
 #include <memory>
 #include <string>
@@ -59,7 +66,8 @@ class BowDerivative {
   BowDerivative(const ShotModel& base, const CaseSpec& base_spec, const CaseSpec& at_step, const CaseSpec& at_twice,
                 double step);
 
-  /// r += scale ∂F/∂p at (y, y'). Does not allocate.
+  /// r += scale ∂F/∂p at (y, y'). Allocates only in the interface links' AD (a dynamic
+  /// derivative vector: Eigen's atan2 of an AutoDiffScalar returns one anyway).
   void AddParameterDerivative(double scale, std::span<const double> y, std::span<double> r) const;
   /// s0 = ∂y0/∂p and s'0 (above) at the base's initial state.
   void InitialSensitivity(double t0, std::span<double> s0, std::span<double> sp0) const;
