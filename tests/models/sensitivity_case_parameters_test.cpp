@@ -600,6 +600,8 @@ TEST(SensitivityBowTangent, InitialSensitivityMatchesDifferencesOfTheInitialStat
 //   apfsds (8 + 4 elements, the default 0.1 mm bow of the 0.7 m rod; its seated band is on
 //     the sabot, so no shift): s'(0) = −(∂F/∂y s0 + ∂F/∂p)/D, where the interface's ∂F/∂p
 //     (k_a l ≈ 4e9 N/m times δd0) must cancel its ∂F/∂y s0 to leave the gyroscopic s'.
+//   apfsds_sabot (the same with a 0.1 mm half-sine bow of the 0.33 m sabot instead): the
+//     outer part of the links bowed, and its seated driving band at 0.03 m shifts every node.
 // Truncation: y0 bends in d₀ on the scale of the chord angles, (π h/L)² ≤ 1e-8 (rifled, L =
 // 0.12 m, h = 5 µm), ≤ 2e-10 (apfsds, L = 0.7 m, h = 10 µm); rounding of s: eps |y0| / h ≤
 // 1e-10; s allowed 1e-7. s' carries the rounding of the stress-free forces over the masses,
@@ -625,13 +627,18 @@ TEST_P(SeatedOrInterfaceBow, InitialSensitivityMatchesDifferencesOfTheInitialSta
     text = CaseText("rifled_30mm.toml", {{"part.projectile.elements", "6"},
                                          {"part.projectile.bow.shape", "\"half-sine\""},
                                          {key, "1e-4"}, spin[0]});
-  } else {
+  } else if (which == "apfsds") {
     key = "part.penetrator.bow.amplitude_y";
     text = CaseText("apfsds_120mm.toml", {{"part.penetrator.elements", "8"}, {"part.sabot.elements", "4"}, spin[0]});
+  } else {
+    key = "part.sabot.bow.amplitude_y";
+    text = CaseText("apfsds_120mm.toml", {{"part.penetrator.elements", "8"}, {"part.sabot.elements", "4"},
+                                          {"part.penetrator.bow.amplitude_y", "0.0"},
+                                          {"part.sabot.bow.shape", "\"half-sine\""}, {key, "1e-4"}, spin[0]});
   }
   const ShotModel base = ModelOf(text);
   const auto sens = MakeCaseSensitivity(base, text, which, SolverNames(), {key}, 0.0);
-  const double p = NumberAtKey(text, which, key);
+  const double p = NumberAtKey(text, "case", key);
   const InitialDifference d = CompareWithInitialStateDifference(*sens, base, text, key, p, sb.h);
   ASSERT_GT(d.scale_s, 0.0);
   ASSERT_GT(d.scale_sp, 0.0);
@@ -640,7 +647,8 @@ TEST_P(SeatedOrInterfaceBow, InitialSensitivityMatchesDifferencesOfTheInitialSta
 }
 
 INSTANTIATE_TEST_SUITE_P(Rounds, SeatedOrInterfaceBow,
-                         ::testing::Values(SeatedBow{"rifled", 5e-6}, SeatedBow{"apfsds", 1e-5}),
+                         ::testing::Values(SeatedBow{"rifled", 5e-6}, SeatedBow{"apfsds", 1e-5},
+                                           SeatedBow{"apfsds_sabot", 5e-6}),
                          [](const ::testing::TestParamInfo<SeatedBow>& param_info) { return std::string(param_info.param.round); });
 
 /// ∂F/∂p of parameter 0 of `sens` at (t, y, y') and the central difference of the residuals of
@@ -700,10 +708,18 @@ TEST(SensitivityBowTangent, FiredRoundParameterDerivativeMatchesCentralDifferenc
 // alike. Truncation (h/p_s)², p_s ≥ the elements' length 83 mm and the chord angles' scale
 // 1 rad, ≤ 1e-12 at h = 0.1 µm; allowed 1e-6 of each scale plus the rounding of both quotients.
 // A wrong or missing link term is off by O(1) of the interface part's scale (without it: 1.00
-// of it, tried by hand; the part is 2.2e9 of the whole 2.2e9).
-TEST(SensitivityBowTangent, DefaultRoundParameterDerivativeMatchesCentralDifferenceOfResidual) {
-  const std::string key = "part.penetrator.bow.amplitude_y";
-  const std::vector<CaseOverride> coarse = {{"part.penetrator.elements", "8"}, {"part.sabot.elements", "4"}};
+// of it, tried by hand; the part is 2.2e9 of the whole 2.2e9). Also with the sabot bowed
+// instead (0.1 mm half-sine; elements 82 mm long): the links' outer part.
+class DefaultRoundBow : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DefaultRoundBow, ParameterDerivativeMatchesCentralDifferenceOfResidual) {
+  const std::string part = GetParam();
+  const std::string key = "part." + part + ".bow.amplitude_y";
+  std::vector<CaseOverride> coarse = {{"part.penetrator.elements", "8"}, {"part.sabot.elements", "4"}};
+  if (part == "sabot")
+    coarse.insert(coarse.end(), {{"part.penetrator.bow.amplitude_y", "0.0"},
+                                 {"part.sabot.bow.shape", "\"half-sine\""},
+                                 {key, "1e-4"}});
   std::vector<CaseOverride> doubled = coarse;
   doubled.push_back({"interface[0].radial_stiffness", "4.0e10"});
   doubled.push_back({"interface[0].axial_stiffness", "1.0e11"});
@@ -729,14 +745,16 @@ TEST(SensitivityBowTangent, DefaultRoundParameterDerivativeMatchesCentralDiffere
   }
   const double step = sens->Parameter(0).step;
   const double rounding = 16.0 * std::numeric_limits<double>::epsilon() * size * (1.0 / h + 1.0 / std::abs(step));
-  std::printf("apfsds bow |dF/dp| %.4e, worst difference %.3e (%.2e of it); interface part %.4e, worst %.3e (%.2e); "
+  std::printf("apfsds %s bow |dF/dp| %.4e, worst difference %.3e (%.2e of it); interface part %.4e, worst %.3e (%.2e); "
               "rounding bound %.2e of the part\n",
-              scale, worst, worst / scale, scale_i, worst_i, worst_i / scale_i, rounding / scale_i);
+              part.c_str(), scale, worst, worst / scale, scale_i, worst_i, worst_i / scale_i, rounding / scale_i);
   ASSERT_GT(scale_i, 0.0);
   EXPECT_LT(worst, 1e-6 * scale + rounding);
   EXPECT_LT(worst_i, 1e-6 * scale_i + 2.0 * rounding);
   EXPECT_LT(2.0 * rounding, 1e-3 * scale_i) << "the check would be too weak";
 }
+
+INSTANTIATE_TEST_SUITE_P(BowedPart, DefaultRoundBow, ::testing::Values("penetrator", "sabot"));
 
 }  // namespace
 }  // namespace shotdyn
