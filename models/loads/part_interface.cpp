@@ -78,7 +78,7 @@ void PartInterfaceLink::ReferenceDerivative(std::span<const NodeKinematics<doubl
                                             const Quat<double>& dc_i, std::array<NodeWrench<double>, 3>& out) const {
   // One forward-mode direction: the state held (derivative 0), the reference data moving.
   using P = ReferenceDual;
-  auto in_p = [](double v, double dv) { return P(v, Eigen::VectorXd::Constant(1, dv)); };
+  auto in_p = [](double v, double dv) { return P(v, Eigen::Matrix<double, 1, 1>(dv)); };
   std::array<NodeKinematics<P>, 3> xp;
   for (size_t n = 0; n < 3; ++n) {
     for (int k = 0; k < 3; ++k) {

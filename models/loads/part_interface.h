@@ -76,7 +76,7 @@ class PartInterfaceLink final : public AutoDiffLoad<PartInterfaceLink, 3> {
                            std::array<NodeWrench<double>, 3>& out) const;
 
  private:
-  using ReferenceDual = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+  using ReferenceDual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
   /// Compute with the reference data d0_L, c_i in S.
   template <class S>
   void ComputeAt(const std::array<NodeKinematics<S>, 3>& x, const part_interface::LinkReference<S>& ref,

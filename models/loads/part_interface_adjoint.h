@@ -48,7 +48,6 @@ class LinkDeformationTape {
   /// With the reference data d0_L, c_i given in S (part_interface::LinkReference).
   LinkDeformationTape(const InterfaceLinkData& data, const part_interface::LinkReference<S>& ref, const Reduced& z)
       : data_(data), c_i_(ref.c_i) {
-    using std::atan2;
     using std::sqrt;
     // As part_interface::LinkDeformation, step by step.
     c_ = z.template segment<3>(3);
@@ -79,7 +78,7 @@ class LinkDeformationTape {
     rho_ = QuatMultiply<S>(QuatConjugate<S>(qo_), e_i_);
     flip_rho_ = part_interface::Value(rho_(0)) < 0.0;
     if (flip_rho_) rho_ = -rho_;
-    delta_(3) = S(2.0) * atan2(rho_(1), rho_(0));
+    delta_(3) = S(2.0) * part_interface::TwistAtan2<S>(rho_(1), rho_(0));
   }
 
   /// δ = [Δ_x, Δ_y, Δ_z, φ].

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
@@ -69,6 +70,36 @@ Quat<T> OuterFrame(double xi, const Quat<T>& qa_unit, const Quat<T>& qb_unit) {
   return ElementCurveFrame<T>(xi, qa_unit, qb_unit);
 }
 
+/// Dual numbers with one direction over double, nested to any depth (the run's rate dual
+/// over double, a reference derivative's P and its rate dual over P).
+template <class T>
+struct IsOneDirectionDual : std::is_same<T, double> {};
+template <class U>
+struct IsOneDirectionDual<Eigen::AutoDiffScalar<Eigen::Matrix<U, 1, 1>>> : IsOneDirectionDual<U> {};
+
+/// atan2 of the twist. Any scalar but a one-direction dual: std::atan2, Eigen's for AD.
+template <class T>
+  requires(!IsOneDirectionDual<T>::value)
+auto TwistAtan2(const T& y, const T& x) {
+  using std::atan2;
+  return atan2(y, x);
+}
+/// A one-direction dual: Eigen's formula (value atan2 of the values, derivative
+/// (y' x − y x')/(x² + y²), the same operations), keeping the fixed-size derivative that
+/// Eigen's makes dynamic (a heap allocation for each, and for every operation after it).
+template <class T>
+  requires(IsOneDirectionDual<T>::value)
+T TwistAtan2(const T& y, const T& x) {
+  if constexpr (std::is_same_v<T, double>) {
+    return std::atan2(y, x);
+  } else {
+    using U = typename T::Scalar;
+    const U squared_hypot = y.value() * y.value() + x.value() * x.value();
+    return T(TwistAtan2<U>(y.value(), x.value()),
+             (y.derivatives() * x.value() - y.value() * x.derivatives()) / squared_hypot);
+  }
+}
+
 /// The link's reference data d0_L and c_i in the scalar S: in a run, the constants of
 /// InterfaceLinkData cast (ReferenceOf); for a sensitivity to the reference geometry (a bow,
 /// models/sensitivity/bow_tangent.h), carrying their derivative in the parameter.
@@ -94,8 +125,7 @@ Deformations<T> LinkDeformation(const InterfaceLinkData& data, const LinkReferen
   // identity at the reference and under any common rigid rotation.
   Quat<T> rho = QuatMultiply<T>(QuatConjugate<T>(q_o), QuatMultiply<T>(QuatNormalized<T>(q_i), ref.c_i));
   if (Value(rho(0)) < 0.0) rho = -rho;
-  using std::atan2;
-  out(3) = T(2.0) * atan2(rho(1), rho(0));  // swing–twist: the twist about x_O
+  out(3) = T(2.0) * TwistAtan2<T>(rho(1), rho(0));  // swing–twist: the twist about x_O
   return out;
 }
 
