@@ -66,8 +66,7 @@ class BowDerivative {
   BowDerivative(const ShotModel& base, const CaseSpec& base_spec, const CaseSpec& at_step, const CaseSpec& at_twice,
                 double step);
 
-  /// r += scale ∂F/∂p at (y, y'). Allocates only in the interface links' AD (a dynamic
-  /// derivative vector: Eigen's atan2 of an AutoDiffScalar returns one anyway).
+  /// r += scale ∂F/∂p at (y, y'). Does not allocate.
   void AddParameterDerivative(double scale, std::span<const double> y, std::span<double> r) const;
   /// s0 = ∂y0/∂p and s'0 (above) at the base's initial state.
   void InitialSensitivity(double t0, std::span<double> s0, std::span<double> sp0) const;
