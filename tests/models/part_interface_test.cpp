@@ -6,6 +6,7 @@
 #include "models/loads/part_interface.h"
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <numbers>
 #include <random>
@@ -204,6 +205,52 @@ INSTANTIATE_TEST_SUITE_P(Laws, InterfaceJacobian,
                          ::testing::Values(JacCase{"linear", 1.0, 0.0, 0.0}, JacCase{"linear_damped", 1.0, 1e-4, 0.0},
                                            JacCase{"power_damped", 1.5, 1e-4, 0.0}, JacCase{"power3_bowed", 3.0, 1e-4, 2e-3}),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// ReferenceDerivative (the wrenches' derivative in the link's reference offset d0_L and frame
+// c_i, for a bow's sensitivity: models/sensitivity/bow_tangent.h) against central differences
+// of the link rebuilt with d0_L ± h dd0, c_i ± h dc, along random directions (|dd0| ~ 1 m per
+// unit, |dc| ~ 1), at the Jacobian tests' random states, for every law. Truncation as there:
+// (h/r)² with r ~ 1e-4 m the relative displacement for the power laws, ≤ 1e-8 at h = 1e-8;
+// none beyond rounding for the linear law in d0, and c_i bends on the scale of 1 rad;
+// rounding ε |f| / h ≈ 1e-8 relative. Allowed 1e-7 (n = 1) and 1e-6 of each block's scale,
+// as the Jacobian's; a missing term (the damping's rate through c_i, the Bᵀ's dependence on
+// c_i) is O(1) of it.
+TEST_P(InterfaceJacobian, ReferenceDerivativeMatchesDifferencesOfTheReferenceData) {
+  const JacCase jc = GetParam();
+  const ShotModel m(TwoPieceCase(jc.exponent, jc.tau, jc.bow));
+  std::mt19937 rng(11);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  const double h = 1e-8;
+  for (const auto* link : Links(m)) {
+    const std::array<Kin, 3> x = RandomState(m, *link, rng);
+    const Vec3<double> dd0(nd(rng), nd(rng), nd(rng));
+    const Quat<double> dc(nd(rng), nd(rng), nd(rng), nd(rng));
+    std::array<Wrench, 3> exact;
+    link->ReferenceDerivative(x, dd0, dc, exact);
+    auto moved = [&](double sign) {
+      InterfaceLinkData d = link->Data();
+      d.d0_L += sign * h * dd0;
+      d.c_i += sign * h * dc;
+      return Eval(PartInterfaceLink(d), x);
+    };
+    const auto wp = moved(1.0), wm = moved(-1.0);
+    double scale_f = 0.0, worst_f = 0.0, scale_m = 0.0, worst_m = 0.0;
+    for (size_t k = 0; k < 3; ++k) {
+      const Vec3<double> fd_f = (wp[k].f_G - wm[k].f_G) / (2.0 * h), fd_m = (wp[k].m_L - wm[k].m_L) / (2.0 * h);
+      scale_f = std::max(scale_f, fd_f.cwiseAbs().maxCoeff());
+      scale_m = std::max(scale_m, fd_m.cwiseAbs().maxCoeff());
+      worst_f = std::max(worst_f, (exact[k].f_G - fd_f).cwiseAbs().maxCoeff());
+      worst_m = std::max(worst_m, (exact[k].m_L - fd_m).cwiseAbs().maxCoeff());
+    }
+    const double tol = jc.exponent == 1.0 ? 1e-7 : 1e-6;
+    std::printf("%s %s: forces %.3e of %.3e, moments %.3e of %.3e\n", jc.name, link->Name().c_str(), worst_f / scale_f,
+                scale_f, worst_m / scale_m, scale_m);
+    ASSERT_GT(scale_f, 0.0);
+    ASSERT_GT(scale_m, 0.0);
+    EXPECT_LT(worst_f, tol * scale_f) << link->Name() << " forces: worst " << worst_f << " of " << scale_f;
+    EXPECT_LT(worst_m, tol * scale_m) << link->Name() << " moments: worst " << worst_m << " of " << scale_m;
+  }
+}
 
 // The reference for the adjoint: B = ∂δ/∂z by a forward-AD sweep in 18 directions over the
 // deformation map (what PartInterfaceLink::Compute did before the adjoint).

@@ -706,10 +706,12 @@ TEST(SensitivityBowTangent, FiredRoundParameterDerivativeMatchesCentralDifferenc
 // in its stiffnesses (radial, axial, torsional; the dashpots are τ k), so the part is the
 // difference between the case with them doubled and the case itself, exact and differenced
 // alike. Truncation (h/p_s)², p_s ≥ the elements' length 83 mm and the chord angles' scale
-// 1 rad, ≤ 1e-12 at h = 0.1 µm; allowed 1e-6 of each scale plus the rounding of both quotients.
-// A wrong or missing link term is off by O(1) of the interface part's scale (without it: 1.00
-// of it, tried by hand; the part is 2.2e9 of the whole 2.2e9). Also with the sabot bowed
-// instead (0.1 mm half-sine; elements 82 mm long): the links' outer part.
+// 1 rad, ≤ 2e-12 at h = 0.1 µm; allowed 1e-9 of each scale plus the rounding of both
+// quotients (measured 3e-11 and 7e-13 of them). Without the links' term the difference is
+// 1.00 of the interface part (the part is 2.2e9 of the whole 2.2e9); without the frames'
+// δc_i alone, 3e-8 of it (the torsional links are soft; tried by hand; the link's own test,
+// part_interface_test.cpp, checks δc_i at O(1)). Also with the sabot bowed instead (0.1 mm
+// half-sine; elements 82 mm long): the links' outer part.
 class DefaultRoundBow : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(DefaultRoundBow, ParameterDerivativeMatchesCentralDifferenceOfResidual) {
@@ -749,8 +751,8 @@ TEST_P(DefaultRoundBow, ParameterDerivativeMatchesCentralDifferenceOfResidual) {
               "rounding bound %.2e of the part\n",
               part.c_str(), scale, worst, worst / scale, scale_i, worst_i, worst_i / scale_i, rounding / scale_i);
   ASSERT_GT(scale_i, 0.0);
-  EXPECT_LT(worst, 1e-6 * scale + rounding);
-  EXPECT_LT(worst_i, 1e-6 * scale_i + 2.0 * rounding);
+  EXPECT_LT(worst, 1e-9 * scale + rounding);
+  EXPECT_LT(worst_i, 1e-9 * scale_i + 2.0 * rounding);
   EXPECT_LT(2.0 * rounding, 1e-3 * scale_i) << "the check would be too weak";
 }
 
