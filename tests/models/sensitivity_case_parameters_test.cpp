@@ -284,6 +284,29 @@ TEST(SensitivityParameters, KeysTheResidualIsNotAffineInAreRefusedByName) {
       EXPECT_NE(std::string(e.what()).find("penalty stiffness"), std::string::npos) << e.what();
     }
   }
+  // A bow of a rigid shot (its CG and inertias move with the bow nonlinearly) and with a
+  // [barrel] (the tank gun, coarse): refused, the reason named.
+  struct Refused {
+    std::string text, key, reason;
+  };
+  const std::vector<CaseOverride> rifled_bow = {{"part.projectile.elements", "6"}, {"run.shot_model", "\"rigid\""},
+                                                {"part.projectile.bow.shape", "\"half-sine\""},
+                                                {"part.projectile.bow.amplitude_y", "1e-4"}};
+  for (const Refused& r :
+       {Refused{CaseText("rifled_30mm.toml", rifled_bow), "part.projectile.bow.amplitude_y", "rigid"},
+        Refused{CaseText("tank_gun_120mm.toml",
+                         {{"part.penetrator.elements", "8"},
+                          {"part.sabot.elements", "4"},
+                          {"barrel.sections", "\"" + std::string(SHOTDYN_SOURCE_DIR) + "/cases/tank_gun_120mm_barrel.csv\""}}),
+                "part.penetrator.bow.amplitude_y", "[barrel]"}}) {
+    try {
+      (void)MakeCaseSensitivity(ModelOf(r.text), r.text, "case", SolverNames(), {r.key}, 0.0);
+      ADD_FAILURE() << r.key << " was accepted (" << r.reason << ")";
+    } catch (const NotAffineError& e) {
+      EXPECT_EQ(e.key(), r.key);
+      EXPECT_NE(std::string(e.what()).find(r.reason), std::string::npos) << e.what();
+    }
+  }
   // The fired rounds' keys that enter nonlinearly and have no exact derivative here: an
   // axis offset of a band (in its geometry and the seating), the pressure's time to peak (in
   // the curve's shape), the rifling's twist (k = 2π/(twist · calibre) in the coupling).
