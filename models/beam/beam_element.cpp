@@ -65,25 +65,10 @@ Matrix14 ExpandHessian(const MatrixZ& hz) {
 }
 
 LocalStiffness MakeLocalStiffness(const ElementStiffness& s) {
-  LocalStiffness k = LocalStiffness::Zero();
   const double l = s.length_m;
-  k(0, 0) = s.ea_n / l;
-  // Torsion acts on θ_Bx − θ_Ax.
-  const double kt = s.gj_n_m2 / l;
-  k(1, 1) = kt;
-  k(4, 4) = kt;
-  k(1, 4) = -kt;
-  k(4, 1) = -kt;
-  // Bending about y (indices 2, 5) and about z (3, 6): Timoshenko natural stiffness.
+  // Bending: the Timoshenko natural stiffness.
   const double c = s.ei_n_m2 / (l * (1.0 + s.phi));
-  const double diag = c * (4.0 + s.phi), off = c * (2.0 - s.phi);
-  for (int axis : {2, 3}) {
-    k(axis, axis) = diag;
-    k(axis + 3, axis + 3) = diag;
-    k(axis, axis + 3) = off;
-    k(axis + 3, axis) = off;
-  }
-  return k;
+  return LocalStiffnessOfEntries(s.ea_n / l, s.gj_n_m2 / l, c * (4.0 + s.phi), c * (2.0 - s.phi));
 }
 
 /// ẏ_e = [v_A, v_B, ½ Ξ(q_A) ω_A, ½ Ξ(q_B) ω_B].
@@ -103,6 +88,22 @@ void LoadsFromGeneralised(const ElementState& y, const Grad& g, ElementLoads& lo
 }
 
 }  // namespace
+
+LocalStiffness LocalStiffnessOfEntries(double axial, double torsion, double bend_diag, double bend_off) {
+  LocalStiffness k = LocalStiffness::Zero();
+  k(0, 0) = axial;
+  k(1, 1) = torsion;
+  k(4, 4) = torsion;
+  k(1, 4) = -torsion;
+  k(4, 1) = -torsion;
+  for (int axis : {2, 3}) {
+    k(axis, axis) = bend_diag;
+    k(axis + 3, axis + 3) = bend_diag;
+    k(axis, axis + 3) = bend_off;
+    k(axis + 3, axis) = bend_off;
+  }
+  return k;
+}
 
 BeamElementData MakeBeamElement(const ElementStiffness& stiffness, double stiffness_damping_s,
                                 const Vec3<double>& p0_a, const Vec3<double>& p0_b, const Quat<double>& q0_a,

@@ -36,6 +36,12 @@ inline constexpr int kElementDeformationSize = 7;
 using ElementState = Eigen::Matrix<double, kElementStateSize, 1>;
 using LocalStiffness = Eigen::Matrix<double, kElementDeformationSize, kElementDeformationSize>;
 
+/// The local stiffness's pattern: `axial` at (0, 0); torsion on θ_Bx − θ_Ax, ±`torsion` on
+/// (1, 4); bending about y (2, 5) and z (3, 6), `bend_diag` on each pair's diagonal and
+/// `bend_off` between its two ends. The element's own (MakeBeamElement) and its derivatives
+/// in ν and l0 (models/sensitivity/) share it.
+[[nodiscard]] LocalStiffness LocalStiffnessOfEntries(double axial, double torsion, double bend_diag, double bend_off);
+
 /// Immutable per-element data, computed once from the reference geometry.
 struct BeamElementData {
   ElementStiffness stiffness;

@@ -58,25 +58,12 @@ std::string BowPartMoved(const CaseSpec& base, const CaseSpec& moved) {
 }
 
 LocalStiffness LocalStiffnessLengthDerivative(const ElementStiffness& s) {
-  LocalStiffness dk = LocalStiffness::Zero();
   const double l = s.length_m, l2 = l * l, phi = s.phi, q = 1.0 + phi;
-  dk(0, 0) = -s.ea_n / l2;
-  const double dkt = -s.gj_n_m2 / l2;
-  dk(1, 1) = dkt;
-  dk(4, 4) = dkt;
-  dk(1, 4) = -dkt;
-  dk(4, 1) = -dkt;
   // d/dl of (EI/l) h(Φ), h = (4+Φ)/(1+Φ) or (2−Φ)/(1+Φ), h' = −3/(1+Φ)², dΦ/dl = −2Φ/l.
   const double shear = 6.0 * phi / (q * q);
   const double diag = s.ei_n_m2 / l2 * (shear - (4.0 + phi) / q);
   const double offd = s.ei_n_m2 / l2 * (shear - (2.0 - phi) / q);
-  for (int axis : {2, 3}) {
-    dk(axis, axis) = diag;
-    dk(axis + 3, axis + 3) = diag;
-    dk(axis, axis + 3) = offd;
-    dk(axis + 3, axis) = offd;
-  }
-  return dk;
+  return LocalStiffnessOfEntries(-s.ea_n / l2, -s.gj_n_m2 / l2, diag, offd);
 }
 
 BowDerivative::BowDerivative(const ShotModel& base, const CaseSpec& base_spec, const CaseSpec& at_step,
@@ -336,29 +323,20 @@ void BowDerivative::InitialSensitivity(double t0, std::span<double> s0, std::spa
       sp0);
 }
 
-BowTangentSystem::BowTangentSystem(std::shared_ptr<const BowDerivative> derivative, double step)
-    : derivative_(std::move(derivative)), step_(step) {}
-
-void BowTangentSystem::InitialState(double t0, std::span<double> y0, std::span<double> yp0) const {
-  derivative_->Base().InitialState(t0, y0, yp0);
-  std::vector<double> s0(y0.size()), sp0(y0.size());
-  derivative_->InitialSensitivity(t0, s0, sp0);
-  for (size_t j = 0; j < y0.size(); ++j) {
-    y0[j] += step_ * s0[j];
-    yp0[j] += step_ * sp0[j];
-  }
-}
-
-EvalStatus BowTangentSystem::DoResidual(double t, std::span<const double> y, std::span<const double> yp,
-                                        std::span<double> r) const {
-  if (const EvalStatus st = derivative_->Base().Residual(t, y, yp, r); st != EvalStatus::kOk) return st;
-  derivative_->AddParameterDerivative(step_, y, r);
-  return EvalStatus::kOk;
-}
-
-EvalStatus BowTangentSystem::DoJacobian(double /*t*/, std::span<const double> /*y*/, std::span<const double> /*yp*/,
-                                        double /*cj*/, std::span<double> /*values*/) const {
-  return EvalStatus::kFatal;
+std::unique_ptr<const DaeSystem> BowTangentSystem(std::shared_ptr<const BowDerivative> derivative, double step,
+                                                  double t0) {
+  const ShotModel& base = derivative->Base();
+  const auto n = static_cast<size_t>(base.Size());
+  std::vector<double> s0(n), sp0(n);
+  derivative->InitialSensitivity(t0, s0, sp0);
+  return std::make_unique<const StartedTangentSystem>(
+      base,
+      [derivative, step](double t, std::span<const double> y, std::span<const double> yp, std::span<double> r) {
+        if (const EvalStatus st = derivative->Base().Residual(t, y, yp, r); st != EvalStatus::kOk) return st;
+        derivative->AddParameterDerivative(step, y, r);
+        return EvalStatus::kOk;
+      },
+      std::move(s0), std::move(sp0), step, t0);
 }
 
 }  // namespace shotdyn

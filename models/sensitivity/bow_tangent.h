@@ -105,28 +105,10 @@ class BowDerivative {
   std::vector<double> s0_;  // without the seating shift's part (it needs t0)
 };
 
-/// F + step ∂F/∂p, started at the base's initial state plus step (s0, s'0): the shifted
-/// system of AffineSensitivity for a bow. Only its residual and initial state exist: its
-/// Jacobian (which would need ∂²F/∂p∂y) returns kFatal, and the sensitivity residual never
-/// asks for it (it uses the base's).
-class BowTangentSystem final : public DaeSystem {
- public:
-  BowTangentSystem(std::shared_ptr<const BowDerivative> derivative, double step);
-  [[nodiscard]] int Size() const override { return derivative_->Base().Size(); }
-  [[nodiscard]] const std::vector<ComponentKind>& Kinds() const override { return derivative_->Base().Kinds(); }
-  [[nodiscard]] const CscPattern& JacobianPattern() const override { return derivative_->Base().JacobianPattern(); }
-  void InitialState(double t0, std::span<double> y0, std::span<double> yp0) const override;
-  bool RateDiagonal(std::span<double> d) const override { return derivative_->Base().RateDiagonal(d); }
-
- protected:
-  EvalStatus DoResidual(double t, std::span<const double> y, std::span<const double> yp,
-                        std::span<double> r) const override;
-  EvalStatus DoJacobian(double t, std::span<const double> y, std::span<const double> yp, double cj,
-                        std::span<double> values) const override;
-
- private:
-  std::shared_ptr<const BowDerivative> derivative_;
-  double step_;
-};
+/// F + step ∂F/∂p, started at the base's initial state at t0 plus step (s0, s'0): the
+/// shifted system of AffineSensitivity for a bow (a StartedTangentSystem,
+/// models/sensitivity/started_tangent_system.h).
+[[nodiscard]] std::unique_ptr<const DaeSystem> BowTangentSystem(std::shared_ptr<const BowDerivative> derivative,
+                                                                double step, double t0);
 
 }  // namespace shotdyn

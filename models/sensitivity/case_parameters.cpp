@@ -75,8 +75,8 @@ std::unique_ptr<AffineSensitivity> MakeCaseSensitivity(const ShotModel& base, st
         auto derivative = std::make_shared<const BowDerivative>(
             base, base_spec, SpecAt(case_text, source_name, solver_names, key, value + p.step),
             SpecAt(case_text, source_name, solver_names, key, value + 2.0 * p.step), p.step);
-        p.shifted = std::make_unique<const BowTangentSystem>(derivative, p.step);
-        p.shifted_twice = std::make_unique<const BowTangentSystem>(derivative, 2.0 * p.step);
+        p.shifted = BowTangentSystem(derivative, p.step, t0);
+        p.shifted_twice = BowTangentSystem(derivative, 2.0 * p.step, t0);
       } catch (const std::invalid_argument& e) {
         throw NotAffineError(key, "sensitivity parameter " + key + ": " + e.what());
       }

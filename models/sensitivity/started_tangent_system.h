@@ -1,8 +1,8 @@
 #pragma once
 // The shifted system of AffineSensitivity (lib/dae/affine_sensitivity.h) for a key that
-// moves the initial state as well as the residual: a tangent model's residual F + Δ ∂F/∂p
-// (models/sensitivity/tangent_models.h), started at the base's initial state plus Δ (s0, s'0).
-// It is affine in Δ by construction, so its secant gives ∂F/∂p and s(0), s'(0) exactly.
+// moves the initial state as well as the residual (a bow, a seated band's offset): the
+// residual F + Δ ∂F/∂p, started at the base's initial state plus Δ (s0, s'0). It is affine
+// in Δ by construction, so its secant gives ∂F/∂p and s(0), s'(0) exactly.
 //
 // s'(0) follows from how ShotModel::InitialState sets y'0 on the differential rows,
 // D y'0 = −F(t0, y0, 0) with D = ∂F/∂y' constant (RateDiagonal): differentiated in p,
@@ -28,12 +28,15 @@ void InitialRateSensitivity(const ShotModel& base, double t0, std::span<const do
                             const std::function<void(std::span<const double>, std::span<double>)>& add_dfdp,
                             std::span<double> sp0);
 
+/// r = F + Δ ∂F/∂p at (t, y, y').
+using TangentResidual =
+    std::function<EvalStatus(double t, std::span<const double> y, std::span<const double> yp, std::span<double> r)>;
+
 class StartedTangentSystem final : public DaeSystem {
  public:
-  /// `tangent`: the base model plus Δ ∂W/∂p of the loads the key moves, at `step` = Δ;
-  /// `s0`: ∂y0/∂p. Computes s'0 (above). `base` must outlive this.
-  StartedTangentSystem(const ShotModel& base, std::unique_ptr<const ShotModel> tangent, std::vector<double> s0,
-                       double step, double t0);
+  /// `s0`, `sp0`: ∂y0/∂p and ∂y'0/∂p at t0; `step` = Δ. `base` must outlive this.
+  StartedTangentSystem(const ShotModel& base, TangentResidual residual, std::vector<double> s0,
+                       std::vector<double> sp0, double step, double t0);
   [[nodiscard]] int Size() const override { return base_.Size(); }
   [[nodiscard]] const std::vector<ComponentKind>& Kinds() const override { return base_.Kinds(); }
   [[nodiscard]] const CscPattern& JacobianPattern() const override { return base_.JacobianPattern(); }
@@ -44,14 +47,22 @@ class StartedTangentSystem final : public DaeSystem {
  protected:
   EvalStatus DoResidual(double t, std::span<const double> y, std::span<const double> yp,
                         std::span<double> r) const override;
+  /// kFatal: it would need ∂²F/∂p∂y, and the sensitivity residual never asks for it (it
+  /// uses the base's).
   EvalStatus DoJacobian(double t, std::span<const double> y, std::span<const double> yp, double cj,
                         std::span<double> values) const override;
 
  private:
   const ShotModel& base_;
-  std::unique_ptr<const ShotModel> tangent_;
+  TangentResidual residual_;
   double step_, t0_;
   std::vector<double> s0_, sp0_;
 };
+
+/// The started copy whose residual is a tangent model's (the base model plus Δ ∂W/∂p of the
+/// loads the key moves, at `step` = Δ), with s'0 from s0 and that model's secant ∂F/∂p.
+[[nodiscard]] std::unique_ptr<const DaeSystem> StartedTangentModel(const ShotModel& base,
+                                                                   std::unique_ptr<const ShotModel> tangent,
+                                                                   std::vector<double> s0, double step, double t0);
 
 }  // namespace shotdyn

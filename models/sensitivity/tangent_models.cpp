@@ -69,11 +69,15 @@ void ShiftElements(const CaseSpec& spec, const std::string& part_name, double st
                                 "not enter the model");
 }
 
-void ShiftBandAxis(const CaseSpec& spec, const TangentTarget& target, double step, ShotModelContents& c) {
-  const BandSpec* band = nullptr;
+/// The case's band `name` (names are unique: the case reader checks).
+const BandSpec& BandNamed(const CaseSpec& spec, const std::string& name) {
   for (const BandSpec& b : spec.bands)
-    if (b.name == target.name) band = &b;
-  if (band == nullptr) throw std::invalid_argument("no band named '" + target.name + "'");
+    if (b.name == name) return b;
+  throw std::invalid_argument("no band named '" + name + "'");
+}
+
+void ShiftBandAxis(const CaseSpec& spec, const TangentTarget& target, double step, ShotModelContents& c) {
+  const BandSpec* band = &BandNamed(spec, target.name);
   for (size_t k = 0; k < c.views.bands.size(); ++k) {
     const BandContact* old = c.views.bands[k];
     if (old->Params().name != target.name) continue;
@@ -94,10 +98,7 @@ void ShiftBandAxis(const CaseSpec& spec, const TangentTarget& target, double ste
 }
 
 void AddClearanceDerivative(const CaseSpec& spec, const TangentTarget& target, double step, ShotModelContents& c) {
-  const BandSpec* band = nullptr;
-  for (const BandSpec& b : spec.bands)
-    if (b.name == target.name) band = &b;
-  if (band == nullptr) throw std::invalid_argument("no band named '" + target.name + "'");
+  const BandSpec* band = &BandNamed(spec, target.name);
   for (const BandContact* view : c.views.bands) {
     if (view->Params().name != target.name) continue;
     c.contributions.push_back(std::make_unique<LoadContribution>(std::make_unique<BandClearanceDerivative>(
@@ -107,12 +108,6 @@ void AddClearanceDerivative(const CaseSpec& spec, const TangentTarget& target, d
   throw std::invalid_argument("band '" + target.name +
                               "' is not a band against the rigid bore (with a [barrel] its clearance is not "
                               "differentiated)");
-}
-
-const BandSpec& BandNamed(const CaseSpec& spec, const std::string& name) {
-  for (const BandSpec& b : spec.bands)
-    if (b.name == name) return b;
-  throw std::invalid_argument("no band named '" + name + "'");
 }
 
 void AddOffsetDerivative(const CaseSpec& spec, const TangentTarget& target, double step, ShotModelContents& c) {
@@ -196,9 +191,8 @@ std::unique_ptr<const DaeSystem> TangentModel(const ShotModel& base, const CaseS
     case TangentTarget::Kind::kBandClearance: AddClearanceDerivative(spec, target, step, contents); break;
     case TangentTarget::Kind::kBandOffset: {
       AddOffsetDerivative(spec, target, step, contents);
-      return std::make_unique<const StartedTangentSystem>(base, std::make_unique<const ShotModel>(std::move(contents)),
-                                                          OffsetInitialSensitivity(base, spec, target, step, t0), step,
-                                                          t0);
+      return StartedTangentModel(base, std::make_unique<const ShotModel>(std::move(contents)),
+                                 OffsetInitialSensitivity(base, spec, target, step, t0), step, t0);
     }
     case TangentTarget::Kind::kNone: throw std::logic_error("TangentModel: no tangent target");
   }
@@ -206,26 +200,15 @@ std::unique_ptr<const DaeSystem> TangentModel(const ShotModel& base, const CaseS
 }
 
 LocalStiffness LocalStiffnessPoissonDerivative(const ElementStiffness& s, const TubeSection& section, double nu) {
-  LocalStiffness dk = LocalStiffness::Zero();
   const double l = s.length_m;
   // G = E / (2(1+ν)): dG/dν = −G/(1+ν).
   const double dkt = -s.gj_n_m2 / (l * (1.0 + nu));
-  dk(1, 1) = dkt;
-  dk(4, 4) = dkt;
-  dk(1, 4) = -dkt;
-  dk(4, 1) = -dkt;
   const double m = section.inner_diameter_m / section.outer_diameter_m;
   const double m2 = m * m, a = (1.0 + m2) * (1.0 + m2);
   const double dphi = s.phi * (6.0 * a + 12.0 * m2) / ((7.0 + 6.0 * nu) * a + (20.0 + 12.0 * nu) * m2);
   // d/dΦ of EI(4+Φ)/(l(1+Φ)) and of EI(2−Φ)/(l(1+Φ)): both −3EI/(l(1+Φ)²).
   const double d_bend = -3.0 * s.ei_n_m2 / (l * (1.0 + s.phi) * (1.0 + s.phi)) * dphi;
-  for (int axis : {2, 3}) {
-    dk(axis, axis) = d_bend;
-    dk(axis + 3, axis + 3) = d_bend;
-    dk(axis, axis + 3) = d_bend;
-    dk(axis + 3, axis) = d_bend;
-  }
-  return dk;
+  return LocalStiffnessOfEntries(0.0, dkt, d_bend, d_bend);  // EA does not depend on ν
 }
 
 Vec3<double> BandAxis(double ty, double tz) {
