@@ -74,9 +74,9 @@ def main():
     for k, v in total.items():
         cpu = v / n * mean_s
         extra = ""
-        if k == "residual":
+        if k == "residual" and s["residual_evaluations"]:
             extra = f"  {1e6 * cpu / s['residual_evaluations']:.1f} µs per residual"
-        elif k == "solve":
+        elif k == "solve" and s["newton_iterations"]:  # an explicit method (arkode-dopri5) solves nothing
             extra = f"  {1e6 * cpu / s['newton_iterations']:.1f} µs per solve"
         elif k == "factor" and s["linear_setups"]:
             extra = f"  {1e3 * cpu / s['linear_setups']:.2f} ms per factorisation"
