@@ -27,9 +27,14 @@ for _ in $(seq "$reps"); do
 import json, sys
 label, tpath, spath = sys.argv[1:]
 user, wall = (float(x) for x in open(tpath).read().split()[-2:])
-s = json.load(open(spath)); ss = s["solver_summary"]; e = s["launch"]["at_exit"]
-print(f"{label:8s} user {user:7.2f} s  wall {wall:7.2f} s  steps {ss['steps']:7d}  jacobians {ss['jacobian_evaluations']:4d}  "
-      f"pitch rate {e['pitch_rate_rad_s']:.6f}  yaw rate {e['yaw_rate_rad_s']:.6f}  bounce vel z {e['bounce_velocity_z_m_s']:.6e}")
+s = json.load(open(spath)); ss = s["solver_summary"]; e = s["launch"].get("at_exit")
+line = f"{label:8s} user {user:7.2f} s  wall {wall:7.2f} s  steps {ss['steps']:7d}  jacobians {ss['jacobian_evaluations']:4d}  "
+if e:
+    line += (f"pitch rate {e['pitch_rate_rad_s']:.6f}  yaw rate {e['yaw_rate_rad_s']:.6f}  "
+             f"bounce vel z {e['bounce_velocity_z_m_s']:.6e}")
+else:  # a run that ends in the bore (a short t_end) has no exit values
+    line += f"no shot exit (t reached {s['t_reached_s']:.6g} s)"
+print(line)
 PY
   done
 done
