@@ -163,16 +163,9 @@ KinematicSchur::KinematicSchur(const CscPattern& pattern, const std::vector<bool
     block.nc = cols_.size() - block.c0;
     max_nc = std::max(max_nc, block.nc);
     const auto kk = static_cast<size_t>(block.k);
-    block.re0 = re_pos_.size();
-    re_pos_.resize(re_pos_.size() + block.nr * kk, -1);
     block.er0 = er_pos_.size();
     er_pos_.resize(er_pos_.size() + kk * block.nc, -1);
-    const auto row_begin = rows_.begin() + static_cast<std::ptrdiff_t>(block.r0);
     const auto col_begin = cols_.begin() + static_cast<std::ptrdiff_t>(block.c0);
-    for (const auto& [r, l, k] : re[b]) {
-      const auto ri = static_cast<size_t>(std::lower_bound(row_begin, rows_.end(), r) - row_begin);
-      re_pos_[block.re0 + ri * kk + static_cast<size_t>(l)] = k;
-    }
     for (const auto& [l, c, k] : er[b]) {
       const auto ci = static_cast<size_t>(std::lower_bound(col_begin, cols_.end(), c) - col_begin);
       er_pos_[block.er0 + static_cast<size_t>(l) * block.nc + ci] = k;
@@ -180,9 +173,46 @@ KinematicSchur::KinematicSchur(const CscPattern& pattern, const std::vector<bool
     for (size_t a = 0; a < block.nr; ++a)
       for (size_t c = 0; c < block.nc; ++c) builder.Add(rows_[block.r0 + a], cols_[block.c0 + c]);
   }
+
+  // 5. Panels: each maximal run of consecutive blocks with one and the same R_b. Their J_RE
+  // values sit side by side, nr × (sum of k) row-major, so Reduce visits the rows once.
+  const auto same_rows = [&](const Block& a, const Block& b) {
+    return a.nr == b.nr && std::equal(rows_.begin() + static_cast<std::ptrdiff_t>(a.r0),
+                                      rows_.begin() + static_cast<std::ptrdiff_t>(a.r0 + a.nr),
+                                      rows_.begin() + static_cast<std::ptrdiff_t>(b.r0));
+  };
+  for (size_t b = 0; b < nb; ++b) {
+    if (b == 0 || !same_rows(blocks_[b - 1], blocks_[b])) {
+      Panel panel;
+      panel.first = b;
+      panel.r0 = blocks_[b].r0;
+      panel.nr = blocks_[b].nr;
+      panel.e0 = blocks_[b].e0;
+      panels_.push_back(panel);
+    }
+    Panel& panel = panels_.back();
+    blocks_[b].re_col = panel.width;
+    panel.width += static_cast<size_t>(blocks_[b].k);
+    panel.end = b + 1;
+  }
+  for (Panel& panel : panels_) {
+    panel.re0 = re_pos_.size();
+    re_pos_.resize(re_pos_.size() + panel.nr * panel.width, -1);
+    for (size_t b = panel.first; b < panel.end; ++b) {
+      Block& block = blocks_[b];
+      block.re0 = panel.re0;
+      block.re_stride = panel.width;
+      const auto row_begin = rows_.begin() + static_cast<std::ptrdiff_t>(block.r0);
+      const auto row_end = row_begin + static_cast<std::ptrdiff_t>(block.nr);
+      for (const auto& [r, l, k] : re[b]) {
+        const auto ri = static_cast<size_t>(std::lower_bound(row_begin, row_end, r) - row_begin);
+        re_pos_[block.re0 + ri * block.re_stride + block.re_col + static_cast<size_t>(l)] = k;
+      }
+    }
+  }
   reduced_ = builder.Build();
 
-  // 5. S positions of J_RR's entries and of every block's fill.
+  // 6. S positions of J_RR's entries and of every block's fill.
   rr_from_.reserve(rr.size());
   rr_to_.reserve(rr.size());
   for (size_t m = 0; m < rr.size(); ++m) {
@@ -222,13 +252,15 @@ bool KinematicSchur::Assemble(std::span<const double> j, std::span<double> s) {
         x[a * block.nc + c] = sum;
       }
     // S[R_b, C_b] −= J_RE X.
-    double* re = re_.data() + block.re0;
-    for (size_t m = 0; m < block.nr * k; ++m) re[m] = value(re_pos_[block.re0 + m]);
+    double* re = re_.data() + block.re0 + block.re_col;
+    const Index* re_pos = re_pos_.data() + block.re0 + block.re_col;
+    for (size_t a = 0; a < block.nr; ++a)
+      for (size_t l = 0; l < k; ++l) re[a * block.re_stride + l] = value(re_pos[a * block.re_stride + l]);
     const Index* s_pos = s_pos_.data() + block.s0;
     for (size_t a = 0; a < block.nr; ++a)
       for (size_t c = 0; c < block.nc; ++c) {
         double sum = 0.0;
-        for (size_t l = 0; l < k; ++l) sum += re[a * k + l] * x[l * block.nc + c];
+        for (size_t l = 0; l < k; ++l) sum += re[a * block.re_stride + l] * x[l * block.nc + c];
         s[static_cast<size_t>(s_pos[a * block.nc + c])] -= sum;
       }
   }
@@ -237,21 +269,38 @@ bool KinematicSchur::Assemble(std::span<const double> j, std::span<double> s) {
 
 void KinematicSchur::Reduce(std::span<const double> b, std::span<double> rhs) {
   for (size_t r = 0; r < kept_.size(); ++r) rhs[r] = b[static_cast<size_t>(kept_[r])];
-  for (const Block& block : blocks_) {
-    const auto k = static_cast<size_t>(block.k);
-    const double* inv = inverse_.data() + block.b0;
-    double* z = z_.data() + block.e0;
-    const Index* e = eliminated_.data() + block.e0;
-    for (size_t a = 0; a < k; ++a) {
-      double sum = 0.0;
-      for (size_t l = 0; l < k; ++l) sum += inv[a * k + l] * b[static_cast<size_t>(e[l])];
-      z[a] = sum;
+  for (const Panel& panel : panels_) {
+    for (size_t bi = panel.first; bi < panel.end; ++bi) {
+      const Block& block = blocks_[bi];
+      const auto k = static_cast<size_t>(block.k);
+      const double* inv = inverse_.data() + block.b0;
+      double* z = z_.data() + block.e0;
+      const Index* e = eliminated_.data() + block.e0;
+      for (size_t a = 0; a < k; ++a) {
+        double sum = 0.0;
+        for (size_t l = 0; l < k; ++l) sum += inv[a * k + l] * b[static_cast<size_t>(e[l])];
+        z[a] = sum;
+      }
     }
-    const double* re = re_.data() + block.re0;
-    for (size_t a = 0; a < block.nr; ++a) {
-      double sum = 0.0;
-      for (size_t l = 0; l < k; ++l) sum += re[a * k + l] * z[l];
-      rhs[static_cast<size_t>(rows_[block.r0 + a])] -= sum;
+    // Row by row, each block's J_RE z_b subtracted in block order: the same operations, in the
+    // same order, as block after block (no other block touches these rows in between).
+    const double* re = re_.data() + panel.re0;
+    const double* z_panel = z_.data() + panel.e0;
+    const Index* rows = rows_.data() + panel.r0;
+    for (size_t a = 0; a < panel.nr; ++a) {
+      double& out = rhs[static_cast<size_t>(rows[a])];
+      double acc = out;
+      const double* re_row = re + a * panel.width;
+      const double* z = z_panel;
+      for (size_t bi = panel.first; bi < panel.end; ++bi) {
+        const auto k = static_cast<size_t>(blocks_[bi].k);
+        double sum = 0.0;
+        for (size_t l = 0; l < k; ++l) sum += re_row[l] * z[l];
+        acc -= sum;
+        re_row += k;
+        z += k;
+      }
+      out = acc;
     }
   }
 }

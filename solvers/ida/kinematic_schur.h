@@ -44,6 +44,9 @@ class KinematicSchur {
   [[nodiscard]] size_t EliminatedCount() const { return eliminated_.size(); }
   /// Candidates that had to stay in R (in too large a block, or without their diagonal entry).
   [[nodiscard]] size_t CandidatesKept() const { return candidates_kept_; }
+  /// Blocks of J_EE, and the panels they form (runs of consecutive blocks with the same R_b).
+  [[nodiscard]] size_t BlockCount() const { return blocks_.size(); }
+  [[nodiscard]] size_t PanelCount() const { return panels_.size(); }
 
   /// S's values (ReducedPattern() order) from J's (pattern order), keeping J_EE⁻¹, J_RE and
   /// J_EE⁻¹ J_ER for Reduce / BackSubstitute. False if a block of J_EE is singular.
@@ -61,9 +64,19 @@ class KinematicSchur {
     size_t b0 = 0;       // its k × k entries in b_pos_ / inverse_
     size_t r0 = 0, nr = 0;  // its rows R_b in rows_ (reduced indices); J_RE positions in re_pos_ (nr × k)
     size_t c0 = 0, nc = 0;  // its columns C_b in cols_ (reduced indices); J_ER positions in er_pos_ (k × nc)
-    size_t re0 = 0;      // offset in re_pos_ / re_ (nr × k, row-major)
+    size_t re0 = 0;      // its panel's offset in re_pos_ / re_ (nr × re_stride, row-major) ...
+    size_t re_stride = 0, re_col = 0;  // ... the panel's width, and this block's first column in it
     size_t er0 = 0;      // offset in er_pos_ / x_ (k × nc, row-major)
     size_t s0 = 0;       // offset in s_pos_ (nr × nc, row-major)
+  };
+
+  /// A maximal run of consecutive blocks [first, end) with the same R_b: their J_RE values side
+  /// by side (nr × width, row-major; width = the sum of their k), their z_ consecutive from e0.
+  struct Panel {
+    size_t first = 0, end = 0;
+    size_t r0 = 0, nr = 0;  // the shared R_b in rows_ (the first block's)
+    size_t e0 = 0;          // the first block's e0
+    size_t re0 = 0, width = 0;
   };
 
   CscPattern reduced_;
@@ -71,6 +84,7 @@ class KinematicSchur {
   std::vector<Index> eliminated_;  // eliminated unknowns, block by block
   size_t candidates_kept_ = 0;
   std::vector<Block> blocks_;
+  std::vector<Panel> panels_;
   std::vector<Index> rr_from_;     // J positions of J_RR entries ...
   std::vector<Index> rr_to_;       // ... and their S positions
   std::vector<Index> b_pos_;       // J positions of each block's k × k entries (−1: structurally 0)
