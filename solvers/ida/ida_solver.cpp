@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <exception>
@@ -26,6 +27,7 @@
 #include "solvers/ida/cj_shifted_jacobian.h"
 #include "solvers/ida/held_jacobian_turn.h"
 #include "solvers/ida/ida_error_log.h"
+#include "solvers/ida/ida_error_weights.h"
 #include "solvers/ida/ida_failure_cause.h"
 #include "solvers/ida/reduced_klu.h"
 #include "solvers/ida/reduced_klu_linear_solver.h"
@@ -73,7 +75,13 @@ struct CallbackData {
   const solver_support::RunLimits* limits = nullptr;
   TerminationReason stop = TerminationReason::kSuccess;
   const ida_sensitivity::Run* sensitivity = nullptr;  // forward sensitivities, when requested
+  ErrorWeights* weights = nullptr;  // IDA's error weights, when given as our function
 };
+
+/// IDA's weight function: IDAWFtolerances hands it the user data.
+int ErrorWeightsCallback(N_Vector y, N_Vector w, void* user_data) noexcept {
+  return ErrorWeights::Callback(y, w, static_cast<CallbackData*>(user_data)->weights);
+}
 
 int SensitivityResidualCallback(int, sunrealtype t, N_Vector y, N_Vector yp, N_Vector residual, N_Vector* ys,
                                 N_Vector* yps, N_Vector* rs, void* user, N_Vector, N_Vector, N_Vector) {
@@ -259,6 +267,7 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
   const auto size = static_cast<size_t>(n);
 
   CallbackData data;
+  std::optional<ErrorWeights> weights;  // outlives the IDA memory (declared before it)
   data.system = &system;
   data.pattern = &pattern;
   data.n = size;
@@ -320,6 +329,14 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
 
     const sundials::Vector atol = sundials::MakeToleranceVector(system, options_, options_.atol_multiplier, context);
     Check(IDASVtolerances(ida.Get(), options_.rtol, atol.Get()), "IDASVtolerances");  // IDA keeps a copy
+    if (sensitivity_.system == nullptr) {
+      // The same weights in one pass (ida_error_weights.h); IDASVtolerances above still checks
+      // rtol and atol as before. With sensitivities IDAS keeps its own: its estimated
+      // sensitivity tolerances (IDASensEEtolerances) go through the state's weight function.
+      weights.emplace(options_.rtol, ConstView(atol.Get(), size));
+      data.weights = &*weights;
+      Check(IDAWFtolerances(ida.Get(), ErrorWeightsCallback), "IDAWFtolerances");
+    }
 
     if (kind_ == IdaLinearSolverKind::kKlu) {
       // KLU's symbolic analysis runs on the first setup and is reused by every later

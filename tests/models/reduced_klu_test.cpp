@@ -142,6 +142,13 @@ TEST(ReducedKluTest, FiredRoundEliminatesEveryNodesPositionAndOrientationAndSolv
   EXPECT_EQ(reduced.Schur().CandidatesKept(), 0u);
   EXPECT_EQ(reduced.Schur().EliminatedCount(), KinematicCount(model));
   EXPECT_EQ(KinematicCount(model) * 13, static_cast<size_t>(model.Size()) * 7);
+  // Per node, 3 position blocks (1×1) and 1 orientation block (4×4), numbered consecutively;
+  // the node's four blocks feed the same J_RE rows, so they are one panel (kinematic_schur.h).
+  const size_t nodes = static_cast<size_t>(model.Size()) / 13;
+  std::printf("fired round: %zu nodes, %zu blocks, %zu panels\n", nodes, reduced.Schur().BlockCount(),
+              reduced.Schur().PanelCount());
+  EXPECT_EQ(reduced.Schur().BlockCount(), 4 * nodes);
+  EXPECT_EQ(reduced.Schur().PanelCount(), nodes);
   std::printf("fired round: %d unknowns, %lld non-zeros; reduced %zu unknowns, %lld non-zeros\n", model.Size(),
               static_cast<long long>(model.JacobianPattern().NonZeros()), reduced.ReducedSize(),
               static_cast<long long>(reduced.Schur().ReducedPattern().NonZeros()));
