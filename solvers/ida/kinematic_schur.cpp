@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 #include <tuple>
+#include <utility>
 
 namespace shotdyn {
 namespace {
@@ -56,6 +57,24 @@ bool InvertSmall(double* a, double* inv, int k) {
     }
   }
   return true;
+}
+
+/// acc_a −= ((0 + re_a,0 z_0) + re_a,1 z_1) + … for the nr rows of one block's column-major
+/// J_RE (nr × K): each row's operations in that order; the rows are independent, so the
+/// compiler vectorises across them (the K-term sum of a row stays in a register).
+template <int K>
+void SubtractBlock(const double* re, const double* z, size_t nr, double* acc) {
+  for (size_t a = 0; a < nr; ++a) {
+    double sum = 0.0;
+    for (size_t l = 0; l < static_cast<size_t>(K); ++l) sum += re[l * nr + a] * z[l];
+    acc[a] -= sum;
+  }
+}
+
+template <int... K>
+void SubtractBlockOfSize(int k, const double* re, const double* z, size_t nr, double* acc,
+                         std::integer_sequence<int, K...>) {
+  ((k == K + 1 ? SubtractBlock<K + 1>(re, z, nr, acc) : void()), ...);
 }
 
 }  // namespace
@@ -174,42 +193,36 @@ KinematicSchur::KinematicSchur(const CscPattern& pattern, const std::vector<bool
       for (size_t c = 0; c < block.nc; ++c) builder.Add(rows_[block.r0 + a], cols_[block.c0 + c]);
   }
 
-  // 5. Panels: each maximal run of consecutive blocks with one and the same R_b. Their J_RE
-  // values sit side by side, nr × (sum of k) row-major, so Reduce visits the rows once.
+  // 5. Panels: each maximal run of consecutive blocks with one and the same R_b. Each block's
+  // J_RE is column-major (nr × k), a panel's blocks side by side, so Reduce visits the rows once.
   const auto same_rows = [&](const Block& a, const Block& b) {
     return a.nr == b.nr && std::equal(rows_.begin() + static_cast<std::ptrdiff_t>(a.r0),
                                       rows_.begin() + static_cast<std::ptrdiff_t>(a.r0 + a.nr),
                                       rows_.begin() + static_cast<std::ptrdiff_t>(b.r0));
   };
+  size_t max_nr = 0;
   for (size_t b = 0; b < nb; ++b) {
     if (b == 0 || !same_rows(blocks_[b - 1], blocks_[b])) {
       Panel panel;
       panel.first = b;
       panel.r0 = blocks_[b].r0;
       panel.nr = blocks_[b].nr;
-      panel.e0 = blocks_[b].e0;
       panels_.push_back(panel);
+      max_nr = std::max(max_nr, panel.nr);
     }
-    Panel& panel = panels_.back();
-    blocks_[b].re_col = panel.width;
-    panel.width += static_cast<size_t>(blocks_[b].k);
-    panel.end = b + 1;
-  }
-  for (Panel& panel : panels_) {
-    panel.re0 = re_pos_.size();
-    re_pos_.resize(re_pos_.size() + panel.nr * panel.width, -1);
-    for (size_t b = panel.first; b < panel.end; ++b) {
-      Block& block = blocks_[b];
-      block.re0 = panel.re0;
-      block.re_stride = panel.width;
-      const auto row_begin = rows_.begin() + static_cast<std::ptrdiff_t>(block.r0);
-      const auto row_end = row_begin + static_cast<std::ptrdiff_t>(block.nr);
-      for (const auto& [r, l, k] : re[b]) {
-        const auto ri = static_cast<size_t>(std::lower_bound(row_begin, row_end, r) - row_begin);
-        re_pos_[block.re0 + ri * block.re_stride + block.re_col + static_cast<size_t>(l)] = k;
-      }
+    panels_.back().end = b + 1;
+    Block& block = blocks_[b];
+    const auto kk = static_cast<size_t>(block.k);
+    block.re0 = re_pos_.size();
+    re_pos_.resize(re_pos_.size() + block.nr * kk, -1);
+    const auto row_begin = rows_.begin() + static_cast<std::ptrdiff_t>(block.r0);
+    const auto row_end = row_begin + static_cast<std::ptrdiff_t>(block.nr);
+    for (const auto& [r, l, k] : re[b]) {
+      const auto ri = static_cast<size_t>(std::lower_bound(row_begin, row_end, r) - row_begin);
+      re_pos_[block.re0 + static_cast<size_t>(l) * block.nr + ri] = k;
     }
   }
+  acc_.assign(max_nr, 0.0);
   reduced_ = builder.Build();
 
   // 6. S positions of J_RR's entries and of every block's fill.
@@ -252,15 +265,13 @@ bool KinematicSchur::Assemble(std::span<const double> j, std::span<double> s) {
         x[a * block.nc + c] = sum;
       }
     // S[R_b, C_b] −= J_RE X.
-    double* re = re_.data() + block.re0 + block.re_col;
-    const Index* re_pos = re_pos_.data() + block.re0 + block.re_col;
-    for (size_t a = 0; a < block.nr; ++a)
-      for (size_t l = 0; l < k; ++l) re[a * block.re_stride + l] = value(re_pos[a * block.re_stride + l]);
+    double* re = re_.data() + block.re0;  // column-major: (a, l) at l·nr + a
+    for (size_t m = 0; m < block.nr * k; ++m) re[m] = value(re_pos_[block.re0 + m]);
     const Index* s_pos = s_pos_.data() + block.s0;
     for (size_t a = 0; a < block.nr; ++a)
       for (size_t c = 0; c < block.nc; ++c) {
         double sum = 0.0;
-        for (size_t l = 0; l < k; ++l) sum += re[a * block.re_stride + l] * x[l * block.nc + c];
+        for (size_t l = 0; l < k; ++l) sum += re[l * block.nr + a] * x[l * block.nc + c];
         s[static_cast<size_t>(s_pos[a * block.nc + c])] -= sum;
       }
   }
@@ -269,39 +280,28 @@ bool KinematicSchur::Assemble(std::span<const double> j, std::span<double> s) {
 
 void KinematicSchur::Reduce(std::span<const double> b, std::span<double> rhs) {
   for (size_t r = 0; r < kept_.size(); ++r) rhs[r] = b[static_cast<size_t>(kept_[r])];
+  double* acc = acc_.data();
   for (const Panel& panel : panels_) {
+    // Row a of the panel gets, block after block, rhs_a −= (((0 + J_a,0 z_0) + J_a,1 z_1) + …):
+    // the operations, in their order, of one block after the other, the panel's rows read and
+    // written once.
+    const size_t nr = panel.nr;
+    const Index* rows = rows_.data() + panel.r0;
+    for (size_t a = 0; a < nr; ++a) acc[a] = rhs[static_cast<size_t>(rows[a])];
     for (size_t bi = panel.first; bi < panel.end; ++bi) {
       const Block& block = blocks_[bi];
       const auto k = static_cast<size_t>(block.k);
       const double* inv = inverse_.data() + block.b0;
       double* z = z_.data() + block.e0;
       const Index* e = eliminated_.data() + block.e0;
-      for (size_t a = 0; a < k; ++a) {
-        double sum = 0.0;
-        for (size_t l = 0; l < k; ++l) sum += inv[a * k + l] * b[static_cast<size_t>(e[l])];
-        z[a] = sum;
+      for (size_t m = 0; m < k; ++m) {
+        double zm = 0.0;
+        for (size_t l = 0; l < k; ++l) zm += inv[m * k + l] * b[static_cast<size_t>(e[l])];
+        z[m] = zm;
       }
+      SubtractBlockOfSize(block.k, re_.data() + block.re0, z, nr, acc, std::make_integer_sequence<int, kMaxBlock>{});
     }
-    // Row by row, each block's J_RE z_b subtracted in block order: the same operations, in the
-    // same order, as block after block (no other block touches these rows in between).
-    const double* re = re_.data() + panel.re0;
-    const double* z_panel = z_.data() + panel.e0;
-    const Index* rows = rows_.data() + panel.r0;
-    for (size_t a = 0; a < panel.nr; ++a) {
-      double& out = rhs[static_cast<size_t>(rows[a])];
-      double acc = out;
-      const double* re_row = re + a * panel.width;
-      const double* z = z_panel;
-      for (size_t bi = panel.first; bi < panel.end; ++bi) {
-        const auto k = static_cast<size_t>(blocks_[bi].k);
-        double sum = 0.0;
-        for (size_t l = 0; l < k; ++l) sum += re_row[l] * z[l];
-        acc -= sum;
-        re_row += k;
-        z += k;
-      }
-      out = acc;
-    }
+    for (size_t a = 0; a < nr; ++a) rhs[static_cast<size_t>(rows[a])] = acc[a];
   }
 }
 

@@ -64,19 +64,15 @@ class KinematicSchur {
     size_t b0 = 0;       // its k × k entries in b_pos_ / inverse_
     size_t r0 = 0, nr = 0;  // its rows R_b in rows_ (reduced indices); J_RE positions in re_pos_ (nr × k)
     size_t c0 = 0, nc = 0;  // its columns C_b in cols_ (reduced indices); J_ER positions in er_pos_ (k × nc)
-    size_t re0 = 0;      // its panel's offset in re_pos_ / re_ (nr × re_stride, row-major) ...
-    size_t re_stride = 0, re_col = 0;  // ... the panel's width, and this block's first column in it
+    size_t re0 = 0;      // offset in re_pos_ / re_ (nr × k, column-major)
     size_t er0 = 0;      // offset in er_pos_ / x_ (k × nc, row-major)
     size_t s0 = 0;       // offset in s_pos_ (nr × nc, row-major)
   };
 
-  /// A maximal run of consecutive blocks [first, end) with the same R_b: their J_RE values side
-  /// by side (nr × width, row-major; width = the sum of their k), their z_ consecutive from e0.
+  /// A maximal run of consecutive blocks [first, end) with the same R_b (Reduce's unit).
   struct Panel {
     size_t first = 0, end = 0;
     size_t r0 = 0, nr = 0;  // the shared R_b in rows_ (the first block's)
-    size_t e0 = 0;          // the first block's e0
-    size_t re0 = 0, width = 0;
   };
 
   CscPattern reduced_;
@@ -96,6 +92,7 @@ class KinematicSchur {
   std::vector<double> x_;          // J_EE⁻¹ J_ER (k × nc per block)
   std::vector<double> z_;          // J_EE⁻¹ b_E
   std::vector<double> work_;       // one block's J_ER, kMaxBlock × (largest nc)
+  std::vector<double> acc_;        // Reduce: a panel's rows of rhs (largest nr)
 };
 
 }  // namespace shotdyn
