@@ -20,22 +20,26 @@ namespace shotdyn {
 
 class ErrorWeights {
  public:
-  ErrorWeights(double rtol, std::span<const double> atol) : rtol_(rtol), atol_(atol.begin(), atol.end()) {}
+  ErrorWeights(double rtol, std::span<const double> atol) : rtol_(rtol), atol_(atol.begin(), atol.end()) {
+    for (const double a : atol_) some_atol_zero_ = some_atol_zero_ || !(a > 0.0);
+  }
 
   /// w = 1/(rtol |y| + atol), component by component (y and w of atol's size). False if some
-  /// rtol |y_i| + atol_i ≤ 0, where IDA's own would fail too: a denominator can only reach 0
-  /// with atol_i = 0 (IDASVtolerances refuses atol_i < 0), and then IDA checks (N_VMin ≤ 0).
-  /// A NaN y_i gives a NaN weight, as IDA's (its check compares, and NaN compares false).
+  /// rtol |y_i| + atol_i ≤ 0, where IDA's own fails too: with rtol ≥ 0 and atol ≥ 0 (which
+  /// IDASVtolerances demands) a denominator can only reach 0 where atol_i = 0, and only then
+  /// IDA checks (N_VMin ≤ 0, when some atol_i = 0); so do we, in a second pass that the first,
+  /// dividing, pass does not pay for. A NaN y_i gives a NaN weight and passes, as in IDA.
   [[nodiscard]] bool Compute(std::span<const double> y, std::span<double> w) const noexcept {
-    const double* a = atol_.data();
+    const double rtol = rtol_;
+    const double* __restrict a = atol_.data();
+    const double* __restrict yy = y.data();
+    double* __restrict ww = w.data();
     const size_t n = atol_.size();
-    bool positive = true;
-    for (size_t i = 0; i < n; ++i) {
-      const double d = rtol_ * std::abs(y[i]) + a[i];
-      positive &= !(d <= 0.0);
-      w[i] = 1.0 / d;
-    }
-    return positive;
+    for (size_t i = 0; i < n; ++i) ww[i] = 1.0 / (rtol * std::abs(yy[i]) + a[i]);
+    if (!some_atol_zero_) return true;  // rtol ≥ 0: every denominator ≥ atol_i > 0 (or NaN)
+    for (size_t i = 0; i < n; ++i)
+      if (rtol * std::abs(yy[i]) + a[i] <= 0.0) return false;
+    return true;
   }
 
   /// IDA's weight function (IDAEwtFn) on serial vectors, `self` an ErrorWeights: 0, or −1 for a
@@ -49,6 +53,7 @@ class ErrorWeights {
  private:
   double rtol_;
   std::vector<double> atol_;
+  bool some_atol_zero_ = false;  // then check the denominators, as IDA does (its atolmin0)
 };
 
 }  // namespace shotdyn
