@@ -332,7 +332,8 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     if (sensitivity_.system == nullptr) {
       // The same weights in one pass (ida_error_weights.h); IDASVtolerances above still checks
       // rtol and atol as before. With sensitivities IDAS keeps its own: its estimated
-      // sensitivity tolerances (IDASensEEtolerances) go through the state's weight function.
+      // sensitivity weights (IDASensEEtolerances) call the state's weight function on p̄-scaled
+      // s_i, and the 6.4 guide does not say that a user's one is supported there.
       weights.emplace(options_.rtol, ConstView(atol.Get(), size));
       data.weights = &*weights;
       Check(IDAWFtolerances(ida.Get(), ErrorWeightsCallback), "IDAWFtolerances");
