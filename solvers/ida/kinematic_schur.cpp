@@ -4,6 +4,8 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numeric>
 #include <tuple>
 #include <utility>
@@ -223,6 +225,12 @@ KinematicSchur::KinematicSchur(const CscPattern& pattern, const std::vector<bool
     }
   }
   acc_.assign(max_nr, 0.0);
+  // Reduce reads a panel's rows twice per solve: 32-bit copies halve that traffic.
+  assert(kept_.size() <= static_cast<size_t>(std::numeric_limits<std::uint32_t>::max()));
+  for (Panel& panel : panels_) {
+    panel.rows0 = panel_rows_.size();
+    for (size_t a = 0; a < panel.nr; ++a) panel_rows_.push_back(static_cast<std::uint32_t>(rows_[panel.r0 + a]));
+  }
   reduced_ = builder.Build();
 
   // 6. S positions of J_RR's entries and of every block's fill.
@@ -286,7 +294,7 @@ void KinematicSchur::Reduce(std::span<const double> b, std::span<double> rhs) {
     // the operations, in their order, of one block after the other, the panel's rows read and
     // written once.
     const size_t nr = panel.nr;
-    const Index* rows = rows_.data() + panel.r0;
+    const std::uint32_t* rows = panel_rows_.data() + panel.rows0;
     for (size_t a = 0; a < nr; ++a) acc[a] = rhs[static_cast<size_t>(rows[a])];
     for (size_t bi = panel.first; bi < panel.end; ++bi) {
       const Block& block = blocks_[bi];

@@ -21,6 +21,7 @@
 // once; Assemble only does dense block arithmetic and writes S's values.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -73,6 +74,7 @@ class KinematicSchur {
   struct Panel {
     size_t first = 0, end = 0;
     size_t r0 = 0, nr = 0;  // the shared R_b in rows_ (the first block's)
+    size_t rows0 = 0;       // the same rows in panel_rows_
   };
 
   CscPattern reduced_;
@@ -93,6 +95,7 @@ class KinematicSchur {
   std::vector<double> z_;          // J_EE⁻¹ b_E
   std::vector<double> work_;       // one block's J_ER, kMaxBlock × (largest nc)
   std::vector<double> acc_;        // Reduce: a panel's rows of rhs (largest nr)
+  std::vector<std::uint32_t> panel_rows_;  // each panel's R_b once (reduced indices), for Reduce
 };
 
 }  // namespace shotdyn
