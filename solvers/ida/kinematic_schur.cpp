@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 
@@ -77,6 +78,13 @@ template <int... K>
 void SubtractBlockOfSize(int k, const double* re, const double* z, size_t nr, double* acc,
                          std::integer_sequence<int, K...>) {
   ((k == K + 1 ? SubtractBlock<K + 1>(re, z, nr, acc) : void()), ...);
+}
+
+/// `v` as the 32-bit index Reduce and BackSubstitute stream (their cost is the memory they read).
+std::uint32_t Narrow(size_t v) {
+  if (v > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("KinematicSchur: a Newton matrix too large for 32-bit block offsets");
+  return static_cast<std::uint32_t>(v);
 }
 
 }  // namespace
@@ -225,12 +233,17 @@ KinematicSchur::KinematicSchur(const CscPattern& pattern, const std::vector<bool
     }
   }
   acc_.assign(max_nr, 0.0);
-  // Reduce reads a panel's rows twice per solve: 32-bit copies halve that traffic.
-  assert(kept_.size() <= static_cast<size_t>(std::numeric_limits<std::uint32_t>::max()));
+  // What Reduce and BackSubstitute read per solve, in 32 bits: they are bound by the memory
+  // they stream (at 1600 elements J_RE alone is 2.7 MB), so the indices and offsets are kept small.
   for (Panel& panel : panels_) {
     panel.rows0 = panel_rows_.size();
-    for (size_t a = 0; a < panel.nr; ++a) panel_rows_.push_back(static_cast<std::uint32_t>(rows_[panel.r0 + a]));
+    for (size_t a = 0; a < panel.nr; ++a) panel_rows_.push_back(Narrow(static_cast<size_t>(rows_[panel.r0 + a])));
   }
+  for (const Block& block : blocks_)
+    solve_blocks_.push_back({Narrow(block.e0), Narrow(block.b0), Narrow(block.re0), Narrow(block.er0), Narrow(block.c0),
+                             Narrow(static_cast<size_t>(block.k)), Narrow(block.nc)});
+  for (const Index i : eliminated_) eliminated32_.push_back(Narrow(static_cast<size_t>(i)));
+  for (const Index c : cols_) cols32_.push_back(Narrow(static_cast<size_t>(c)));
   reduced_ = builder.Build();
 
   // 6. S positions of J_RR's entries and of every block's fill.
@@ -295,34 +308,35 @@ void KinematicSchur::Reduce(std::span<const double> b, std::span<double> rhs) {
     // written once.
     const size_t nr = panel.nr;
     const std::uint32_t* rows = panel_rows_.data() + panel.rows0;
-    for (size_t a = 0; a < nr; ++a) acc[a] = rhs[static_cast<size_t>(rows[a])];
+    for (size_t a = 0; a < nr; ++a) acc[a] = rhs[rows[a]];
     for (size_t bi = panel.first; bi < panel.end; ++bi) {
-      const Block& block = blocks_[bi];
-      const auto k = static_cast<size_t>(block.k);
+      const SolveBlock& block = solve_blocks_[bi];
+      const size_t k = block.k;
       const double* inv = inverse_.data() + block.b0;
       double* z = z_.data() + block.e0;
-      const Index* e = eliminated_.data() + block.e0;
+      const std::uint32_t* e = eliminated32_.data() + block.e0;
       for (size_t m = 0; m < k; ++m) {
         double zm = 0.0;
-        for (size_t l = 0; l < k; ++l) zm += inv[m * k + l] * b[static_cast<size_t>(e[l])];
+        for (size_t l = 0; l < k; ++l) zm += inv[m * k + l] * b[e[l]];
         z[m] = zm;
       }
-      SubtractBlockOfSize(block.k, re_.data() + block.re0, z, nr, acc, std::make_integer_sequence<int, kMaxBlock>{});
+      SubtractBlockOfSize(static_cast<int>(k), re_.data() + block.re0, z, nr, acc, std::make_integer_sequence<int, kMaxBlock>{});
     }
-    for (size_t a = 0; a < nr; ++a) rhs[static_cast<size_t>(rows[a])] = acc[a];
+    for (size_t a = 0; a < nr; ++a) rhs[rows[a]] = acc[a];
   }
 }
 
 void KinematicSchur::BackSubstitute(std::span<const double> x_r, std::span<double> x) const {
-  for (const Block& block : blocks_) {
-    const auto k = static_cast<size_t>(block.k);
+  for (const SolveBlock& block : solve_blocks_) {
+    const size_t k = block.k, nc = block.nc;
     const double* z = z_.data() + block.e0;
     const double* xb = x_.data() + block.er0;
-    const Index* e = eliminated_.data() + block.e0;
+    const std::uint32_t* e = eliminated32_.data() + block.e0;
+    const std::uint32_t* cols = cols32_.data() + block.c0;
     for (size_t a = 0; a < k; ++a) {
       double sum = z[a];
-      for (size_t c = 0; c < block.nc; ++c) sum -= xb[a * block.nc + c] * x_r[static_cast<size_t>(cols_[block.c0 + c])];
-      x[static_cast<size_t>(e[a])] = sum;
+      for (size_t c = 0; c < nc; ++c) sum -= xb[a * nc + c] * x_r[cols[c]];
+      x[e[a]] = sum;
     }
   }
   for (size_t r = 0; r < kept_.size(); ++r) x[static_cast<size_t>(kept_[r])] = x_r[r];

@@ -95,7 +95,13 @@ class KinematicSchur {
   std::vector<double> z_;          // J_EE⁻¹ b_E
   std::vector<double> work_;       // one block's J_ER, kMaxBlock × (largest nc)
   std::vector<double> acc_;        // Reduce: a panel's rows of rhs (largest nr)
-  std::vector<std::uint32_t> panel_rows_;  // each panel's R_b once (reduced indices), for Reduce
+  /// What Reduce and BackSubstitute read of a block (Block's offsets, in 32 bits).
+  struct SolveBlock {
+    std::uint32_t e0, b0, re0, er0, c0, k, nc;
+  };
+  std::vector<SolveBlock> solve_blocks_;
+  std::vector<std::uint32_t> panel_rows_;  // each panel's R_b once (reduced indices)
+  std::vector<std::uint32_t> eliminated32_, cols32_;  // eliminated_ and cols_ in 32 bits
 };
 
 }  // namespace shotdyn
