@@ -19,6 +19,11 @@
 // candidate whose own diagonal entry is not on the pattern, goes back to R.
 // The pattern of S (J_RR's, plus every block's R_b × C_b fill) and every scatter map are built
 // once; Assemble only does dense block arithmetic and writes S's values.
+// Reduce, once per Newton iteration, is bound by the memory it streams (J_RE: 2.7 MB at 1600
+// elements). It works on panels, maximal runs of consecutive blocks with the same R_b (a
+// node's three p blocks and its q block): their rows are read and written once, each block's
+// J_RE z_b subtracted in block order, so every row sees the same operations in the same order
+// as block after block (the results are bitwise those of the per-block loop).
 
 #include <cstddef>
 #include <cstdint>
