@@ -4,8 +4,12 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numeric>
+#include <stdexcept>
 #include <tuple>
+#include <utility>
 
 namespace shotdyn {
 namespace {
@@ -56,6 +60,31 @@ bool InvertSmall(double* a, double* inv, int k) {
     }
   }
   return true;
+}
+
+/// acc_a −= ((0 + re_a,0 z_0) + re_a,1 z_1) + … for the nr rows of one block's column-major
+/// J_RE (nr × K): each row's operations in that order; the rows are independent, so the
+/// compiler vectorises across them (the K-term sum of a row stays in a register).
+template <int K>
+void SubtractBlock(const double* re, const double* z, size_t nr, double* acc) {
+  for (size_t a = 0; a < nr; ++a) {
+    double sum = 0.0;
+    for (size_t l = 0; l < static_cast<size_t>(K); ++l) sum += re[l * nr + a] * z[l];
+    acc[a] -= sum;
+  }
+}
+
+template <int... K>
+void SubtractBlockOfSize(int k, const double* re, const double* z, size_t nr, double* acc,
+                         std::integer_sequence<int, K...>) {
+  ((k == K + 1 ? SubtractBlock<K + 1>(re, z, nr, acc) : void()), ...);
+}
+
+/// `v` as the 32-bit index Reduce and BackSubstitute stream (their cost is the memory they read).
+std::uint32_t Narrow(size_t v) {
+  if (v > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("KinematicSchur: a Newton matrix too large for 32-bit block offsets");
+  return static_cast<std::uint32_t>(v);
 }
 
 }  // namespace
@@ -163,16 +192,9 @@ KinematicSchur::KinematicSchur(const CscPattern& pattern, const std::vector<bool
     block.nc = cols_.size() - block.c0;
     max_nc = std::max(max_nc, block.nc);
     const auto kk = static_cast<size_t>(block.k);
-    block.re0 = re_pos_.size();
-    re_pos_.resize(re_pos_.size() + block.nr * kk, -1);
     block.er0 = er_pos_.size();
     er_pos_.resize(er_pos_.size() + kk * block.nc, -1);
-    const auto row_begin = rows_.begin() + static_cast<std::ptrdiff_t>(block.r0);
     const auto col_begin = cols_.begin() + static_cast<std::ptrdiff_t>(block.c0);
-    for (const auto& [r, l, k] : re[b]) {
-      const auto ri = static_cast<size_t>(std::lower_bound(row_begin, rows_.end(), r) - row_begin);
-      re_pos_[block.re0 + ri * kk + static_cast<size_t>(l)] = k;
-    }
     for (const auto& [l, c, k] : er[b]) {
       const auto ci = static_cast<size_t>(std::lower_bound(col_begin, cols_.end(), c) - col_begin);
       er_pos_[block.er0 + static_cast<size_t>(l) * block.nc + ci] = k;
@@ -180,9 +202,51 @@ KinematicSchur::KinematicSchur(const CscPattern& pattern, const std::vector<bool
     for (size_t a = 0; a < block.nr; ++a)
       for (size_t c = 0; c < block.nc; ++c) builder.Add(rows_[block.r0 + a], cols_[block.c0 + c]);
   }
+
+  // 5. Panels: each maximal run of consecutive blocks with one and the same R_b. Each block's
+  // J_RE is column-major (nr × k), a panel's blocks side by side, so Reduce visits the rows once.
+  const auto same_rows = [&](const Block& a, const Block& b) {
+    return a.nr == b.nr && std::equal(rows_.begin() + static_cast<std::ptrdiff_t>(a.r0),
+                                      rows_.begin() + static_cast<std::ptrdiff_t>(a.r0 + a.nr),
+                                      rows_.begin() + static_cast<std::ptrdiff_t>(b.r0));
+  };
+  size_t max_nr = 0;
+  for (size_t b = 0; b < nb; ++b) {
+    if (b == 0 || !same_rows(blocks_[b - 1], blocks_[b])) {
+      Panel panel;
+      panel.first = b;
+      panel.r0 = blocks_[b].r0;
+      panel.nr = blocks_[b].nr;
+      panels_.push_back(panel);
+      max_nr = std::max(max_nr, panel.nr);
+    }
+    panels_.back().end = b + 1;
+    Block& block = blocks_[b];
+    const auto kk = static_cast<size_t>(block.k);
+    block.re0 = re_pos_.size();
+    re_pos_.resize(re_pos_.size() + block.nr * kk, -1);
+    const auto row_begin = rows_.begin() + static_cast<std::ptrdiff_t>(block.r0);
+    const auto row_end = row_begin + static_cast<std::ptrdiff_t>(block.nr);
+    for (const auto& [r, l, k] : re[b]) {
+      const auto ri = static_cast<size_t>(std::lower_bound(row_begin, row_end, r) - row_begin);
+      re_pos_[block.re0 + static_cast<size_t>(l) * block.nr + ri] = k;
+    }
+  }
+  acc_.assign(max_nr, 0.0);
+  // What Reduce and BackSubstitute read per solve, in 32 bits: they are bound by the memory
+  // they stream (at 1600 elements J_RE alone is 2.7 MB), so the indices and offsets are kept small.
+  for (Panel& panel : panels_) {
+    panel.rows0 = panel_rows_.size();
+    for (size_t a = 0; a < panel.nr; ++a) panel_rows_.push_back(Narrow(static_cast<size_t>(rows_[panel.r0 + a])));
+  }
+  for (const Block& block : blocks_)
+    solve_blocks_.push_back({Narrow(block.e0), Narrow(block.b0), Narrow(block.re0), Narrow(block.er0), Narrow(block.c0),
+                             Narrow(static_cast<size_t>(block.k)), Narrow(block.nc)});
+  for (const Index i : eliminated_) eliminated32_.push_back(Narrow(static_cast<size_t>(i)));
+  for (const Index c : cols_) cols32_.push_back(Narrow(static_cast<size_t>(c)));
   reduced_ = builder.Build();
 
-  // 5. S positions of J_RR's entries and of every block's fill.
+  // 6. S positions of J_RR's entries and of every block's fill.
   rr_from_.reserve(rr.size());
   rr_to_.reserve(rr.size());
   for (size_t m = 0; m < rr.size(); ++m) {
@@ -222,13 +286,13 @@ bool KinematicSchur::Assemble(std::span<const double> j, std::span<double> s) {
         x[a * block.nc + c] = sum;
       }
     // S[R_b, C_b] −= J_RE X.
-    double* re = re_.data() + block.re0;
+    double* re = re_.data() + block.re0;  // column-major: (a, l) at l·nr + a
     for (size_t m = 0; m < block.nr * k; ++m) re[m] = value(re_pos_[block.re0 + m]);
     const Index* s_pos = s_pos_.data() + block.s0;
     for (size_t a = 0; a < block.nr; ++a)
       for (size_t c = 0; c < block.nc; ++c) {
         double sum = 0.0;
-        for (size_t l = 0; l < k; ++l) sum += re[a * k + l] * x[l * block.nc + c];
+        for (size_t l = 0; l < k; ++l) sum += re[l * block.nr + a] * x[l * block.nc + c];
         s[static_cast<size_t>(s_pos[a * block.nc + c])] -= sum;
       }
   }
@@ -237,35 +301,42 @@ bool KinematicSchur::Assemble(std::span<const double> j, std::span<double> s) {
 
 void KinematicSchur::Reduce(std::span<const double> b, std::span<double> rhs) {
   for (size_t r = 0; r < kept_.size(); ++r) rhs[r] = b[static_cast<size_t>(kept_[r])];
-  for (const Block& block : blocks_) {
-    const auto k = static_cast<size_t>(block.k);
-    const double* inv = inverse_.data() + block.b0;
-    double* z = z_.data() + block.e0;
-    const Index* e = eliminated_.data() + block.e0;
-    for (size_t a = 0; a < k; ++a) {
-      double sum = 0.0;
-      for (size_t l = 0; l < k; ++l) sum += inv[a * k + l] * b[static_cast<size_t>(e[l])];
-      z[a] = sum;
+  double* acc = acc_.data();
+  for (const Panel& panel : panels_) {
+    // Row a of the panel gets, block after block, rhs_a −= (((0 + J_a,0 z_0) + J_a,1 z_1) + …):
+    // the operations, in their order, of one block after the other, the panel's rows read and
+    // written once.
+    const size_t nr = panel.nr;
+    const std::uint32_t* rows = panel_rows_.data() + panel.rows0;
+    for (size_t a = 0; a < nr; ++a) acc[a] = rhs[rows[a]];
+    for (size_t bi = panel.first; bi < panel.end; ++bi) {
+      const SolveBlock& block = solve_blocks_[bi];
+      const size_t k = block.k;
+      const double* inv = inverse_.data() + block.b0;
+      double* z = z_.data() + block.e0;
+      const std::uint32_t* e = eliminated32_.data() + block.e0;
+      for (size_t m = 0; m < k; ++m) {
+        double zm = 0.0;
+        for (size_t l = 0; l < k; ++l) zm += inv[m * k + l] * b[e[l]];
+        z[m] = zm;
+      }
+      SubtractBlockOfSize(static_cast<int>(k), re_.data() + block.re0, z, nr, acc, std::make_integer_sequence<int, kMaxBlock>{});
     }
-    const double* re = re_.data() + block.re0;
-    for (size_t a = 0; a < block.nr; ++a) {
-      double sum = 0.0;
-      for (size_t l = 0; l < k; ++l) sum += re[a * k + l] * z[l];
-      rhs[static_cast<size_t>(rows_[block.r0 + a])] -= sum;
-    }
+    for (size_t a = 0; a < nr; ++a) rhs[rows[a]] = acc[a];
   }
 }
 
 void KinematicSchur::BackSubstitute(std::span<const double> x_r, std::span<double> x) const {
-  for (const Block& block : blocks_) {
-    const auto k = static_cast<size_t>(block.k);
+  for (const SolveBlock& block : solve_blocks_) {
+    const size_t k = block.k, nc = block.nc;
     const double* z = z_.data() + block.e0;
     const double* xb = x_.data() + block.er0;
-    const Index* e = eliminated_.data() + block.e0;
+    const std::uint32_t* e = eliminated32_.data() + block.e0;
+    const std::uint32_t* cols = cols32_.data() + block.c0;
     for (size_t a = 0; a < k; ++a) {
       double sum = z[a];
-      for (size_t c = 0; c < block.nc; ++c) sum -= xb[a * block.nc + c] * x_r[static_cast<size_t>(cols_[block.c0 + c])];
-      x[static_cast<size_t>(e[a])] = sum;
+      for (size_t c = 0; c < nc; ++c) sum -= xb[a * nc + c] * x_r[cols[c]];
+      x[e[a]] = sum;
     }
   }
   for (size_t r = 0; r < kept_.size(); ++r) x[static_cast<size_t>(kept_[r])] = x_r[r];

@@ -19,8 +19,14 @@
 // candidate whose own diagonal entry is not on the pattern, goes back to R.
 // The pattern of S (J_RR's, plus every block's R_b × C_b fill) and every scatter map are built
 // once; Assemble only does dense block arithmetic and writes S's values.
+// Reduce, once per Newton iteration, is bound by the memory it streams (J_RE: 2.7 MB at 1600
+// elements). It works on panels, maximal runs of consecutive blocks with the same R_b (a
+// node's three p blocks and its q block): their rows are read and written once, each block's
+// J_RE z_b subtracted in block order, so every row sees the same operations in the same order
+// as block after block (the results are bitwise those of the per-block loop).
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -44,6 +50,9 @@ class KinematicSchur {
   [[nodiscard]] size_t EliminatedCount() const { return eliminated_.size(); }
   /// Candidates that had to stay in R (in too large a block, or without their diagonal entry).
   [[nodiscard]] size_t CandidatesKept() const { return candidates_kept_; }
+  /// Blocks of J_EE, and the panels they form (runs of consecutive blocks with the same R_b).
+  [[nodiscard]] size_t BlockCount() const { return blocks_.size(); }
+  [[nodiscard]] size_t PanelCount() const { return panels_.size(); }
 
   /// S's values (ReducedPattern() order) from J's (pattern order), keeping J_EE⁻¹, J_RE and
   /// J_EE⁻¹ J_ER for Reduce / BackSubstitute. False if a block of J_EE is singular.
@@ -61,9 +70,16 @@ class KinematicSchur {
     size_t b0 = 0;       // its k × k entries in b_pos_ / inverse_
     size_t r0 = 0, nr = 0;  // its rows R_b in rows_ (reduced indices); J_RE positions in re_pos_ (nr × k)
     size_t c0 = 0, nc = 0;  // its columns C_b in cols_ (reduced indices); J_ER positions in er_pos_ (k × nc)
-    size_t re0 = 0;      // offset in re_pos_ / re_ (nr × k, row-major)
+    size_t re0 = 0;      // offset in re_pos_ / re_ (nr × k, column-major)
     size_t er0 = 0;      // offset in er_pos_ / x_ (k × nc, row-major)
     size_t s0 = 0;       // offset in s_pos_ (nr × nc, row-major)
+  };
+
+  /// A maximal run of consecutive blocks [first, end) with the same R_b (Reduce's unit).
+  struct Panel {
+    size_t first = 0, end = 0;
+    size_t r0 = 0, nr = 0;  // the shared R_b in rows_ (the first block's)
+    size_t rows0 = 0;       // the same rows in panel_rows_
   };
 
   CscPattern reduced_;
@@ -71,6 +87,7 @@ class KinematicSchur {
   std::vector<Index> eliminated_;  // eliminated unknowns, block by block
   size_t candidates_kept_ = 0;
   std::vector<Block> blocks_;
+  std::vector<Panel> panels_;
   std::vector<Index> rr_from_;     // J positions of J_RR entries ...
   std::vector<Index> rr_to_;       // ... and their S positions
   std::vector<Index> b_pos_;       // J positions of each block's k × k entries (−1: structurally 0)
@@ -82,6 +99,14 @@ class KinematicSchur {
   std::vector<double> x_;          // J_EE⁻¹ J_ER (k × nc per block)
   std::vector<double> z_;          // J_EE⁻¹ b_E
   std::vector<double> work_;       // one block's J_ER, kMaxBlock × (largest nc)
+  std::vector<double> acc_;        // Reduce: a panel's rows of rhs (largest nr)
+  /// What Reduce and BackSubstitute read of a block (Block's offsets, in 32 bits).
+  struct SolveBlock {
+    std::uint32_t e0, b0, re0, er0, c0, k, nc;
+  };
+  std::vector<SolveBlock> solve_blocks_;
+  std::vector<std::uint32_t> panel_rows_;  // each panel's R_b once (reduced indices)
+  std::vector<std::uint32_t> eliminated32_, cols32_;  // eliminated_ and cols_ in 32 bits
 };
 
 }  // namespace shotdyn
