@@ -38,20 +38,22 @@ PARTS = [
 
 
 def samples(path):
-    """Per-part sample counts of one perf.data file."""
-    text = subprocess.run(["perf", "script", "-i", path, "-F", "ip,sym", "--no-demangle"], capture_output=True,
+    """Per-part user CPU [ns] of one perf.data file: the sum of its samples' periods (for the
+    cpu-clock event a sample's period is the CPU time it stands for, whatever perf record's -F)."""
+    text = subprocess.run(["perf", "script", "-i", path, "-F", "period,ip,sym", "--no-demangle"], capture_output=True,
                           text=True, check=True).stdout
     counts = {name: 0 for name, _ in PARTS}
     counts["setup"] = 0
     for stack in text.split("\n\n"):
         if not stack.strip():
             continue
+        period = int(stack.split(None, 1)[0])  # the sample's first line is its period
         for name, pattern in PARTS:
             if pattern.search(stack):
-                counts[name] += 1
+                counts[name] += period
                 break
         else:
-            counts["setup"] += 1
+            counts["setup"] += period
     return counts
 
 
@@ -65,12 +67,11 @@ def main():
     for path in files:
         for k, v in samples(path).items():
             total[k] = total.get(k, 0) + v
-    n = sum(total.values())
-    # perf record -F 1000: one sample per ms of user CPU.
-    mean_s = n / len(files) * 1e-3
+    n = sum(total.values())  # ns of user CPU in all files
+    mean_s = n / len(files) * 1e-9
     print(f"{s['solver']}: {s['steps']} steps, {s['residual_evaluations']} residuals, {s['newton_iterations']} Newton "
           f"iterations (= solves), {s['linear_setups']} factorisations, {s['jacobian_evaluations']} model Jacobians; "
-          f"{n} samples in {len(files)} runs, mean {mean_s:.3f} s user")
+          f"{n * 1e-9:.3f} s of samples in {len(files)} runs, mean {mean_s:.3f} s user")
     for k, v in total.items():
         cpu = v / n * mean_s
         extra = ""
