@@ -48,6 +48,9 @@ bool SolverOptions::IsValid(std::string* error) const {
   if (!(newton_tolerance > 0.0 && newton_tolerance <= 1.0))
     return Fails(error, "newton_tolerance = " + Text(newton_tolerance) + ": expected a value in (0, 1]");
   if (!NonNegative(jacobian_max_turn_rad, "jacobian_max_turn_rad", error)) return false;
+  if (newton_min_iterations < 1 || newton_min_iterations > 4)
+    return Fails(error, "newton_min_iterations = " + std::to_string(newton_min_iterations) +
+                            ": expected 1..4 (IDA's Newton makes at most 4 iterations an attempt)");
   return true;
 }
 

@@ -80,6 +80,15 @@ struct SolverOptions {
   /// 70 Newton convergence failures in 0.2 s, none with 0.05 rad (docs/solvers.md). Not applied
   /// to IDAS' simultaneous sensitivity corrector, which has a Newton of its own.
   double jacobian_max_turn_rad = 0.0;
+  /// IDA only: Newton iterations a step makes at least before IDA's convergence test may accept
+  /// (1 = IDA's own rule; at most 4, IDA's most per attempt). IDA accepts a step's first
+  /// iterate on the contraction rate measured on an earlier step; with a held Newton matrix
+  /// that leaves part of the predictor's error in the solution, the same sign step after step.
+  /// 2 measures the rate on every step. On the driven whirl rod at 0.5 ms steps it took the
+  /// orbit error from 2.15 % to 0.42 % (200 elements, 399 steps), BDF2's own, at 1.02–1.11× the
+  /// CPU there; on the fired round it doubles the Newton iterations for no gain (docs/solvers.md).
+  /// Not applied to IDAS' simultaneous sensitivity corrector, which has a Newton of its own.
+  int newton_min_iterations = 1;
   /// KLU fill-reducing ordering (tuning, no case key): 0 AMD, 1 COLAMD (SUNDIALS' default),
   /// 2 natural. Used by ida-klu, cvode-klu and genalpha. AMD: measured on the whirl rod, factorisations 4–6× faster than
   /// COLAMD at 800–3200 elements (docs/solvers.md).
@@ -91,7 +100,7 @@ struct SolverOptions {
 
   /// Whether every option lies in its range: tolerances finite and > 0; initial, largest and
   /// fixed steps, the wall-clock budget and jacobian_max_turn_rad finite and >= 0; max_order in
-  /// 1..5; klu_ordering in 0..2; max_steps > 0; rho_infinity in [0, 1]; newton_tolerance in (0, 1]. When not, and `error` is not null, `*error`
+  /// 1..5; newton_min_iterations in 1..4; klu_ordering in 0..2; max_steps > 0; rho_infinity in [0, 1]; newton_tolerance in (0, 1]. When not, and `error` is not null, `*error`
   /// names the first offending option, its value and what was expected, e.g.
   /// "SolverOptions::rtol = -1: expected a finite value > 0". Every solver checks it when
   /// created (and throws std::invalid_argument with that text); as Ceres' Options::IsValid.

@@ -55,6 +55,7 @@ json InputsJson(const CaseSpec& spec, const ShotModel& model) {
                  {"newton_tolerance", o.newton_tolerance},
                  {"atol_multiplier", o.atol_multiplier},
                  {"jacobian_max_turn_rad", o.jacobian_max_turn_rad},
+                 {"newton_min_iterations", o.newton_min_iterations},
                  {"linear_solver", ToString(o.newton_linear_solver)},
                  {"max_steps", o.max_steps},
                  {"max_wall_time_s", o.max_wall_time_s}}},

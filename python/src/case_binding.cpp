@@ -67,6 +67,7 @@ void RegisterCase(py::module_& m) {
                                d["atol_multiplier"] = o.atol_multiplier;
                                d["newton_tolerance"] = o.newton_tolerance;
                                d["jacobian_max_turn_rad"] = o.jacobian_max_turn_rad;
+                               d["newton_min_iterations"] = o.newton_min_iterations;
                                return d;
                              },
                              "The [solver] options as read (units in the names).")

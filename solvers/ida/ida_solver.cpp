@@ -366,9 +366,11 @@ SolverSummary IdaSolver::Solve(const DaeSystem& system, double t0, std::span<con
     Check(IDASetMaxOrd(ida.Get(), options_.max_order), "IDASetMaxOrd");
     Check(IDASetNonlinConvCoef(ida.Get(), options_.newton_tolerance), "IDASetNonlinConvCoef");
     data.max_turn_rad = options_.jacobian_max_turn_rad;
-    if (data.max_turn_rad > 0.0) {
-      // Our Newton (SUNDIALS' own, forwarding) in place of the one IDAInit made, to add the turn bound.
-      newton = refreshing_newton::Make(y.Get(), HeldJacobianTurned, &data, context.Get());
+    if (data.max_turn_rad > 0.0 || options_.newton_min_iterations > 1) {
+      // Our Newton (SUNDIALS' own, forwarding) in place of the one IDAInit made, to add the turn
+      // bound and the least number of iterations a step.
+      newton = refreshing_newton::Make(y.Get(), HeldJacobianTurned, &data, options_.newton_min_iterations,
+                                       context.Get());
       Check(IDASetNonlinearSolver(ida.Get(), newton.Get()), "IDASetNonlinearSolver");
     }
 

@@ -1,5 +1,6 @@
 #include "solvers/ida/refreshing_newton.h"
 
+#include <sundials/sundials_nvector.h>
 #include <sunnonlinsol/sunnonlinsol_newton.h>
 
 #include <memory>
@@ -11,6 +12,9 @@ struct Content {
   SUNNonlinearSolver newton = nullptr;  // owned
   StaleTest stale = nullptr;
   void* data = nullptr;
+  int min_iterations = 1;
+  SUNNonlinSolConvTestFn ida_test = nullptr;  // IDA's own test and its data, wrapped by ConvTest
+  void* ida_test_data = nullptr;
 };
 
 Content& Of(SUNNonlinearSolver s) { return *static_cast<Content*>(s->content); }
@@ -20,7 +24,7 @@ SUNNonlinearSolver_Type GetType(SUNNonlinearSolver) { return SUNNONLINEARSOLVER_
 int Initialize(SUNNonlinearSolver s) { return SUNNonlinSolInitialize(Inner(s)); }
 int Solve(SUNNonlinearSolver s, N_Vector y0, N_Vector ycor, N_Vector w, sunrealtype tol, sunbooleantype call_setup,
           void* mem) {
-  const bool refresh = call_setup == SUNTRUE || Of(s).stale(Of(s).data, mem);
+  const bool refresh = call_setup == SUNTRUE || (Of(s).stale != nullptr && Of(s).stale(Of(s).data, mem));
   return SUNNonlinSolSolve(Inner(s), y0, ycor, w, tol, refresh ? SUNTRUE : SUNFALSE, mem);
 }
 int Free(SUNNonlinearSolver s) {
@@ -36,8 +40,24 @@ int Free(SUNNonlinearSolver s) {
 int SetSysFn(SUNNonlinearSolver s, SUNNonlinSolSysFn f) { return SUNNonlinSolSetSysFn(Inner(s), f); }
 int SetLSetupFn(SUNNonlinearSolver s, SUNNonlinSolLSetupFn f) { return SUNNonlinSolSetLSetupFn(Inner(s), f); }
 int SetLSolveFn(SUNNonlinearSolver s, SUNNonlinSolLSolveFn f) { return SUNNonlinSolSetLSolveFn(Inner(s), f); }
+/// IDA's test, overruled while fewer than min_iterations corrections have been made, unless the
+/// correction is already below 1e-4 of the tolerance (converged at any rate IDA accepts).
+int ConvTest(SUNNonlinearSolver inner, N_Vector ycor, N_Vector del, sunrealtype tol, N_Vector ewt, void* c) {
+  const Content& content = *static_cast<const Content*>(c);
+  const int result = content.ida_test(inner, ycor, del, tol, ewt, content.ida_test_data);
+  if (result != SUN_NLS_SUCCESS || content.min_iterations <= 1) return result;
+  int m = 0;  // this correction's index, 0 for the first
+  if (SUNNonlinSolGetCurIter(inner, &m) != SUN_NLS_SUCCESS) return result;
+  if (m + 1 >= content.min_iterations) return result;
+  // ss ≤ 0.9 / (1 − 0.9) = 9 for any rate IDA accepts (RATEMAX), so ss·‖δ‖ ≤ 9e-4 tol.
+  constexpr double kNothingLeft = 1e-4;
+  if (N_VWrmsNorm(del, ewt) <= kNothingLeft * tol) return result;
+  return SUN_NLS_CONTINUE;
+}
 int SetConvTestFn(SUNNonlinearSolver s, SUNNonlinSolConvTestFn f, void* d) {
-  return SUNNonlinSolSetConvTestFn(Inner(s), f, d);
+  Of(s).ida_test = f;
+  Of(s).ida_test_data = d;
+  return SUNNonlinSolSetConvTestFn(Inner(s), ConvTest, &Of(s));
 }
 int SetMaxIters(SUNNonlinearSolver s, int n) { return SUNNonlinSolSetMaxIters(Inner(s), n); }
 int GetNumIters(SUNNonlinearSolver s, long* n) { return SUNNonlinSolGetNumIters(Inner(s), n); }
@@ -46,8 +66,8 @@ int GetNumConvFails(SUNNonlinearSolver s, long* n) { return SUNNonlinSolGetNumCo
 
 }  // namespace
 
-NonlinearSolver Make(N_Vector y, StaleTest stale, void* data, SUNContext context) {
-  auto content = std::make_unique<Content>(Content{nullptr, stale, data});
+NonlinearSolver Make(N_Vector y, StaleTest stale, void* data, int min_iterations, SUNContext context) {
+  auto content = std::make_unique<Content>(Content{nullptr, stale, data, min_iterations, nullptr, nullptr});
   SUNNonlinearSolver s = SUNNonlinSolNewEmpty(context);
   if (s == nullptr) throw sundials::SundialsError("SUNNonlinSolNewEmpty returned NULL");
   NonlinearSolver made(s);  // content still null: Free releases only the empty shell

@@ -96,6 +96,7 @@ TEST(CaseReader, FullCaseHasTheValuesWrittenInIt) {
   EXPECT_EQ(spec.solver.atol_multiplier, 1e-3);
   EXPECT_EQ(spec.solver.newton_tolerance, 0.01);
   EXPECT_EQ(spec.solver.jacobian_max_turn_rad, 0.05);
+  EXPECT_EQ(spec.solver.newton_min_iterations, 2);
 
   ASSERT_EQ(spec.parts.size(), 2U);
   const PartSpec& body = spec.parts[0];

@@ -52,6 +52,10 @@ TEST(SolverOptions, EachOutOfRangeOptionIsNamedWithItsValueAndExpectation) {
             0u);
   EXPECT_EQ(ErrorOf([](SolverOptions& o) { o.jacobian_max_turn_rad = -0.05; }),
             "SolverOptions::jacobian_max_turn_rad = -0.05: expected a finite value >= 0");
+  EXPECT_EQ(ErrorOf([](SolverOptions& o) { o.newton_min_iterations = 0; }),
+            "SolverOptions::newton_min_iterations = 0: expected 1..4 (IDA's Newton makes at most 4 iterations an attempt)");
+  EXPECT_EQ(ErrorOf([](SolverOptions& o) { o.newton_min_iterations = 5; }),
+            "SolverOptions::newton_min_iterations = 5: expected 1..4 (IDA's Newton makes at most 4 iterations an attempt)");
 }
 
 TEST(SolverOptions, TheFirstOffendingOptionIsReported) {

@@ -34,6 +34,10 @@ SolverOptions ReadSolverTable(const Table& t) {
   o.jacobian_max_turn_rad =
       t.NumberOr("jacobian_max_turn", o.jacobian_max_turn_rad,
                  "a non-negative number [rad] (IDA: a new Newton matrix after this turn; 0 = off)", kNonNegative);
+  o.newton_min_iterations = static_cast<int>(
+      t.OptionalInteger("newton_min_iterations", 1, 4,
+                        "an integer in 1..4 (IDA: Newton iterations a step before its test may accept)")
+          .value_or(o.newton_min_iterations));
   o.newton_linear_solver = t.Choice<NewtonLinearSolver>(
       "linear_solver", {{"klu", NewtonLinearSolver::kKlu}, {"klu-reduced", NewtonLinearSolver::kKluReduced}},
       o.newton_linear_solver);
@@ -46,7 +50,7 @@ SolverOptions ReadSolverOptions(const Table& root, const Table& run) {
   SolverOptions options = ReadSolverTable(root.TableOrEmpty(
       "solver", {"rtol", "atol_position", "atol_velocity", "atol_orientation", "atol_angular_velocity", "max_order",
                  "max_steps", "initial_step", "max_step", "rho_infinity", "fixed_step", "linear_solver",
-                 "atol_multiplier", "newton_tolerance", "jacobian_max_turn"}));
+                 "atol_multiplier", "newton_tolerance", "jacobian_max_turn", "newton_min_iterations"}));
   // A budget for the run, kept with the solver options every solver receives.
   options.max_wall_time_s = run.NumberOr("wall_clock_limit", 0.0,
                                          "a number in (0, 1e9] [s] (the wall-clock budget of the run)",
