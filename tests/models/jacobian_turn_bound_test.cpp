@@ -16,9 +16,12 @@
 #include "models/shot/shot_model.h"
 #include "solvers/ida/ida_solver.h"
 #include "solvers/solver_factory.h"
+#include "support/dae_component.h"
 
 namespace shotdyn {
 namespace {
+
+using testing::ComponentIndex;
 
 CaseSpec Case(const std::string& file, std::vector<CaseOverride> overrides) {
   return ReadCaseFile(std::string(SHOTDYN_SOURCE_DIR) + "/cases/" + file, SolverNames(), overrides);
@@ -28,14 +31,6 @@ struct TurnRun {
   SolverSummary summary;
   std::vector<double> end;  // the state at the last output
 };
-
-/// Index of the component DaeSystem::ComponentName calls `name` (e.g. "rod.node[25].py").
-size_t ComponentIndex(const DaeSystem& system, const std::string& name) {
-  for (int i = 0; i < system.Size(); ++i)
-    if (system.ComponentName(i) == name) return static_cast<size_t>(i);
-  ADD_FAILURE() << "no component " << name;
-  return 0;
-}
 
 TurnRun Solve(const DaeSystem& system, SolverOptions options, double t_end) {
   std::vector<double> y(static_cast<size_t>(system.Size())), yp(y.size());

@@ -19,9 +19,12 @@
 #include "models/shot/shot_model.h"
 #include "solvers/ida/ida_solver.h"
 #include "solvers/solver_factory.h"
+#include "support/dae_component.h"
 
 namespace shotdyn {
 namespace {
+
+using testing::ComponentIndex;
 
 // The rod of cases/whirl_rod_driven.toml: steel 1 m × 10 mm, half-sine bow δ0 = 1 mm, pinned.
 constexpr double kE = 210e9, kRho = 7850.0, kDiameter = 0.010, kLength = 1.0, kBow = 1e-3;
@@ -38,13 +41,6 @@ std::complex<double> ExactOrbit(double spin, double t) {
   const double b = bc * (1.0 + r) / 2.0, c = bc * (1.0 - r) / 2.0;
   const std::complex<double> i(0.0, 1.0);
   return a * std::exp(i * spin * t) + b * std::exp(i * w1 * t) + c * std::exp(-i * w1 * t);
-}
-
-size_t ComponentIndex(const DaeSystem& system, const std::string& name) {
-  for (int i = 0; i < system.Size(); ++i)
-    if (system.ComponentName(i) == name) return static_cast<size_t>(i);
-  ADD_FAILURE() << "no component " << name;
-  return 0;
 }
 
 struct OrbitRun {
